@@ -1,0 +1,147 @@
+//! The thesis's Arduino logger format (thesis 3.1.3): one sample per line,
+//! `ax ay az gx gy gz dt` as signed 16-bit counts and the milliseconds since the
+//! previous read, separated by blanks, commas, semicolons or tabs.
+
+/// One parsed logger line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArduinoSample {
+    /// ax ay az gx gy gz in counts.
+    pub counts: [i16; 6],
+    /// Milliseconds since the previous read.
+    pub dt_ms: f64,
+}
+
+/// Why a logger line was rejected.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reject {
+    /// Not exactly 7 fields (a partial or merged line).
+    FieldCount(usize),
+    /// A count that is not an integer.
+    NotInteger(usize),
+    /// A count outside −32768..32767.
+    OutOfRange(usize),
+    /// dt that is not a positive finite number.
+    BadDt,
+    /// The stream ended inside the line (this many bytes of it were read).
+    Incomplete(usize),
+}
+
+impl std::fmt::Display for Reject {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        const NAMES: [&str; 7] = ["ax", "ay", "az", "gx", "gy", "gz", "dt"];
+        match *self {
+            Reject::FieldCount(n) => {
+                write!(f, "has {n} fields, 7 are expected (ax ay az gx gy gz dt)")
+            }
+            Reject::NotInteger(i) => {
+                write!(f, "field {} ({}) is not an integer count", i + 1, NAMES[i])
+            }
+            Reject::OutOfRange(i) => write!(
+                f,
+                "field {} ({}) is outside the signed 16-bit range",
+                i + 1,
+                NAMES[i]
+            ),
+            Reject::BadDt => write!(f, "field 7 (dt) is not a positive number of milliseconds"),
+            Reject::Incomplete(n) => write!(
+                f,
+                "the stream ended inside this line ({n} bytes of it were read)"
+            ),
+        }
+    }
+}
+
+/// True for an empty line or one holding only blanks (skipped, not counted as garbled).
+pub fn is_blank(line: &[u8]) -> bool {
+    line.iter().all(|b| b.is_ascii_whitespace())
+}
+
+/// Parses one logger line (without or with its line ending).
+pub fn parse_line(line: &[u8]) -> Result<ArduinoSample, Reject> {
+    let mut fields = line
+        .split(|b| matches!(b, b' ' | b'\t' | b',' | b';' | b'\r' | b'\n'))
+        .filter(|f| !f.is_empty());
+    let mut counts = [0i16; 6];
+    let mut n = 0usize;
+    let mut dt_field: &[u8] = b"";
+    for field in fields.by_ref() {
+        if n < 6 {
+            let v = parse_int(field).ok_or(Reject::NotInteger(n))?;
+            counts[n] = i16::try_from(v).map_err(|_| Reject::OutOfRange(n))?;
+        } else if n == 6 {
+            dt_field = field;
+        }
+        n += 1;
+    }
+    if n != 7 {
+        return Err(Reject::FieldCount(n));
+    }
+    let dt_ms = std::str::from_utf8(dt_field)
+        .ok()
+        .and_then(|s| s.parse::<f64>().ok())
+        .filter(|d| d.is_finite() && *d > 0.0)
+        .ok_or(Reject::BadDt)?;
+    Ok(ArduinoSample { counts, dt_ms })
+}
+
+/// Parses a decimal integer with an optional sign; `None` past ±2⁶³ or on any other byte.
+fn parse_int(s: &[u8]) -> Option<i64> {
+    let (neg, digits) = match s.first()? {
+        b'-' => (true, &s[1..]),
+        b'+' => (false, &s[1..]),
+        _ => (false, s),
+    };
+    if digits.is_empty() || digits.len() > 18 {
+        return None;
+    }
+    let mut v: i64 = 0;
+    for &d in digits {
+        if !d.is_ascii_digit() {
+            return None;
+        }
+        v = v * 10 + i64::from(d - b'0');
+    }
+    Some(if neg { -v } else { v })
+}
+
+/// Formats a sample as a logger line (tab separated, as the thesis's logger wrote).
+pub fn format_line(out: &mut Vec<u8>, counts: &[i16; 6], dt_ms: f64) {
+    use std::io::Write;
+    for c in counts {
+        let _ = write!(out, "{c}\t");
+    }
+    let _ = writeln!(out, "{dt_ms}");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_any_separator() {
+        let s = parse_line(b"16384, -131;0\t1 2 -32768 5\r\n").unwrap();
+        assert_eq!(s.counts, [16384, -131, 0, 1, 2, -32768]);
+        assert_eq!(s.dt_ms, 5.0);
+        assert_eq!(parse_line(b"1 2 3 4 5 6 4.75").unwrap().dt_ms, 4.75);
+    }
+
+    #[test]
+    fn rejects_garbage() {
+        assert_eq!(parse_line(b"1 2 3 4 5 6"), Err(Reject::FieldCount(6)));
+        assert_eq!(parse_line(b"1 2 3 4 5 6 7 8"), Err(Reject::FieldCount(8)));
+        assert_eq!(parse_line(b"1 2 x 4 5 6 7"), Err(Reject::NotInteger(2)));
+        assert_eq!(parse_line(b"1 2 3 40000 5 6 7"), Err(Reject::OutOfRange(3)));
+        assert_eq!(parse_line(b"1 2 3 4 5 6 -1"), Err(Reject::BadDt));
+        assert_eq!(parse_line(b"1 2 3 4 5 6 abc"), Err(Reject::BadDt));
+        assert_eq!(parse_line(b"1.5 2 3 4 5 6 5"), Err(Reject::NotInteger(0)));
+    }
+
+    #[test]
+    fn format_parses_back() {
+        let mut out = Vec::new();
+        format_line(&mut out, &[1, -2, 3, -4, 5, -32768], 5.25);
+        let s = parse_line(&out).unwrap();
+        assert_eq!(s.counts, [1, -2, 3, -4, 5, -32768]);
+        assert_eq!(s.dt_ms, 5.25);
+    }
+}

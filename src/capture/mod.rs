@@ -1,0 +1,12 @@
+//! Foreign formats into the canonical table: the thesis's Arduino log, x-io and EuRoC
+//! CSVs, any CSV through a column map, and live serial capture.
+
+pub mod arduino;
+pub mod columns;
+pub mod interrupt;
+pub mod ranges;
+pub mod serial;
+pub mod timebase;
+pub mod timing;
+
+pub use ranges::{AccelRange, GyroRange};

@@ -1,0 +1,176 @@
+//! Sample-timing bookkeeping for a capture: rate, duplicated stamps, steps back, gaps.
+
+/// How many leading intervals set the reference dt for gap detection.
+const REFERENCE_INTERVALS: usize = 255;
+/// An interval longer than this many reference dts is reported as a gap.
+pub const GAP_FACTOR: f64 = 5.0;
+
+/// Running statistics of the sample times of one capture (constant memory).
+#[derive(Debug, Clone, Default)]
+pub struct Timing {
+    samples: u64,
+    first_t: f64,
+    last_t: f64,
+    leading: Vec<f64>,
+    reference_dt: Option<f64>,
+    duplicates: u64,
+    backwards: u64,
+    gaps: u64,
+    longest_gap: f64,
+    longest_gap_at: f64,
+}
+
+/// What one new sample time says about the timing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Step {
+    /// The first sample, or a regular interval.
+    Regular,
+    /// Same time as the previous sample.
+    Duplicate,
+    /// Earlier than the previous sample.
+    Backwards,
+    /// Longer than [`GAP_FACTOR`] reference intervals (s).
+    Gap(f64),
+}
+
+impl Timing {
+    /// Records a sample at time `t` (s) and classifies its interval.
+    pub fn push(&mut self, t: f64) -> Step {
+        self.samples += 1;
+        if self.samples == 1 {
+            self.first_t = t;
+            self.last_t = t;
+            return Step::Regular;
+        }
+        let dt = t - self.last_t;
+        if dt == 0.0 {
+            self.duplicates += 1;
+            return Step::Duplicate;
+        }
+        if dt < 0.0 {
+            self.backwards += 1;
+            self.last_t = t;
+            return Step::Backwards;
+        }
+        self.last_t = t;
+        if dt > self.longest_gap {
+            self.longest_gap = dt;
+            self.longest_gap_at = t - dt;
+        }
+        match self.reference_dt {
+            None => {
+                self.leading.push(dt);
+                if self.leading.len() == REFERENCE_INTERVALS {
+                    self.reference_dt = Some(median(&mut self.leading));
+                    self.leading = Vec::new();
+                }
+                Step::Regular
+            }
+            Some(r) if dt > GAP_FACTOR * r => {
+                self.gaps += 1;
+                Step::Gap(dt)
+            }
+            Some(_) => Step::Regular,
+        }
+    }
+
+    /// Forgets the last sample (when the caller drops it, e.g. a duplicate with `--dedup`).
+    pub fn unpush(&mut self) {
+        self.samples = self.samples.saturating_sub(1);
+    }
+
+    /// Samples recorded.
+    pub fn samples(&self) -> u64 {
+        self.samples
+    }
+
+    /// Median interval of the first samples (s), the reference for gaps.
+    pub fn reference_dt(&mut self) -> Option<f64> {
+        if self.reference_dt.is_none() && !self.leading.is_empty() {
+            return Some(median(&mut self.leading.clone()));
+        }
+        self.reference_dt
+    }
+
+    /// Mean sample rate (Hz) over the whole capture.
+    pub fn mean_rate(&self) -> Option<f64> {
+        let span = self.last_t - self.first_t;
+        (self.samples > 1 && span > 0.0).then(|| (self.samples - 1) as f64 / span)
+    }
+
+    /// Samples whose time equalled the previous one.
+    pub fn duplicates(&self) -> u64 {
+        self.duplicates
+    }
+
+    /// Samples earlier than the previous one.
+    pub fn backwards(&self) -> u64 {
+        self.backwards
+    }
+
+    /// Intervals longer than [`GAP_FACTOR`] times the reference dt.
+    pub fn gaps(&self) -> u64 {
+        self.gaps
+    }
+
+    /// The longest interval (s) and the time (s) at which it started.
+    pub fn longest_gap(&self) -> (f64, f64) {
+        (self.longest_gap, self.longest_gap_at)
+    }
+
+    /// One line for stderr: samples, rate, longest interval and irregularities.
+    pub fn summary(&mut self) -> String {
+        let mut s = format!("{} samples", self.samples);
+        if let Some(rate) = self.mean_rate() {
+            s.push_str(&format!(", mean rate {rate:.2} Hz"));
+        }
+        if let Some(r) = self.reference_dt() {
+            s.push_str(&format!(", median dt {:.3} ms", r * 1e3));
+        }
+        if self.samples > 1 {
+            s.push_str(&format!(
+                ", longest dt {:.3} ms at t = {:.3} s",
+                self.longest_gap * 1e3,
+                self.longest_gap_at
+            ));
+        }
+        if self.gaps > 0 {
+            s.push_str(&format!(", {} gaps > {GAP_FACTOR}× median dt", self.gaps));
+        }
+        if self.duplicates > 0 {
+            s.push_str(&format!(", {} duplicated timestamps", self.duplicates));
+        }
+        if self.backwards > 0 {
+            s.push_str(&format!(", {} steps back in time", self.backwards));
+        }
+        s
+    }
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn classifies_steps() {
+        let mut t = Timing::default();
+        let mut now = 0.0;
+        for _ in 0..300 {
+            assert_eq!(t.push(now), Step::Regular);
+            now += 0.005;
+        }
+        assert_eq!(t.push(now - 0.005), Step::Duplicate);
+        assert!(matches!(t.push(now + 0.1), Step::Gap(d) if (d - 0.105).abs() < 1e-9));
+        assert_eq!(t.push(0.0), Step::Backwards);
+        assert_eq!(t.duplicates(), 1);
+        assert_eq!(t.gaps(), 1);
+        assert_eq!(t.backwards(), 1);
+        assert!((t.reference_dt().unwrap() - 0.005).abs() < 1e-12);
+        assert!((t.longest_gap().0 - 0.105).abs() < 1e-9);
+    }
+}

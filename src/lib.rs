@@ -1,0 +1,15 @@
+//! imukit: Unix filters for inertial data.
+//!
+//! Raw accelerometer and gyroscope recordings become calibrated signals, noise
+//! models, detected motion events and trajectories, through small tools that read
+//! and write CSV. The library holds every algorithm; `src/bin/` only wires
+//! arguments to [`cli`]. Columns and units are in [`schema`]; streaming tables in
+//! [`table`]; foreign formats and serial capture in [`capture`].
+
+pub mod capture;
+pub mod cli;
+pub mod error;
+pub mod schema;
+pub mod table;
+
+pub use error::{Error, Result};

@@ -1,0 +1,15 @@
+//! Streaming CSV tables: the reader, the writer and the number formats they share.
+//!
+//! Tools read with [`TableReader`] (columns found by header name, one reused record,
+//! errors that name line, column and value) and write with [`TableWriter`]
+//! (shortest round-trip floats, one reused line buffer).
+
+mod number;
+mod reader;
+mod whitespace;
+mod writer;
+
+pub use number::{parse_f64, write_f64};
+pub use reader::{Delimiter, ReadOptions, TableReader};
+pub use whitespace::WhitespaceToComma;
+pub use writer::TableWriter;
