@@ -58,25 +58,26 @@ pub fn is_blank(line: &[u8]) -> bool {
 
 /// Parses one logger line (without or with its line ending).
 pub fn parse_line(line: &[u8]) -> Result<ArduinoSample, Reject> {
-    let mut fields = line
-        .split(|b| matches!(b, b' ' | b'\t' | b',' | b';' | b'\r' | b'\n'))
-        .filter(|f| !f.is_empty());
-    let mut counts = [0i16; 6];
+    let mut fields: [&[u8]; 7] = [b""; 7];
     let mut n = 0usize;
-    let mut dt_field: &[u8] = b"";
-    for field in fields.by_ref() {
-        if n < 6 {
-            let v = parse_int(field).ok_or(Reject::NotInteger(n))?;
-            counts[n] = i16::try_from(v).map_err(|_| Reject::OutOfRange(n))?;
-        } else if n == 6 {
-            dt_field = field;
+    for field in line
+        .split(|b| matches!(b, b' ' | b'\t' | b',' | b';' | b'\r' | b'\n'))
+        .filter(|f| !f.is_empty())
+    {
+        if n < 7 {
+            fields[n] = field;
         }
         n += 1;
     }
     if n != 7 {
         return Err(Reject::FieldCount(n));
     }
-    let dt_ms = std::str::from_utf8(dt_field)
+    let mut counts = [0i16; 6];
+    for (i, c) in counts.iter_mut().enumerate() {
+        let v = parse_int(fields[i]).ok_or(Reject::NotInteger(i))?;
+        *c = i16::try_from(v).map_err(|_| Reject::OutOfRange(i))?;
+    }
+    let dt_ms = std::str::from_utf8(fields[6])
         .ok()
         .and_then(|s| s.parse::<f64>().ok())
         .filter(|d| d.is_finite() && *d > 0.0)

@@ -18,7 +18,13 @@ impl RelativeTime {
         if let Ok(i) = s.parse::<i128>() {
             if self.first_float.is_none() {
                 let first = *self.first_int.get_or_insert(i);
-                return Some((i - first) as f64 * scale);
+                let units = (i - first) as f64;
+                // Dividing by an exact integer rate (1e9 for ns) rounds once, not twice.
+                let per_second = (1.0 / scale).round();
+                if per_second >= 1.0 && (per_second * scale - 1.0).abs() < 1e-12 {
+                    return Some(units / per_second);
+                }
+                return Some(units * scale);
             }
         }
         let v: f64 = s.parse().ok().filter(|v: &f64| v.is_finite())?;

@@ -4,12 +4,15 @@ use std::io::Write;
 
 /// Parses an ASCII decimal float (surrounding blanks allowed); `None` if it is not one.
 ///
-/// Accepts what Rust's `f64::from_str` accepts, so `NaN` and `inf` parse and the
-/// caller decides whether non-finite values are allowed.
+/// Accepts decimal and exponent forms plus `NaN` and `inf`; the caller decides whether
+/// non-finite values are allowed. The whole field must be the number.
 #[inline]
 pub fn parse_f64(bytes: &[u8]) -> Option<f64> {
-    let s = std::str::from_utf8(bytes.trim_ascii()).ok()?;
-    s.parse().ok()
+    let b = bytes.trim_ascii();
+    if b.is_empty() {
+        return None;
+    }
+    fast_float2::parse(b).ok()
 }
 
 /// Writes `v` in shortest round-trip form (ryu), or with `precision` decimals.

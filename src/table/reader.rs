@@ -81,7 +81,6 @@ impl<'a> TableReader<'a> {
         let mut csv = csv::ReaderBuilder::new()
             .delimiter(byte)
             .has_headers(opts.names.is_none())
-            .trim(csv::Trim::All)
             .from_reader(source);
         let headers = match &opts.names {
             Some(names) => names.clone(),

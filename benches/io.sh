@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Throughput of imu-capture (Arduino log -> canonical CSV) and of a canonical
+# read-then-write passthrough, against `cat` (the I/O floor) and pandas on the same
+# file in the same run. Prints wall time, peak memory, rows/s and ratios.
+#
+#   bash benches/io.sh [ROWS]        (default 1000000)
+#
+# pandas timings need a Python with pandas (PEER_PY, default .peer-venv/bin/python)
+# and ../shared/bench/peers.py; without them those rows are skipped.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rows=${1:-1000000}
+peer_py=${PEER_PY:-.peer-venv/bin/python}
+peers=../shared/bench/peers.py
+dir=bench-data
+mkdir -p "$dir"
+cargo build --release --quiet --bins
+bin=target/release
+
+log="$dir/arduino-$rows.txt"
+csv="$dir/canonical-$rows.csv"
+if [ ! -s "$log" ]; then
+  # A deterministic Arduino-style log: slowly varying counts plus a little LCG noise.
+  awk -v n="$rows" 'BEGIN { s = 12345; for (i = 0; i < n; i++) {
+      line = "";
+      for (k = 0; k < 6; k++) { s = (s * 1103515245 + 12345) % 2147483648;
+        v = int(((k == 2) ? 16384 : 0) + 2000 * sin(i / 500 + k) + s % 64 - 32);
+        line = line v "\t" }
+      s = (s * 1103515245 + 12345) % 2147483648;
+      print line (4 + s % 3) } }' > "$log"
+fi
+[ -s "$csv" ] || "$bin/imu-capture" --quiet --format arduino7 "$log" > "$csv"
+
+# measure NAME CMD... : prints "NAME seconds peak_kB" using the best of 3 runs.
+declare -A secs mem
+measure() {
+  local name=$1; shift
+  local best="" bestm=""
+  for _ in 1 2 3; do
+    local out
+    /usr/bin/time -o "$dir/time.out" -f '%e %M' "$@" > /dev/null 2> /dev/null
+    out=$(tail -1 "$dir/time.out")
+    local s=${out% *} m=${out#* }
+    if [ -z "$best" ] || awk -v a="$s" -v b="$best" 'BEGIN{exit !(a<b)}'; then best=$s; bestm=$m; fi
+  done
+  secs[$name]=$best; mem[$name]=$bestm
+}
+
+measure cat cat "$csv"
+measure capture "$bin/imu-capture" --quiet --format arduino7 "$log"
+measure passthrough "$bin/imu-capture" --quiet --format csv "$csv"
+have_peers=0
+if [ -x "$peer_py" ] && [ -f "$peers" ] && "$peer_py" -c 'import pandas' 2>/dev/null; then
+  have_peers=1
+  measure pandas_read "$peer_py" "$peers" read "$csv"
+  measure pandas_roundtrip "$peer_py" "$peers" roundtrip "$csv"
+fi
+
+size=$(du -m "$csv" | cut -f1)
+printf '%s rows, canonical file %s MB\n' "$rows" "$size"
+printf '%-34s %9s %10s %12s\n' task "wall s" "peak MB" "rows/s"
+for k in cat capture passthrough pandas_read pandas_roundtrip; do
+  [ -n "${secs[$k]:-}" ] || continue
+  awk -v k="$k" -v s="${secs[$k]}" -v m="${mem[$k]}" -v n="$rows" \
+    'BEGIN { printf "%-34s %9.3f %10.1f %12.3g\n", k, s, m / 1024, (s > 0 ? n / s : 0) }'
+done
+ratio() { awk -v a="${secs[$1]}" -v b="${secs[$2]}" -v l="$3" 'BEGIN { printf "%-60s %7.2fx\n", l, (b > 0 ? a / b : 0) }'; }
+echo
+ratio passthrough cat "passthrough time / cat time (I/O floor)"
+if [ "$have_peers" = 1 ]; then
+  ratio pandas_roundtrip passthrough "pandas read+write time / passthrough time (aim >= 10)"
+  ratio pandas_read passthrough "pandas read-only time / passthrough time (aim >= 0.5)"
+  ratio pandas_read capture "pandas read-only time / imu-capture arduino7 time"
+else
+  echo "(pandas not found at $peer_py or $peers missing: peer ratios skipped)"
+fi
