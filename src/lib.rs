@@ -10,6 +10,7 @@ pub mod capture;
 pub mod cli;
 pub mod error;
 pub mod schema;
+pub mod sim;
 pub mod table;
 
 pub use error::{Error, Result};

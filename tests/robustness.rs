@@ -4,6 +4,7 @@ use std::io::{BufRead, BufReader, Write};
 use std::process::{Command, Stdio};
 
 const TOOLS: &[(&str, &str)] = &[("imu-capture", env!("CARGO_BIN_EXE_imu-capture"))];
+// imu-sim reads no data input; its hostile inputs are its options and waypoint files (tests/cmd).
 
 fn arduino_log(rows: usize) -> Vec<u8> {
     let mut s = Vec::new();

@@ -9,6 +9,9 @@ pub struct ArduinoSample {
     pub counts: [i16; 6],
     /// Milliseconds since the previous read.
     pub dt_ms: f64,
+    /// The same interval in whole nanoseconds, when the text has at most 6 decimals
+    /// (so that times can be accumulated without rounding).
+    pub dt_ns: Option<i64>,
 }
 
 /// Why a logger line was rejected.
@@ -82,7 +85,32 @@ pub fn parse_line(line: &[u8]) -> Result<ArduinoSample, Reject> {
         .and_then(|s| s.parse::<f64>().ok())
         .filter(|d| d.is_finite() && *d > 0.0)
         .ok_or(Reject::BadDt)?;
-    Ok(ArduinoSample { counts, dt_ms })
+    Ok(ArduinoSample {
+        counts,
+        dt_ms,
+        dt_ns: decimal_ms_to_ns(fields[6]),
+    })
+}
+
+/// `"4.75"` (ms) → 4 750 000 ns; `None` past 6 decimals or for other forms.
+fn decimal_ms_to_ns(text: &[u8]) -> Option<i64> {
+    let (int, frac) = match text.iter().position(|&b| b == b'.') {
+        Some(p) => (&text[..p], &text[p + 1..]),
+        None => (text, &b""[..]),
+    };
+    if frac.len() > 6 || int.is_empty() && frac.is_empty() {
+        return None;
+    }
+    let whole = if int.is_empty() { 0 } else { parse_int(int)? };
+    let mut f: i64 = 0;
+    for &d in frac {
+        if !d.is_ascii_digit() {
+            return None;
+        }
+        f = f * 10 + i64::from(d - b'0');
+    }
+    f *= 10i64.pow(6 - frac.len() as u32);
+    whole.checked_mul(1_000_000)?.checked_add(f)
 }
 
 /// Parses a decimal integer with an optional sign; `None` past ±2⁶³ or on any other byte.
@@ -123,7 +151,10 @@ mod tests {
         let s = parse_line(b"16384, -131;0\t1 2 -32768 5\r\n").unwrap();
         assert_eq!(s.counts, [16384, -131, 0, 1, 2, -32768]);
         assert_eq!(s.dt_ms, 5.0);
-        assert_eq!(parse_line(b"1 2 3 4 5 6 4.75").unwrap().dt_ms, 4.75);
+        let s = parse_line(b"1 2 3 4 5 6 4.75").unwrap();
+        assert_eq!((s.dt_ms, s.dt_ns), (4.75, Some(4_750_000)));
+        assert_eq!(parse_line(b"1 2 3 4 5 6 5").unwrap().dt_ns, Some(5_000_000));
+        assert_eq!(parse_line(b"1 2 3 4 5 6 3.3333333").unwrap().dt_ns, None);
     }
 
     #[test]

@@ -54,3 +54,41 @@ mod tests {
         assert_eq!(f.convert(b"x", 1.0), None);
     }
 }
+
+/// Accumulates sample intervals into times: exactly in integer nanoseconds while every
+/// interval is a whole number of nanoseconds, in floating point after that.
+#[derive(Debug, Clone, Default)]
+pub struct IntervalClock {
+    ns: i128,
+    extra: f64,
+}
+
+impl IntervalClock {
+    /// Adds one interval: `ns` when exact, else `seconds`.
+    pub fn add(&mut self, ns: Option<i64>, seconds: f64) {
+        match ns {
+            Some(n) => self.ns += i128::from(n),
+            None => self.extra += seconds,
+        }
+    }
+
+    /// The time so far, s.
+    pub fn seconds(&self) -> f64 {
+        self.ns as f64 / 1e9 + self.extra
+    }
+}
+
+#[cfg(test)]
+mod interval_tests {
+    use super::*;
+
+    #[test]
+    fn whole_nanoseconds_add_up_exactly() {
+        let mut c = IntervalClock::default();
+        for _ in 0..798 {
+            c.add(Some(5_000_000), 0.005);
+        }
+        assert_eq!(c.seconds(), 3.99);
+        assert_eq!(c.seconds(), 798.0 / 200.0);
+    }
+}

@@ -10,7 +10,7 @@ use super::{IoArgs, Tool, WARN_LIMIT, warn};
 use crate::capture::arduino::{self, Reject};
 use crate::capture::columns::{self, Layout, Mapped};
 use crate::capture::serial::{self, End};
-use crate::capture::timebase::RelativeTime;
+use crate::capture::timebase::{IntervalClock, RelativeTime};
 use crate::capture::timing::{Step, Timing};
 use crate::capture::{AccelRange, GyroRange, interrupt};
 use crate::error::{Error, Result};
@@ -154,8 +154,12 @@ pub struct Args {
 impl Tool for Args {
     const NAME: &'static str = NAME;
 
-    fn io(&self) -> &IoArgs {
-        &self.io
+    fn input_path(&self) -> Option<&std::path::Path> {
+        self.io.input.as_deref()
+    }
+
+    fn output_path(&self) -> Option<&std::path::Path> {
+        self.io.output.as_deref()
     }
 
     fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
@@ -266,7 +270,7 @@ struct ArduinoRows<'w> {
     accel_scale: f64,
     gyro_scale: f64,
     raw: bool,
-    t: f64,
+    clock: IntervalClock,
     timing: Timing,
     rejected: u64,
     line: u64,
@@ -297,7 +301,7 @@ impl<'w> ArduinoRows<'w> {
             accel_scale: args.accel_range.si_per_count(args.g),
             gyro_scale: args.gyro_range.si_per_count(),
             raw: args.raw,
-            t: 0.0,
+            clock: IntervalClock::default(),
             timing: Timing::default(),
             rejected: 0,
             line: 0,
@@ -322,9 +326,10 @@ impl<'w> ArduinoRows<'w> {
             }
         };
         if self.timing.samples() > 0 {
-            self.t += sample.dt_ms * 1e-3;
+            self.clock.add(sample.dt_ns, sample.dt_ms * 1e-3);
         }
-        if let Step::Gap(dt) = self.timing.push(self.t) {
+        let t = self.clock.seconds();
+        if let Step::Gap(dt) = self.timing.push(t) {
             if !self.quiet && self.timing.gaps() <= WARN_LIMIT {
                 warn(
                     NAME,
@@ -332,12 +337,12 @@ impl<'w> ArduinoRows<'w> {
                         "line {}: gap of {:.1} ms before t = {:.3} s",
                         self.line,
                         dt * 1e3,
-                        self.t
+                        t
                     ),
                 );
             }
         }
-        self.writer.f64(self.t);
+        self.writer.f64(t);
         for (i, &c) in sample.counts.iter().enumerate() {
             let v = f64::from(c);
             self.writer.f64(match (self.raw, i < 3) {

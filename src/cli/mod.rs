@@ -6,6 +6,8 @@
 
 pub mod capture;
 pub mod man;
+pub mod progress;
+pub mod sim;
 
 use std::fs::File;
 use std::io::{self, BufWriter, IsTerminal, Read, Write};
@@ -29,8 +31,10 @@ pub struct IoArgs {
 pub trait Tool: clap::Parser {
     /// The binary's name (`imu-capture`), used as the prefix of every message.
     const NAME: &'static str;
-    /// The input and output options.
-    fn io(&self) -> &IoArgs;
+    /// The input file, if one was given (`None` or `-`: standard input).
+    fn input_path(&self) -> Option<&Path>;
+    /// The output file, if one was given (`None`: standard output).
+    fn output_path(&self) -> Option<&Path>;
     /// Runs the tool on `input`, writing its result to `output`.
     fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()>;
 }
@@ -50,12 +54,11 @@ pub fn main<T: Tool>() -> ExitCode {
 }
 
 fn run_with_io<T: Tool>(args: &T) -> Result<()> {
-    let io_args = args.io();
-    let mut input: Box<dyn Read> = match &io_args.input {
+    let mut input: Box<dyn Read> = match args.input_path() {
         Some(p) if p.as_os_str() != "-" => Box::new(open(p)?),
         _ => Box::new(io::stdin().lock()),
     };
-    let mut output: Box<dyn Write> = match &io_args.output {
+    let mut output: Box<dyn Write> = match args.output_path() {
         Some(p) => Box::new(BufWriter::with_capacity(
             1 << 16,
             File::create(p).map_err(|e| Error::io(format!("cannot create {}", p.display()), e))?,

@@ -1,0 +1,4 @@
+//! `imu-sim`: see `imukit::cli::sim`.
+fn main() -> std::process::ExitCode {
+    imukit::cli::main::<imukit::cli::sim::Args>()
+}

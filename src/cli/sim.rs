@@ -1,0 +1,586 @@
+//! `imu-sim`: reference motions read by a modelled sensor, with exact ground truth.
+
+use std::fs::File;
+use std::io::{BufWriter, Read, Write};
+use std::path::{Path, PathBuf};
+
+use clap::{Parser, Subcommand, ValueEnum};
+use nalgebra::UnitQuaternion;
+
+use super::{Tool, progress};
+use crate::capture::{AccelRange, GyroRange, arduino};
+use crate::error::{Error, Result};
+use crate::schema;
+use crate::sim::kinematics::from_euler;
+use crate::sim::motions::{self, Motion, Waypoint, walk::WalkParams};
+use crate::sim::sensor::{Preset, SensorParams};
+use crate::sim::{STREAM_MOTION, Sample, Simulator, rng};
+use crate::table::{ReadOptions, TableReader, TableWriter};
+
+const NAME: &str = "imu-sim";
+
+const EXAMPLES: &str = "\
+Examples:
+  # The thesis's square, with its truth and the sensor parameters used:
+  imu-sim square --truth square-truth.csv --params sensor.json > square.csv
+
+  # What the thesis's Arduino logger would have written for the turntable:
+  imu-sim circle --sensor mpu9250 --format arduino7 --jitter 0.5 > CIRCLE.TXT
+
+  # 20 static orientations for calibration, then 24 h static for Allan deviation:
+  imu-sim multipos --positions 20 --hold 2 --sensor mpu9250 > multipos.csv
+  imu-sim static --duration 86400 --seed 7 > static.csv
+
+  # A foot-mounted walk of 50 steps, ideal sensor, at 400 Hz:
+  imu-sim walk --steps 50 --sensor ideal --rate 400 > walk.csv";
+
+/// Output formats of `imu-sim`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SimFormat {
+    /// The canonical table `t,ax,ay,az,gx,gy,gz` (s, m/s², rad/s).
+    Si,
+    /// The thesis's Arduino log: `ax ay az gx gy gz dt` in counts and ms.
+    Arduino7,
+}
+
+/// The motions `imu-sim` knows.
+#[derive(Debug, Clone, Subcommand)]
+pub enum MotionArgs {
+    /// Held still in one orientation (noise studies); streams in constant memory.
+    Static {
+        /// Orientation as roll,pitch,yaw in degrees (ZYX).
+        #[arg(long, default_value = "0,0,0", value_name = "R,P,Y")]
+        rpy: String,
+        /// Length, s.
+        #[arg(long, default_value_t = 60.0)]
+        duration: f64,
+    },
+    /// Static orientations spread over the sphere joined by smooth rotations (thesis 3.2.3).
+    Multipos {
+        /// Number of orientations (the first is level).
+        #[arg(long, default_value_t = 20)]
+        positions: usize,
+        /// Time held in each orientation, s.
+        #[arg(long, default_value_t = 2.0)]
+        hold: f64,
+        /// Time of each rotation, s.
+        #[arg(long, default_value_t = 1.5)]
+        turn: f64,
+        /// Initial rest in the first (level) orientation, s.
+        #[arg(long, default_value_t = 5.0)]
+        rest: f64,
+    },
+    /// The thesis's horizontal square: translation only, pauses at the corners.
+    Square {
+        /// Side, m.
+        #[arg(long, default_value_t = 0.6)]
+        side: f64,
+        /// Time per side, s (minimum-jerk legs).
+        #[arg(long, default_value_t = 2.0)]
+        leg: f64,
+        /// Pause at each corner, s.
+        #[arg(long, default_value_t = 1.0)]
+        pause: f64,
+        /// Rest at the start and the end, s.
+        #[arg(long, default_value_t = 2.0)]
+        rest: f64,
+        /// Tilt of the frame about x, degrees (the unlevelled surface of thesis fig. 3.11).
+        #[arg(long, default_value_t = 0.0)]
+        tilt: f64,
+    },
+    /// A turntable: the sensor on an arm rotating about z (the thesis's centrifuge).
+    Circle {
+        /// Arm radius, m.
+        #[arg(long, default_value_t = 0.22)]
+        radius: f64,
+        /// Turns at full speed.
+        #[arg(long, default_value_t = 3.0)]
+        turns: f64,
+        /// Time per turn at full speed, s.
+        #[arg(long, default_value_t = 2.0)]
+        period: f64,
+        /// Spin-up and spin-down time, s.
+        #[arg(long, default_value_t = 2.0)]
+        spin: f64,
+        /// Rest at the start and the end, s.
+        #[arg(long, default_value_t = 2.0)]
+        rest: f64,
+    },
+    /// A level figure-eight with the sensor heading along the path.
+    Figure8 {
+        /// Half-width of the figure, m.
+        #[arg(long, default_value_t = 1.0)]
+        size: f64,
+        /// Laps at full speed.
+        #[arg(long, default_value_t = 2.0)]
+        laps: f64,
+        /// Time per lap at full speed, s.
+        #[arg(long, default_value_t = 8.0)]
+        period: f64,
+        /// Speed-up and slow-down time, s.
+        #[arg(long, default_value_t = 2.0)]
+        ramp: f64,
+        /// Rest at the start and the end, s.
+        #[arg(long, default_value_t = 2.0)]
+        rest: f64,
+    },
+    /// A foot-mounted gait: stances at rest, swings with lift and pitch.
+    Walk {
+        /// Steps of this foot.
+        #[arg(long, default_value_t = 50)]
+        steps: usize,
+        /// Forward distance per step, m.
+        #[arg(long, default_value_t = 0.7)]
+        stride: f64,
+        /// Swing time, s.
+        #[arg(long, default_value_t = 0.4)]
+        swing: f64,
+        /// Stance time, s.
+        #[arg(long, default_value_t = 0.6)]
+        stance: f64,
+        /// Peak foot lift, m.
+        #[arg(long, default_value_t = 0.1)]
+        lift: f64,
+        /// Peak pitch of the foot in swing, degrees.
+        #[arg(long, default_value_t = 30.0)]
+        pitch: f64,
+        /// Walking direction from +x, degrees.
+        #[arg(long, default_value_t = 0.0)]
+        heading: f64,
+        /// Rest before the first and after the last step, s.
+        #[arg(long, default_value_t = 2.0)]
+        rest: f64,
+    },
+    /// A smooth motion through a CSV of `t,px,py,pz[,roll,pitch,yaw]` (s, m, degrees).
+    Waypoints {
+        /// The waypoint file.
+        file: PathBuf,
+    },
+}
+
+/// Simulate what an IMU logs on a reference motion, with the exact truth behind it.
+///
+/// The truth comes from analytic derivatives of each motion: specific force
+/// f_b = Rᵀ(a_n − g_n) with g_n = (0, 0, −g), navigation frame z up, and the body rate.
+/// The sensor outputs V = S⁻¹A + O + b(t) + w per triad (thesis eq. 3.3 inverted), with
+/// white noise of the given density (σ per sample = density·√rate, the Kalibr
+/// convention), a Gauss–Markov bias and a bias random walk, saturation at full scale
+/// and quantisation to the LSB of the range. `--params` writes every parameter used
+/// (`imukit.sensor.v1`, units inside); `--sensor FILE.json` reads such a file back.
+///
+/// Defaults: sensor `mpu9250-calibrated`, 200 Hz, seed 1, ranges ±2 g and ±250 °/s
+/// (±16 g and ±2000 °/s for `walk`, whose foot sees several g).
+#[derive(Debug, Clone, Parser)]
+#[command(name = NAME, version, after_help = EXAMPLES)]
+pub struct Args {
+    /// The motion.
+    #[command(subcommand)]
+    pub motion: MotionArgs,
+    /// Sample rate, Hz.
+    #[arg(long, global = true, default_value_t = 200.0)]
+    pub rate: f64,
+    /// Seed of every random choice (noise, clock jitter, orientations).
+    #[arg(long, global = true, default_value_t = 1)]
+    pub seed: u64,
+    /// The sensor: ideal, mpu9250, mpu9250-calibrated, or an imukit.sensor.v1 JSON file.
+    #[arg(
+        long,
+        global = true,
+        default_value = "mpu9250-calibrated",
+        value_name = "PRESET|FILE"
+    )]
+    pub sensor: String,
+    /// Output format.
+    #[arg(long, global = true, value_enum, default_value_t = SimFormat::Si)]
+    pub format: SimFormat,
+    /// Write the truth here: t,px,py,pz,vx,vy,vz,qw,qx,qy,qz,still and the true ax…gz.
+    #[arg(long, global = true, value_name = "FILE")]
+    pub truth: Option<PathBuf>,
+    /// Write the sensor parameters used here (JSON, imukit.sensor.v1).
+    #[arg(long, global = true, value_name = "FILE")]
+    pub params: Option<PathBuf>,
+    /// Accelerometer range of the presets and of `--format arduino7`: 2g, 4g, 8g, 16g.
+    #[arg(long, global = true, value_parser = clap::value_parser!(AccelRange))]
+    pub accel_range: Option<AccelRange>,
+    /// Gyroscope range in °/s: 250, 500, 1000, 2000.
+    #[arg(long, global = true, value_parser = clap::value_parser!(GyroRange))]
+    pub gyro_range: Option<GyroRange>,
+    /// Gravity, m/s².
+    #[arg(long, global = true, default_value_t = schema::STANDARD_GRAVITY)]
+    pub g: f64,
+    /// Standard deviation of the sample interval, ms (a polled logger loop; 0: none).
+    #[arg(long, global = true, value_name = "MS")]
+    pub jitter: Option<f64>,
+    /// Write floats with this many decimals.
+    #[arg(long, global = true, value_name = "N")]
+    pub precision: Option<usize>,
+    /// Write to this file instead of standard output.
+    #[arg(short, long, global = true, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+impl Tool for Args {
+    const NAME: &'static str = NAME;
+
+    fn input_path(&self) -> Option<&Path> {
+        None
+    }
+
+    fn output_path(&self) -> Option<&Path> {
+        self.output.as_deref()
+    }
+
+    fn run(&self, _input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+        run(self, output)
+    }
+}
+
+fn positive(v: f64, what: &str) -> Result<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::usage(format!(
+            "{what} must be a positive number, not {v}"
+        )))
+    }
+}
+
+fn non_negative(v: f64, what: &str) -> Result<f64> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::usage(format!(
+            "{what} must be zero or positive, not {v}"
+        )))
+    }
+}
+
+/// The ranges: given, or the motion's defaults.
+fn ranges(args: &Args) -> (AccelRange, GyroRange) {
+    let walk = matches!(args.motion, MotionArgs::Walk { .. });
+    (
+        args.accel_range.unwrap_or(if walk {
+            AccelRange::G16
+        } else {
+            AccelRange::G2
+        }),
+        args.gyro_range.unwrap_or(if walk {
+            GyroRange::Dps2000
+        } else {
+            GyroRange::Dps250
+        }),
+    )
+}
+
+/// The sensor parameters from `--sensor`, `--g`, the ranges and `--jitter`.
+pub fn sensor_params(args: &Args) -> Result<SensorParams> {
+    let (ar, gr) = ranges(args);
+    let mut p = match Preset::from_str(&args.sensor, true) {
+        Ok(preset) => SensorParams::preset(preset, ar, gr, args.g),
+        Err(_) => {
+            let path = Path::new(&args.sensor);
+            if !path.exists() {
+                return Err(Error::usage(format!(
+                    "--sensor {:?} is neither a preset (ideal, mpu9250, mpu9250-calibrated) nor a file",
+                    args.sensor
+                )));
+            }
+            let mut text = String::new();
+            super::open(path)?
+                .read_to_string(&mut text)
+                .map_err(|e| Error::io(format!("reading {}", path.display()), e))?;
+            SensorParams::from_json(&text, &args.sensor)?
+        }
+    };
+    if let Some(j) = args.jitter {
+        p.jitter = non_negative(j, "--jitter")? * 1e-3;
+    }
+    Ok(p)
+}
+
+fn parse_triple(text: &str, what: &str) -> Result<[f64; 3]> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|s| s.trim().parse::<f64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| Error::usage(format!("{what} takes three numbers a,b,c, not {text:?}")))?;
+    match v.as_slice() {
+        [a, b, c] if v.iter().all(|x| x.is_finite()) => Ok([*a, *b, *c]),
+        _ => Err(Error::usage(format!(
+            "{what} takes three numbers a,b,c, not {text:?}"
+        ))),
+    }
+}
+
+/// A motion chosen on the command line.
+pub enum AnyMotion {
+    /// `static`
+    Static(motions::StaticPose),
+    /// `multipos`
+    Multipos(motions::MultiPosition),
+    /// `square`
+    Square(motions::Square),
+    /// `circle`
+    Circle(motions::Circle),
+    /// `figure8`
+    Figure8(motions::Figure8),
+    /// `walk`
+    Walk(motions::Walk),
+    /// `waypoints`
+    Waypoints(motions::Waypoints),
+}
+
+impl Motion for AnyMotion {
+    fn duration(&self) -> f64 {
+        match self {
+            AnyMotion::Static(m) => m.duration(),
+            AnyMotion::Multipos(m) => m.duration(),
+            AnyMotion::Square(m) => m.duration(),
+            AnyMotion::Circle(m) => m.duration(),
+            AnyMotion::Figure8(m) => m.duration(),
+            AnyMotion::Walk(m) => m.duration(),
+            AnyMotion::Waypoints(m) => m.duration(),
+        }
+    }
+
+    fn at(&self, t: f64) -> crate::sim::kinematics::Kinematics {
+        match self {
+            AnyMotion::Static(m) => m.at(t),
+            AnyMotion::Multipos(m) => m.at(t),
+            AnyMotion::Square(m) => m.at(t),
+            AnyMotion::Circle(m) => m.at(t),
+            AnyMotion::Figure8(m) => m.at(t),
+            AnyMotion::Walk(m) => m.at(t),
+            AnyMotion::Waypoints(m) => m.at(t),
+        }
+    }
+}
+
+/// Builds the motion from its arguments; `seed` drives the `multipos` orientations.
+pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<AnyMotion> {
+    Ok(match motion {
+        MotionArgs::Static { rpy, duration } => {
+            let [r, p, y] = parse_triple(rpy, "--rpy")?;
+            AnyMotion::Static(motions::StaticPose {
+                q: from_euler(r.to_radians(), p.to_radians(), y.to_radians()),
+                duration: positive(*duration, "--duration")?,
+            })
+        }
+        MotionArgs::Multipos {
+            positions,
+            hold,
+            turn,
+            rest,
+        } => {
+            if *positions < 2 {
+                return Err(Error::usage("--positions must be at least 2"));
+            }
+            let qs = motions::spread_orientations(*positions, &mut rng(seed, STREAM_MOTION));
+            AnyMotion::Multipos(motions::MultiPosition::new(
+                qs,
+                positive(*rest, "--rest")?,
+                positive(*hold, "--hold")?,
+                positive(*turn, "--turn")?,
+            ))
+        }
+        MotionArgs::Square {
+            side,
+            leg,
+            pause,
+            rest,
+            tilt,
+        } => AnyMotion::Square(motions::Square::new(
+            positive(*side, "--side")?,
+            positive(*leg, "--leg")?,
+            non_negative(*pause, "--pause")?,
+            non_negative(*rest, "--rest")?,
+            tilt.to_radians(),
+        )),
+        MotionArgs::Circle {
+            radius,
+            turns,
+            period,
+            spin,
+            rest,
+        } => AnyMotion::Circle(motions::Circle::new(
+            positive(*radius, "--radius")?,
+            non_negative(*turns, "--turns")?,
+            positive(*period, "--period")?,
+            positive(*spin, "--spin")?,
+            non_negative(*rest, "--rest")?,
+        )),
+        MotionArgs::Figure8 {
+            size,
+            laps,
+            period,
+            ramp,
+            rest,
+        } => AnyMotion::Figure8(motions::Figure8::new(
+            positive(*size, "--size")?,
+            non_negative(*laps, "--laps")?,
+            positive(*period, "--period")?,
+            positive(*ramp, "--ramp")?,
+            non_negative(*rest, "--rest")?,
+        )),
+        MotionArgs::Walk {
+            steps,
+            stride,
+            swing,
+            stance,
+            lift,
+            pitch,
+            heading,
+            rest,
+        } => AnyMotion::Walk(motions::Walk::new(WalkParams {
+            steps: *steps,
+            stride: non_negative(*stride, "--stride")?,
+            swing: positive(*swing, "--swing")?,
+            stance: positive(*stance, "--stance")?,
+            lift: non_negative(*lift, "--lift")?,
+            pitch: pitch.to_radians(),
+            heading: heading.to_radians(),
+            rest: non_negative(*rest, "--rest")?,
+        })),
+        MotionArgs::Waypoints { file } => {
+            AnyMotion::Waypoints(motions::Waypoints::new(read_waypoints(file)?)?)
+        }
+    })
+}
+
+fn read_waypoints(path: &Path) -> Result<Vec<Waypoint>> {
+    let file = super::open(path)?;
+    let mut r = TableReader::new(file, &ReadOptions::default())?;
+    let cols = r.require(&["t", "px", "py", "pz"])?;
+    let angles: Vec<Option<usize>> = ["roll", "pitch", "yaw"]
+        .iter()
+        .map(|c| r.column(c))
+        .collect();
+    let mut out = Vec::new();
+    while r.read()? {
+        let mut rpy = [0.0; 3];
+        for (k, c) in angles.iter().enumerate() {
+            if let Some(i) = c {
+                rpy[k] = r.f64(*i)?.to_radians();
+            }
+        }
+        out.push(Waypoint {
+            t: r.f64(cols[0])?,
+            p: [r.f64(cols[1])?, r.f64(cols[2])?, r.f64(cols[3])?],
+            rpy,
+        });
+    }
+    Ok(out)
+}
+
+/// Column names of the truth file.
+pub const TRUTH_COLUMNS: [&str; 18] = [
+    "t", "px", "py", "pz", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "still", "ax", "ay", "az",
+    "gx", "gy", "gz",
+];
+
+fn write_truth_row(w: &mut TableWriter<impl Write>, s: &Sample) -> Result<()> {
+    let k = &s.truth;
+    w.f64(s.t);
+    for v in [k.p, k.v] {
+        for x in v.iter() {
+            w.f64(*x);
+        }
+    }
+    let q: &UnitQuaternion<f64> = &k.q;
+    for x in [q.w, q.i, q.j, q.k] {
+        w.f64(x);
+    }
+    w.int(i64::from(k.still));
+    for x in s.f.iter().chain(k.w_b.iter()) {
+        w.f64(*x);
+    }
+    w.end_row()
+}
+
+fn create(path: &Path) -> Result<BufWriter<File>> {
+    Ok(BufWriter::with_capacity(
+        1 << 16,
+        File::create(path)
+            .map_err(|e| Error::io(format!("cannot create {}", path.display()), e))?,
+    ))
+}
+
+/// Runs `imu-sim`, writing the sensor output to `output` and the side files it was asked for.
+pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
+    positive(args.rate, "--rate")?;
+    positive(args.g, "--g")?;
+    let params = sensor_params(args)?;
+    let motion = build_motion(&args.motion, args.seed)?;
+    let (ar, gr) = ranges(args);
+    if let Some(path) = &args.params {
+        let mut doc = serde_json::to_value(&params)?;
+        doc["simulation"] = serde_json::json!({
+            "motion": format!("{:?}", args.motion),
+            "rate_hz": args.rate,
+            "seed": args.seed,
+            "duration_s": motion.duration(),
+            "accel_range": ar.to_string(),
+            "gyro_range": gr.to_string(),
+        });
+        let mut f = create(path)?;
+        serde_json::to_writer_pretty(&mut f, &doc)?;
+        writeln!(f)
+            .and_then(|_| f.flush())
+            .map_err(|e| Error::io(format!("writing {}", path.display()), e))?;
+    }
+    let mut truth = match &args.truth {
+        Some(p) => {
+            let mut w = TableWriter::new(create(p)?, args.precision);
+            w.header(&TRUTH_COLUMNS)?;
+            Some(w)
+        }
+        None => None,
+    };
+    let total = (motion.duration() * args.rate) as u64 + 1;
+    let bar = progress::bar(total, NAME);
+    let mut out = TableWriter::new(output, args.precision);
+    let (a_lsb, g_lsb) = (ar.si_per_count(params.g), gr.si_per_count());
+    match args.format {
+        SimFormat::Si => {
+            let mut names = vec![schema::T];
+            names.extend(schema::IMU6);
+            out.header(&names)?;
+        }
+        SimFormat::Arduino7 => {}
+    }
+    let mut line = Vec::with_capacity(64);
+    for (i, s) in Simulator::new(motion, params, args.rate, args.seed).enumerate() {
+        match args.format {
+            SimFormat::Si => {
+                out.f64(s.t);
+                for v in s.reading.si {
+                    out.f64(v);
+                }
+                out.end_row()?;
+            }
+            SimFormat::Arduino7 => {
+                let mut counts = [0i16; 6];
+                for (k, v) in s.reading.si.iter().enumerate() {
+                    let lsb = if k < 3 { a_lsb } else { g_lsb };
+                    counts[k] = (v / lsb).round().clamp(-32768.0, 32767.0) as i16;
+                }
+                line.clear();
+                arduino::format_line(&mut line, &counts, s.dt_ms);
+                out.get_mut()
+                    .write_all(&line)
+                    .map_err(|e| Error::io("writing output", e))?;
+            }
+        }
+        if let Some(w) = truth.as_mut() {
+            write_truth_row(w, &s)?;
+        }
+        if i % 65_536 == 0 {
+            bar.set_position(i as u64);
+        }
+    }
+    bar.finish_and_clear();
+    if let Some(mut w) = truth {
+        w.flush()?;
+    }
+    Ok(())
+}

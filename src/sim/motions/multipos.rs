@@ -1,0 +1,151 @@
+//! `multipos`: static orientations joined by smooth rotations (thesis 3.2.3; the
+//! static/rotation sequence of imu_tk-style calibration, Tedaldi et al. 2014).
+
+use nalgebra::{Unit, UnitQuaternion, Vector3};
+use rand::Rng;
+
+use super::{Motion, locate};
+use crate::sim::kinematics::Kinematics;
+use crate::sim::profile::min_jerk;
+
+/// Holds each orientation, then turns to the next about a fixed body axis with a
+/// minimum-jerk angle profile, so the rate is exactly `u·Θ·ṡ(τ)/T`.
+#[derive(Debug, Clone)]
+pub struct MultiPosition {
+    orientations: Vec<UnitQuaternion<f64>>,
+    /// Per turn: body axis × angle (rad).
+    turns: Vec<Vector3<f64>>,
+    segments: Vec<f64>,
+    turn_time: f64,
+}
+
+impl MultiPosition {
+    /// Starts with `first_hold` s at `orientations[0]`, then turns in `turn` s and holds `hold` s.
+    pub fn new(
+        orientations: Vec<UnitQuaternion<f64>>,
+        first_hold: f64,
+        hold: f64,
+        turn: f64,
+    ) -> Self {
+        let turns = orientations
+            .windows(2)
+            .map(|w| (w[0].inverse() * w[1]).scaled_axis())
+            .collect();
+        let mut segments = vec![first_hold];
+        for _ in 1..orientations.len() {
+            segments.push(turn);
+            segments.push(hold);
+        }
+        MultiPosition {
+            orientations,
+            turns,
+            segments,
+            turn_time: turn,
+        }
+    }
+
+    /// The held orientations.
+    pub fn orientations(&self) -> &[UnitQuaternion<f64>] {
+        &self.orientations
+    }
+}
+
+impl Motion for MultiPosition {
+    fn duration(&self) -> f64 {
+        self.segments.iter().sum()
+    }
+
+    fn at(&self, t: f64) -> Kinematics {
+        let (seg, dt) = locate(&self.segments, t);
+        if seg % 2 == 0 {
+            return Kinematics::at_rest(Vector3::zeros(), self.orientations[seg / 2]);
+        }
+        let k = seg / 2;
+        let (s, ds, dds) = min_jerk(dt / self.turn_time);
+        let axis_angle = self.turns[k];
+        let q = self.orientations[k] * UnitQuaternion::from_scaled_axis(axis_angle * s);
+        let mut out = Kinematics::at_rest(Vector3::zeros(), q);
+        out.w_b = axis_angle * (ds / self.turn_time);
+        out.dw_b = axis_angle * (dds / (self.turn_time * self.turn_time));
+        out.still = false;
+        out
+    }
+}
+
+/// `n` attitudes whose gravity directions (in the sensor frame) are spread over the
+/// sphere: the first is level, the others follow a randomly rotated Fibonacci lattice
+/// in random order, each with a random heading.
+pub fn spread_orientations(n: usize, rng: &mut impl Rng) -> Vec<UnitQuaternion<f64>> {
+    let up = Vector3::z();
+    let spin = UnitQuaternion::from_scaled_axis(
+        random_unit(rng) * rng.random_range(0.0..std::f64::consts::PI),
+    );
+    let m = n.saturating_sub(1).max(1);
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    let mut dirs: Vec<Vector3<f64>> = (0..n.saturating_sub(1))
+        .map(|i| {
+            let z = 1.0 - 2.0 * (i as f64 + 0.5) / m as f64;
+            let r = (1.0 - z * z).sqrt();
+            let phi = golden * i as f64;
+            spin * Vector3::new(r * phi.cos(), r * phi.sin(), z)
+        })
+        .collect();
+    for i in (1..dirs.len()).rev() {
+        dirs.swap(i, rng.random_range(0..=i));
+    }
+    let mut out = vec![UnitQuaternion::identity()];
+    for d in dirs {
+        // R maps the body gravity direction d to the navigation up axis: R·d = e_z.
+        let tilt = UnitQuaternion::rotation_between(&d, &up).unwrap_or_else(|| {
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+        });
+        let heading =
+            UnitQuaternion::from_axis_angle(&Unit::new_unchecked(up), rng.random_range(-3.1..3.1));
+        out.push(heading * tilt);
+    }
+    out.truncate(n);
+    out
+}
+
+fn random_unit(rng: &mut impl Rng) -> Vector3<f64> {
+    loop {
+        let v = Vector3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        );
+        let n = v.norm();
+        if n > 0.1 && n <= 1.0 {
+            return v / n;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn orientations_cover_the_sphere_and_turns_end_where_they_should() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let qs = spread_orientations(20, &mut rng);
+        assert_eq!(qs.len(), 20);
+        assert_eq!(qs[0], UnitQuaternion::identity());
+        // Gravity in the body frame, d = Rᵀ e_z: every axis sees both signs.
+        let dirs: Vec<Vector3<f64>> = qs
+            .iter()
+            .map(|q| q.inverse_transform_vector(&Vector3::z()))
+            .collect();
+        for axis in 0..3 {
+            assert!(dirs.iter().any(|d| d[axis] > 0.7), "axis {axis} +");
+            assert!(dirs.iter().any(|d| d[axis] < -0.7), "axis {axis} -");
+        }
+        let m = MultiPosition::new(qs.clone(), 5.0, 2.0, 1.5);
+        assert!((m.duration() - (5.0 + 19.0 * 3.5)).abs() < 1e-12);
+        let end_of_first_turn = m.at(5.0 + 1.5 - 1e-12);
+        assert!(end_of_first_turn.q.angle_to(&qs[1]) < 1e-6);
+        assert!(m.at(5.0 + 1.5 + 0.1).still);
+        assert!(!m.at(5.0 + 0.75).still);
+    }
+}
