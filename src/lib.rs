@@ -9,6 +9,7 @@
 pub mod capture;
 pub mod cli;
 pub mod error;
+pub mod noise;
 pub mod schema;
 pub mod sim;
 pub mod table;

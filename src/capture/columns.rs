@@ -81,10 +81,11 @@ impl Layout {
 /// `mrad/s`, `s`, `ms`, `us`, `ns`, `uT`, `nT`, `gauss`.
 pub fn parse_scale(text: &str, g: f64) -> Result<f64> {
     let t = text.trim();
-    if let Ok(v) = t.parse::<f64>() {
-        if v.is_finite() && v != 0.0 {
-            return Ok(v);
-        }
+    if let Ok(v) = t.parse::<f64>()
+        && v.is_finite()
+        && v != 0.0
+    {
+        return Ok(v);
     }
     Ok(match t {
         "g" => g,

@@ -15,17 +15,17 @@ impl RelativeTime {
     /// `None` when `text` is not a number.
     pub fn convert(&mut self, text: &[u8], scale: f64) -> Option<f64> {
         let s = std::str::from_utf8(text.trim_ascii()).ok()?;
-        if let Ok(i) = s.parse::<i128>() {
-            if self.first_float.is_none() {
-                let first = *self.first_int.get_or_insert(i);
-                let units = (i - first) as f64;
-                // Dividing by an exact integer rate (1e9 for ns) rounds once, not twice.
-                let per_second = (1.0 / scale).round();
-                if per_second >= 1.0 && (per_second * scale - 1.0).abs() < 1e-12 {
-                    return Some(units / per_second);
-                }
-                return Some(units * scale);
+        if let Ok(i) = s.parse::<i128>()
+            && self.first_float.is_none()
+        {
+            let first = *self.first_int.get_or_insert(i);
+            let units = (i - first) as f64;
+            // Dividing by an exact integer rate (1e9 for ns) rounds once, not twice.
+            let per_second = (1.0 / scale).round();
+            if per_second >= 1.0 && (per_second * scale - 1.0).abs() < 1e-12 {
+                return Some(units / per_second);
             }
+            return Some(units * scale);
         }
         let v: f64 = s.parse().ok().filter(|v: &f64| v.is_finite())?;
         let first = match (self.first_float, self.first_int) {

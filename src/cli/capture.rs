@@ -206,12 +206,12 @@ fn validate(args: &Args) -> Result<()> {
             "--map and --columns are for CSV inputs, not --format arduino7",
         ));
     }
-    if let Some(d) = args.duration {
-        if !(d.is_finite() && d > 0.0) {
-            return Err(Error::usage(
-                "--duration must be a positive number of seconds",
-            ));
-        }
+    if let Some(d) = args.duration
+        && !(d.is_finite() && d > 0.0)
+    {
+        return Err(Error::usage(
+            "--duration must be a positive number of seconds",
+        ));
     }
     Ok(())
 }
@@ -329,18 +329,19 @@ impl<'w> ArduinoRows<'w> {
             self.clock.add(sample.dt_ns, sample.dt_ms * 1e-3);
         }
         let t = self.clock.seconds();
-        if let Step::Gap(dt) = self.timing.push(t) {
-            if !self.quiet && self.timing.gaps() <= WARN_LIMIT {
-                warn(
-                    NAME,
-                    &format!(
-                        "line {}: gap of {:.1} ms before t = {:.3} s",
-                        self.line,
-                        dt * 1e3,
-                        t
-                    ),
-                );
-            }
+        if let Step::Gap(dt) = self.timing.push(t)
+            && !self.quiet
+            && self.timing.gaps() <= WARN_LIMIT
+        {
+            warn(
+                NAME,
+                &format!(
+                    "line {}: gap of {:.1} ms before t = {:.3} s",
+                    self.line,
+                    dt * 1e3,
+                    t
+                ),
+            );
         }
         self.writer.f64(t);
         for (i, &c) in sample.counts.iter().enumerate() {
@@ -610,18 +611,18 @@ fn capture_table(
                 unreachable!("t comes from the main input")
             };
             let (a, b) = (parse_f64(main.field(mt)), parse_f64(j.field(jt)));
-            if let (Some(a), Some(b)) = (a, b) {
-                if (a - b).abs() > 1e-9 * a.abs().max(1.0) {
-                    return Err(Error::data(
-                        main.line(),
-                        schema::T,
-                        &String::from_utf8_lossy(main.field(mt)),
-                        format!(
-                            "does not match the --join file's time {b} at its line {}",
-                            j.line()
-                        ),
-                    ));
-                }
+            if let (Some(a), Some(b)) = (a, b)
+                && (a - b).abs() > 1e-9 * a.abs().max(1.0)
+            {
+                return Err(Error::data(
+                    main.line(),
+                    schema::T,
+                    &String::from_utf8_lossy(main.field(mt)),
+                    format!(
+                        "does not match the --join file's time {b} at its line {}",
+                        j.line()
+                    ),
+                ));
             }
         }
         for (k, c) in cols.iter().enumerate() {

@@ -4,7 +4,11 @@ use clap::CommandFactory;
 
 /// Every tool's name and clap command, in pipeline order.
 pub fn commands() -> Vec<clap::Command> {
-    vec![super::capture::Args::command(), super::sim::Args::command()]
+    vec![
+        super::capture::Args::command(),
+        super::sim::Args::command(),
+        super::noise::Args::command(),
+    ]
 }
 
 /// Renders the man page of `cmd` (roff).

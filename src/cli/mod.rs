@@ -6,6 +6,7 @@
 
 pub mod capture;
 pub mod man;
+pub mod noise;
 pub mod progress;
 pub mod sim;
 

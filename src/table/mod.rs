@@ -4,6 +4,7 @@
 //! errors that name line, column and value) and write with [`TableWriter`]
 //! (shortest round-trip floats, one reused line buffer).
 
+pub mod columns;
 mod number;
 mod reader;
 mod whitespace;

@@ -1,0 +1,476 @@
+//! `imu-noise`: noise inspection and the sensor noise model.
+
+use std::io::{Read, Write};
+use std::path::Path;
+
+use clap::{Args as ClapArgs, Parser, Subcommand};
+use serde::Serialize;
+
+use super::{IoArgs, Tool};
+use crate::error::{Error, Result};
+use crate::noise::acf::autocorrelation;
+use crate::noise::allan::{self, AllanFit, AllanPoint};
+use crate::noise::moments::Moments;
+use crate::noise::psd::welch;
+use crate::noise::report::{self, ColumnReport, Options, Timing};
+use crate::noise::special::normal_cdf;
+use crate::table::TableWriter;
+use crate::table::columns::{Series, load};
+
+const NAME: &str = "imu-noise";
+
+const EXAMPLES: &str = "\
+Examples:
+  # The report of a static recording (JSON, imukit.noise.v1):
+  imu-sim static --duration 600 | imu-noise > noise.json
+
+  # Allan deviation with confidence bounds and the fitted N, B, K:
+  imu-noise allan --fit static.csv > allan.csv
+
+  # The Kalibr / allan_variance_ros imu.yaml:
+  imu-noise --kalibr static.csv > imu.yaml
+
+  # The thesis's figures 3.6 and 3.7 as data:
+  imu-noise hist --bins 40 static.csv > hist.csv
+  imu-noise acf --lags 200 static.csv > acf.csv";
+
+/// Options every mode shares.
+#[derive(Debug, Clone, ClapArgs)]
+pub struct Common {
+    #[command(flatten)]
+    pub io: IoArgs,
+    /// Columns to analyse (default: the ax … gz present).
+    #[arg(long, value_delimiter = ',', value_name = "COLS")]
+    pub columns: Option<Vec<String>>,
+    /// Sample rate, Hz (default: 1 / median dt of the t column).
+    #[arg(long, value_name = "HZ")]
+    pub rate: Option<f64>,
+}
+
+/// The report's own options.
+#[derive(Debug, Clone, ClapArgs)]
+pub struct ReportArgs {
+    #[command(flatten)]
+    pub common: Common,
+    /// Lags of the Ljung–Box test and the autocorrelation band count.
+    #[arg(long, default_value_t = 20)]
+    pub lags: usize,
+    /// Allan τ per decade.
+    #[arg(long, default_value_t = 10)]
+    pub per_decade: usize,
+    /// Welch segment length, samples.
+    #[arg(long, default_value_t = 1024)]
+    pub segment: usize,
+    /// Write Kalibr's imu.yaml instead of the JSON report.
+    #[arg(long)]
+    pub kalibr: bool,
+}
+
+/// The modes besides the report.
+#[derive(Debug, Clone, Subcommand)]
+pub enum Mode {
+    /// Overlapping Allan deviation: tau, adev_<col>, adev_<col>_lo, adev_<col>_hi.
+    Allan {
+        #[command(flatten)]
+        common: Common,
+        /// τ per decade, from one sample period to a tenth of the record.
+        #[arg(long, default_value_t = 10)]
+        per_decade: usize,
+        /// Explicit τ values in s instead (rounded to whole samples).
+        #[arg(long, value_delimiter = ',', value_name = "SECONDS")]
+        taus: Option<Vec<f64>>,
+        /// Add the fitted noise terms: `#` comment lines before the header and fit_<col> columns.
+        #[arg(long)]
+        fit: bool,
+    },
+    /// Histogram: x_<col> (bin centre), count_<col>, gauss_<col> (expected count of the fitted normal).
+    Hist {
+        #[command(flatten)]
+        common: Common,
+        /// Number of bins.
+        #[arg(long, default_value_t = 50)]
+        bins: usize,
+    },
+    /// Autocorrelation: lag, acf_<col>, and band (±1.96/√N).
+    Acf {
+        #[command(flatten)]
+        common: Common,
+        /// Largest lag.
+        #[arg(long, default_value_t = 100)]
+        lags: usize,
+    },
+    /// Welch PSD (Hann, 50 % overlap, one-sided): f, psd_<col> in units²/Hz.
+    Psd {
+        #[command(flatten)]
+        common: Common,
+        /// Segment length, samples.
+        #[arg(long, default_value_t = 1024)]
+        segment: usize,
+    },
+}
+
+/// Inspect sensor noise: moments, normality and whiteness tests, PSD, Allan deviation.
+///
+/// The report (no mode) is JSON (`imukit.noise.v1`) with, per column: n, mean (thesis
+/// eq. 3.2) and its standard error, std, min, max, skewness, excess kurtosis;
+/// Jarque–Bera and Anderson–Darling (D'Agostino & Stephens) p-values; Ljung–Box at
+/// `--lags` and the share of autocorrelation lags outside ±1.96/√N; the white-noise
+/// density from the Welch PSD (N = √(S/2), σ = N·√rate, the Kalibr convention) and
+/// from the Allan deviation; the fitted IEEE 952 terms — quantisation Q (slope −1),
+/// random walk N (slope −½, read at τ = 1 s), bias instability B (σ at the flattest
+/// point / 0.664), rate random walk K (slope +½, read at τ = 3 s) — each with its
+/// standard deviation; and a verdict at α = 0.01.
+///
+/// Allan deviation: fully overlapping, O(N) per τ from a cumulative sum; 68.3 %
+/// bounds from χ² with the equivalent degrees of freedom for white FM noise (Howe,
+/// Allan & Barnes 1981, as in IEEE Std 1139). τ with fewer than one term are omitted.
+///
+/// Kalibr (`--kalibr`): accelerometer_noise_density (m/s²/√Hz), accelerometer_random_walk
+/// (m/s³/√Hz), gyroscope_noise_density (rad/s/√Hz), gyroscope_random_walk (rad/s²/√Hz),
+/// the means over the three axes of N and K, and update_rate (Hz).
+///
+/// Needs the whole series in memory (the f64 columns); t must increase.
+#[derive(Debug, Clone, Parser)]
+#[command(name = NAME, version, after_help = EXAMPLES, args_conflicts_with_subcommands = true)]
+pub struct Args {
+    /// A mode other than the report.
+    #[command(subcommand)]
+    pub mode: Option<Mode>,
+    #[command(flatten)]
+    pub report: ReportArgs,
+}
+
+impl Args {
+    fn common(&self) -> &Common {
+        match &self.mode {
+            None => &self.report.common,
+            Some(
+                Mode::Allan { common, .. }
+                | Mode::Hist { common, .. }
+                | Mode::Acf { common, .. }
+                | Mode::Psd { common, .. },
+            ) => common,
+        }
+    }
+}
+
+impl Tool for Args {
+    const NAME: &'static str = NAME;
+
+    fn input_path(&self) -> Option<&Path> {
+        self.common().io.input.as_deref()
+    }
+
+    fn output_path(&self) -> Option<&Path> {
+        self.common().io.output.as_deref()
+    }
+
+    fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+        run(self, input, output)
+    }
+}
+
+fn load_series(common: &Common, input: &mut dyn Read) -> Result<(Series, Timing)> {
+    let series = load(input, common.columns.as_deref())?;
+    if series.t.len() < 2 {
+        return Err(Error::input("need at least 2 samples"));
+    }
+    if let Some(r) = common.rate
+        && !(r.is_finite() && r > 0.0)
+    {
+        return Err(Error::usage("--rate must be a positive number of Hz"));
+    }
+    let timing = Timing::of(&series.t, common.rate);
+    Ok((series, timing))
+}
+
+/// The `imukit.noise.v1` report.
+#[derive(Debug, Serialize)]
+pub struct NoiseReport {
+    /// Always `imukit.noise.v1`.
+    pub format: &'static str,
+    /// Significance level of the verdicts.
+    pub alpha: f64,
+    /// Sampling.
+    pub timing: Timing,
+    /// Per column.
+    pub columns: serde_json::Map<String, serde_json::Value>,
+}
+
+/// Runs `imu-noise`.
+pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    let (series, timing) = load_series(args.common(), input)?;
+    match &args.mode {
+        None => report_mode(&args.report, &series, &timing, output),
+        Some(Mode::Allan {
+            per_decade,
+            taus,
+            fit,
+            ..
+        }) => allan_mode(&series, &timing, *per_decade, taus.as_deref(), *fit, output),
+        Some(Mode::Hist { bins, .. }) => hist_mode(&series, *bins, output),
+        Some(Mode::Acf { lags, .. }) => acf_mode(&series, *lags, output),
+        Some(Mode::Psd { segment, .. }) => psd_mode(&series, &timing, *segment, output),
+    }
+}
+
+fn report_mode(
+    args: &ReportArgs,
+    s: &Series,
+    timing: &Timing,
+    output: &mut dyn Write,
+) -> Result<()> {
+    let opts = Options {
+        lags: args.lags.max(1),
+        per_decade: args.per_decade.max(1),
+        segment: args.segment.max(16),
+    };
+    let mut scratch = Vec::new();
+    let reports: Vec<ColumnReport> = s
+        .data
+        .iter()
+        .map(|x| report::analyze(x, timing.rate, &opts, &mut scratch))
+        .collect();
+    let io = |e| Error::io("writing output", e);
+    if args.kalibr {
+        return write_kalibr(s, &reports, timing, output);
+    }
+    let mut columns = serde_json::Map::new();
+    for (name, r) in s.names.iter().zip(&reports) {
+        columns.insert(name.clone(), serde_json::to_value(r)?);
+    }
+    let doc = NoiseReport {
+        format: "imukit.noise.v1",
+        alpha: report::ALPHA,
+        timing: *timing,
+        columns,
+    };
+    serde_json::to_writer_pretty(&mut *output, &doc)?;
+    writeln!(output).map_err(io)
+}
+
+fn mean_of<'a>(values: impl Iterator<Item = Option<f64>> + 'a) -> Option<f64> {
+    let v: Vec<f64> = values.collect::<Option<Vec<f64>>>()?;
+    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+}
+
+fn write_kalibr(
+    s: &Series,
+    reports: &[ColumnReport],
+    timing: &Timing,
+    output: &mut dyn Write,
+) -> Result<()> {
+    let pick = |prefix: char, f: &dyn Fn(&ColumnReport) -> Option<f64>| {
+        mean_of(
+            s.names
+                .iter()
+                .zip(reports)
+                .filter(|(n, _)| n.starts_with(prefix) && n.len() == 2)
+                .map(|(_, r)| f(r)),
+        )
+    };
+    let density = |r: &ColumnReport| {
+        r.allan
+            .random_walk_white
+            .map(|c| c.value)
+            .or(r.white_density_psd)
+    };
+    let walk = |r: &ColumnReport| r.allan.rate_random_walk.map(|c| c.value);
+    let fmt = |v: Option<f64>| v.map_or("null".to_string(), |x| format!("{x:e}"));
+    let text = format!(
+        "# Kalibr IMU noise model from imu-noise ({n} samples, {d} s).\n\
+         # Densities are continuous-time: sigma per sample = density * sqrt(update_rate).\n\
+         # null: the term is not visible in this recording (too short for its slope).\n\
+         accelerometer_noise_density: {an}  # m/s^2/sqrt(Hz)\n\
+         accelerometer_random_walk: {ak}  # m/s^3/sqrt(Hz)\n\
+         gyroscope_noise_density: {gn}  # rad/s/sqrt(Hz)\n\
+         gyroscope_random_walk: {gk}  # rad/s^2/sqrt(Hz)\n\
+         rostopic: /imu0\n\
+         update_rate: {rate}  # Hz\n",
+        n = timing.n,
+        d = timing.duration,
+        an = fmt(pick('a', &density)),
+        ak = fmt(pick('a', &walk)),
+        gn = fmt(pick('g', &density)),
+        gk = fmt(pick('g', &walk)),
+        rate = timing.rate,
+    );
+    output
+        .write_all(text.as_bytes())
+        .map_err(|e| Error::io("writing output", e))
+}
+
+/// The model curve σ(τ) of the fitted terms (IEEE Std 952, eq. C.1 without drift).
+fn model_adev(f: &AllanFit, tau: f64) -> f64 {
+    let q = f.quantization.map_or(0.0, |c| c.value);
+    let n = f.random_walk_white.map_or(0.0, |c| c.value);
+    let b = f.bias_instability.map_or(0.0, |c| c.value);
+    let k = f.rate_random_walk.map_or(0.0, |c| c.value);
+    (3.0 * q * q / (tau * tau)
+        + n * n / tau
+        + 2.0 * std::f64::consts::LN_2 / std::f64::consts::PI * b * b
+        + k * k * tau / 3.0)
+        .sqrt()
+}
+
+fn allan_mode(
+    s: &Series,
+    timing: &Timing,
+    per_decade: usize,
+    taus: Option<&[f64]>,
+    fit: bool,
+    output: &mut dyn Write,
+) -> Result<()> {
+    let n = s.t.len();
+    let ms: Vec<usize> = match taus {
+        Some(t) => t
+            .iter()
+            .map(|tau| (tau * timing.rate).round().max(1.0) as usize)
+            .collect(),
+        None => allan::cluster_sizes(n, per_decade.max(1)),
+    };
+    let mut cum = Vec::new();
+    let curves: Vec<Vec<AllanPoint>> = s
+        .data
+        .iter()
+        .map(|x| {
+            allan::cumulative(x, &mut cum);
+            allan::overlapping_adev(&cum, timing.rate, &ms)
+        })
+        .collect();
+    let omitted = ms.iter().filter(|&&m| m == 0 || 2 * m > n).count();
+    if omitted > 0 {
+        super::warn(
+            NAME,
+            &format!("{omitted} τ omitted: a τ needs at least 2τ of data ({n} samples)"),
+        );
+    }
+    let fits: Vec<AllanFit> = curves.iter().map(|c| allan::fit(c)).collect();
+    let io = |e| Error::io("writing output", e);
+    if fit {
+        for (name, f) in s.names.iter().zip(&fits) {
+            let line = serde_json::to_string(f)?;
+            writeln!(output, "# fit adev_{name}: {line}").map_err(io)?;
+        }
+    }
+    let mut w = TableWriter::new(&mut *output, None);
+    let mut header = vec!["tau".to_string()];
+    for name in &s.names {
+        header.extend([
+            format!("adev_{name}"),
+            format!("adev_{name}_lo"),
+            format!("adev_{name}_hi"),
+        ]);
+        if fit {
+            header.push(format!("fit_{name}"));
+        }
+    }
+    w.header(&header)?;
+    let rows = curves.first().map_or(0, Vec::len);
+    for i in 0..rows {
+        w.f64(curves[0][i].tau);
+        for (c, f) in curves.iter().zip(&fits) {
+            let p = c[i];
+            w.f64(p.adev);
+            w.f64(p.lo);
+            w.f64(p.hi);
+            if fit {
+                w.f64(model_adev(f, p.tau));
+            }
+        }
+        w.end_row()?;
+    }
+    Ok(())
+}
+
+fn hist_mode(s: &Series, bins: usize, output: &mut dyn Write) -> Result<()> {
+    if bins == 0 {
+        return Err(Error::usage("--bins must be at least 1"));
+    }
+    let mut w = TableWriter::new(output, None);
+    let mut header = Vec::new();
+    let mut tables = Vec::new();
+    for (name, x) in s.names.iter().zip(&s.data) {
+        header.extend([
+            format!("x_{name}"),
+            format!("count_{name}"),
+            format!("gauss_{name}"),
+        ]);
+        let m = Moments::of(x);
+        let (lo, hi) = if m.max > m.min {
+            (m.min, m.max)
+        } else {
+            (m.min - 0.5, m.max + 0.5)
+        };
+        let width = (hi - lo) / bins as f64;
+        let mut counts = vec![0u64; bins];
+        for v in x {
+            let b = (((v - lo) / width) as usize).min(bins - 1);
+            counts[b] += 1;
+        }
+        let rows: Vec<[f64; 3]> = (0..bins)
+            .map(|b| {
+                let (a, c) = (lo + b as f64 * width, lo + (b + 1) as f64 * width);
+                let expected = if m.std > 0.0 {
+                    m.n as f64
+                        * (normal_cdf((c - m.mean) / m.std) - normal_cdf((a - m.mean) / m.std))
+                } else {
+                    0.0
+                };
+                [0.5 * (a + c), counts[b] as f64, expected]
+            })
+            .collect();
+        tables.push(rows);
+    }
+    w.header(&header)?;
+    for b in 0..bins {
+        for t in &tables {
+            w.f64(t[b][0]);
+            w.int(t[b][1] as i64);
+            w.f64(t[b][2]);
+        }
+        w.end_row()?;
+    }
+    Ok(())
+}
+
+fn acf_mode(s: &Series, lags: usize, output: &mut dyn Write) -> Result<()> {
+    let n = s.t.len();
+    let acfs: Vec<Vec<f64>> = s.data.iter().map(|x| autocorrelation(x, lags)).collect();
+    let mut w = TableWriter::new(output, None);
+    let mut header = vec!["lag".to_string()];
+    header.extend(s.names.iter().map(|c| format!("acf_{c}")));
+    header.push("band".to_string());
+    w.header(&header)?;
+    let band = 1.96 / (n as f64).sqrt();
+    for k in 0..acfs.first().map_or(0, Vec::len) {
+        w.int(k as i64);
+        for a in &acfs {
+            w.f64(a[k]);
+        }
+        w.f64(band);
+        w.end_row()?;
+    }
+    Ok(())
+}
+
+fn psd_mode(s: &Series, timing: &Timing, segment: usize, output: &mut dyn Write) -> Result<()> {
+    let spectra: Vec<(Vec<f64>, Vec<f64>)> = s
+        .data
+        .iter()
+        .map(|x| welch(x, timing.rate, segment.max(16)))
+        .collect();
+    let mut w = TableWriter::new(output, None);
+    let mut header = vec!["f".to_string()];
+    header.extend(s.names.iter().map(|c| format!("psd_{c}")));
+    w.header(&header)?;
+    let freqs = spectra.first().map(|s| s.0.clone()).unwrap_or_default();
+    for (k, f) in freqs.iter().enumerate() {
+        w.f64(*f);
+        for (_, p) in &spectra {
+            w.f64(p[k]);
+        }
+        w.end_row()?;
+    }
+    Ok(())
+}

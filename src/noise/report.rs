@@ -1,0 +1,190 @@
+//! The per-column noise report (`imukit.noise.v1`).
+
+use serde::Serialize;
+
+use super::acf::{autocorrelation, ljung_box, share_outside_band};
+use super::allan::{self, AllanFit, AllanPoint};
+use super::moments::Moments;
+use super::normality::{TestResult, anderson_darling, jarque_bera};
+use super::psd::{welch, white_density};
+
+/// Significance level of the plain verdict.
+pub const ALPHA: f64 = 0.01;
+
+/// Sample-interval statistics of a recording.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Timing {
+    /// Samples.
+    pub n: usize,
+    /// Duration, s.
+    pub duration: f64,
+    /// Rate used for densities and τ, Hz.
+    pub rate: f64,
+    /// Median interval, s.
+    pub dt_median: f64,
+    /// Smallest interval, s.
+    pub dt_min: f64,
+    /// Largest interval, s.
+    pub dt_max: f64,
+    /// Standard deviation of the intervals, s.
+    pub dt_std: f64,
+    /// True when the intervals spread by more than 10 % of the median: densities and
+    /// Allan deviations then assume the nominal rate.
+    pub non_uniform: bool,
+}
+
+impl Timing {
+    /// Statistics of time stamps `t` (strictly increasing), with `rate` to override the median.
+    pub fn of(t: &[f64], rate: Option<f64>) -> Timing {
+        let mut dts: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+        let n = t.len();
+        let duration = t.last().copied().unwrap_or(0.0) - t.first().copied().unwrap_or(0.0);
+        let mean = dts.iter().sum::<f64>() / dts.len().max(1) as f64;
+        let std =
+            (dts.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / dts.len().max(1) as f64).sqrt();
+        let (min, max) = dts
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), d| (a.min(*d), b.max(*d)));
+        dts.sort_unstable_by(f64::total_cmp);
+        let median = dts.get(dts.len() / 2).copied().unwrap_or(f64::NAN);
+        Timing {
+            n,
+            duration,
+            // (n − 1)/duration rather than 1/median: exact for evenly spaced stamps.
+            rate: rate.unwrap_or(if duration > 0.0 {
+                (n - 1) as f64 / duration
+            } else {
+                1.0 / median
+            }),
+            dt_median: median,
+            dt_min: min,
+            dt_max: max,
+            dt_std: std,
+            non_uniform: (max - min) > 0.1 * median,
+        }
+    }
+}
+
+/// Ljung–Box at a stated number of lags.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LjungBox {
+    /// Lags h.
+    pub lags: usize,
+    /// Statistic Q and p-value.
+    #[serde(flatten)]
+    pub test: TestResult,
+}
+
+/// Everything `imu-noise` says about one column.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ColumnReport {
+    /// Moments.
+    #[serde(flatten)]
+    pub moments: Moments,
+    /// Jarque–Bera normality test.
+    pub jarque_bera: Option<TestResult>,
+    /// Anderson–Darling normality test.
+    pub anderson_darling: Option<TestResult>,
+    /// Ljung–Box whiteness test.
+    pub ljung_box: Option<LjungBox>,
+    /// Share of autocorrelation lags 1..L outside ±1.96/√N.
+    pub acf_outside_share: Option<f64>,
+    /// White-noise density from the Welch PSD, units/√Hz (σ = N·√rate).
+    pub white_density_psd: Option<f64>,
+    /// Allan deviation at τ = 1 s (the white-noise density where it dominates), units/√Hz.
+    pub adev_1s: Option<f64>,
+    /// The fitted IEEE 952 terms.
+    pub allan: AllanFit,
+    /// One sentence: consistent with white Gaussian noise, or which tests reject it.
+    pub verdict: String,
+}
+
+/// Options of [`analyze`].
+#[derive(Debug, Clone, Copy)]
+pub struct Options {
+    /// Lags of the autocorrelation and the Ljung–Box test.
+    pub lags: usize,
+    /// Allan τ per decade.
+    pub per_decade: usize,
+    /// Welch segment length, samples.
+    pub segment: usize,
+}
+
+/// Analyses one column sampled at `rate` Hz; `scratch` is reused between columns.
+pub fn analyze(x: &[f64], rate: f64, opts: &Options, scratch: &mut Vec<f64>) -> ColumnReport {
+    let moments = Moments::of(x);
+    if moments.std == 0.0 || x.len() < 8 {
+        return ColumnReport {
+            moments,
+            jarque_bera: None,
+            anderson_darling: None,
+            ljung_box: None,
+            acf_outside_share: None,
+            white_density_psd: None,
+            adev_1s: None,
+            allan: AllanFit::default(),
+            verdict: if moments.std == 0.0 {
+                "constant column (no variance): no noise to test".to_string()
+            } else {
+                format!("too few samples ({}) to test", x.len())
+            },
+        };
+    }
+    let jb = jarque_bera(&moments);
+    let ad = anderson_darling(x, &moments, scratch);
+    let rho = autocorrelation(x, opts.lags);
+    let lb = ljung_box(&rho, x.len(), opts.lags);
+    let share = share_outside_band(&rho, x.len());
+    let (f, p) = welch(x, rate, opts.segment);
+    let psd_density = white_density(&f, &p, rate);
+    allan::cumulative(x, scratch);
+    let ms = allan::cluster_sizes(x.len(), opts.per_decade);
+    let curve = allan::overlapping_adev(scratch, rate, &ms);
+    let fit = allan::fit(&curve);
+    let mut rejected = Vec::new();
+    if jb.p_value < ALPHA {
+        rejected.push(format!("Jarque–Bera (p = {:.2e})", jb.p_value));
+    }
+    if ad.p_value < ALPHA {
+        rejected.push(format!("Anderson–Darling (p = {:.2e})", ad.p_value));
+    }
+    if lb.p_value < ALPHA {
+        rejected.push(format!(
+            "Ljung–Box at {} lags (p = {:.2e})",
+            opts.lags, lb.p_value
+        ));
+    }
+    let verdict = if rejected.is_empty() {
+        format!("consistent with white Gaussian noise at α = {ALPHA}")
+    } else {
+        format!(
+            "not white Gaussian noise at α = {ALPHA}: rejected by {}",
+            rejected.join(", ")
+        )
+    };
+    ColumnReport {
+        moments,
+        jarque_bera: Some(jb),
+        anderson_darling: Some(ad),
+        ljung_box: Some(LjungBox {
+            lags: opts.lags,
+            test: lb,
+        }),
+        acf_outside_share: Some(share),
+        white_density_psd: Some(psd_density),
+        adev_1s: adev_at(&curve, 1.0),
+        allan: fit,
+        verdict,
+    }
+}
+
+/// The Allan deviation at `tau` by log-log interpolation, if the curve spans it.
+pub fn adev_at(curve: &[AllanPoint], tau: f64) -> Option<f64> {
+    let i = curve.iter().position(|p| p.tau >= tau)?;
+    if curve[i].tau == tau || i == 0 {
+        return (curve[i].tau == tau).then_some(curve[i].adev);
+    }
+    let (a, b) = (curve[i - 1], curve[i]);
+    let w = (tau / a.tau).ln() / (b.tau / a.tau).ln();
+    Some((a.adev.ln() * (1.0 - w) + b.adev.ln() * w).exp())
+}

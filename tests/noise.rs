@@ -1,0 +1,245 @@
+//! `imu-noise`: the tests reject what they should at the rate they should, and the
+//! fitted noise terms recover the parameters `imu-sim` was given.
+
+use std::process::Command;
+
+use imukit::capture::{AccelRange, GyroRange};
+use imukit::noise::moments::Moments;
+use imukit::noise::normality::{anderson_darling, jarque_bera};
+use imukit::noise::report::{Options, analyze};
+use imukit::sim::Simulator;
+use imukit::sim::motions::StaticPose;
+use imukit::sim::sensor::{Preset, SensorParams};
+use nalgebra::UnitQuaternion;
+use rand::{Rng, SeedableRng};
+use rand_distr::{Distribution, Normal, StandardNormal};
+
+/// Rejection rates of (JB, AD) at α = 0.01 over `trials` samples of `n` from `draw`.
+fn rejection_rates(
+    trials: usize,
+    n: usize,
+    seed: u64,
+    draw: impl Fn(&mut rand_chacha::ChaCha8Rng) -> f64,
+) -> (f64, f64) {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut scratch = Vec::new();
+    let (mut jb, mut ad) = (0, 0);
+    for _ in 0..trials {
+        let x: Vec<f64> = (0..n).map(|_| draw(&mut rng)).collect();
+        let m = Moments::of(&x);
+        jb += usize::from(jarque_bera(&m).p_value < 0.01);
+        ad += usize::from(anderson_darling(&x, &m, &mut scratch).p_value < 0.01);
+    }
+    (jb as f64 / trials as f64, ad as f64 / trials as f64)
+}
+
+#[test]
+fn normality_tests_have_their_nominal_size_and_reject_other_noise() {
+    // 500 trials of 2000 samples: under H0 the rejection rate is 1 % (sd 0.45 %).
+    let (jb, ad) = rejection_rates(500, 2000, 1, |r| {
+        r.sample::<f64, _>(StandardNormal) * 0.3 + 9.8
+    });
+    assert!(jb <= 0.02, "JB rejects Gaussian noise {jb}");
+    assert!(ad <= 0.02, "AD rejects Gaussian noise {ad}");
+    let (jb, ad) = rejection_rates(200, 2000, 2, |r| r.random_range(-1.0..1.0));
+    assert!(jb > 0.95 && ad > 0.95, "uniform: JB {jb}, AD {ad}");
+    let (jb, ad) = rejection_rates(200, 2000, 3, |r| {
+        let u: f64 = r.random_range(-0.5..0.5);
+        -u.signum() * (1.0 - 2.0 * u.abs()).ln()
+    });
+    assert!(jb > 0.95 && ad > 0.95, "Laplace: JB {jb}, AD {ad}");
+}
+
+fn static_series(params: SensorParams, rate: f64, seconds: f64, seed: u64) -> Vec<Vec<f64>> {
+    let motion = StaticPose {
+        q: UnitQuaternion::identity(),
+        duration: seconds,
+    };
+    let mut cols = vec![Vec::new(); 6];
+    for s in Simulator::new(motion, params, rate, seed) {
+        for (c, v) in cols.iter_mut().zip(s.reading.si) {
+            c.push(v);
+        }
+    }
+    cols
+}
+
+const OPTS: Options = Options {
+    lags: 20,
+    per_decade: 10,
+    segment: 1024,
+};
+
+#[test]
+fn white_density_and_bias_instability_of_the_mpu9250_preset() {
+    // 30 min at 200 Hz of the mpu9250 preset: white density within 5 % of the datasheet
+    // figure by both the PSD and the Allan fit; Gauss–Markov bias instability (σ_B, τ = 100 s)
+    // within a factor of 1.5 (the ADEV peak of a Gauss–Markov process is 0.62 σ_B).
+    let p = SensorParams::preset(Preset::Mpu9250, AccelRange::G2, GyroRange::Dps250, 9.80665);
+    let cols = static_series(p.clone(), 200.0, 1800.0, 21);
+    let mut scratch = Vec::new();
+    for (k, x) in cols.iter().enumerate() {
+        let t = if k < 3 { &p.accel } else { &p.gyro };
+        let r = analyze(x, 200.0, &OPTS, &mut scratch);
+        let n = r.allan.random_walk_white.expect("white region").value;
+        assert!((n / t.noise_density - 1.0).abs() < 0.05, "col {k}: N {n}");
+        let psd = r.white_density_psd.unwrap();
+        assert!(
+            (psd / t.noise_density - 1.0).abs() < 0.05,
+            "col {k}: PSD N {psd}"
+        );
+        let b = r.allan.bias_instability.expect("flat region").value;
+        let ratio = b / t.bias_instability;
+        assert!(
+            (1.0 / 1.5..1.5).contains(&ratio),
+            "col {k}: B {b} vs {}",
+            t.bias_instability
+        );
+    }
+}
+
+#[test]
+fn rate_random_walk_is_recovered_from_a_long_record() {
+    // White noise N and a bias random walk K only; the record is long enough that the
+    // +½ slope spans more than a decade: 2 h at 50 Hz, crossover τ = √3·N/K ≈ 30 s.
+    let mut p = SensorParams::preset(Preset::Ideal, AccelRange::G2, GyroRange::Dps250, 9.80665);
+    p.gyro.noise_density = 1.745e-4;
+    p.gyro.random_walk = 1e-5;
+    let mut scratch = Vec::new();
+    let mut ratios = Vec::new();
+    for seed in 1..=3 {
+        let cols = static_series(p.clone(), 50.0, 7200.0, seed);
+        let r = analyze(&cols[3], 50.0, &OPTS, &mut scratch);
+        let n = r.allan.random_walk_white.unwrap().value;
+        assert!((n / 1.745e-4 - 1.0).abs() < 0.05, "N {n}");
+        ratios.push(r.allan.rate_random_walk.expect("+1/2 region").value / 1e-5);
+    }
+    for r in &ratios {
+        assert!((r - 1.0).abs() < 0.25, "K ratios {ratios:?}");
+    }
+}
+
+#[test]
+fn a_gaussian_white_series_gets_the_plain_verdict() {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8);
+    let d = Normal::new(0.0, 0.01).unwrap();
+    let x: Vec<f64> = (0..20_000).map(|_| d.sample(&mut rng)).collect();
+    let r = analyze(&x, 100.0, &OPTS, &mut Vec::new());
+    assert!(
+        r.verdict
+            .starts_with("consistent with white Gaussian noise"),
+        "{}",
+        r.verdict
+    );
+    assert!(r.acf_outside_share.unwrap() < 0.2);
+    // A random walk is not white.
+    let mut s = 0.0;
+    let walk: Vec<f64> = x
+        .iter()
+        .map(|v| {
+            s += v;
+            s
+        })
+        .collect();
+    let r = analyze(&walk, 100.0, &OPTS, &mut Vec::new());
+    assert!(r.verdict.contains("Ljung–Box"), "{}", r.verdict);
+}
+
+/// allantools' `oadev` at the same τ, when a Python with allantools is at hand
+/// (`IMUKIT_PEER_PY`, or `.peer-venv/bin/python`; .ci/run installs one).
+#[test]
+fn allan_deviation_matches_allantools() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let py = std::env::var("IMUKIT_PEER_PY")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|_| root.join(".peer-venv/bin/python"));
+    let ok = Command::new(&py)
+        .args(["-c", "import allantools, numpy"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        eprintln!(
+            "skipped: no Python with allantools at {} (set IMUKIT_PEER_PY)",
+            py.display()
+        );
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("imukit-allan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("static.csv");
+    let sim = Command::new(env!("CARGO_BIN_EXE_imu-sim"))
+        .args([
+            "static",
+            "--duration",
+            "300",
+            "--sensor",
+            "mpu9250",
+            "--seed",
+            "4",
+            "-o",
+            csv.to_str().unwrap(),
+        ])
+        .status()
+        .unwrap();
+    assert!(sim.success());
+    let script = r#"
+import sys, json, numpy as np, allantools
+d = np.genfromtxt(sys.argv[1], delimiter=',', names=True)
+out = {}
+for c in ['ax', 'gz']:
+    taus, adev, _, _ = allantools.oadev(d[c], rate=200.0, data_type='freq', taus='octave')
+    out[c] = [list(map(float, taus)), list(map(float, adev))]
+print(json.dumps(out))
+"#;
+    let out = Command::new(&py)
+        .args(["-c", script, csv.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let peer: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for c in ["ax", "gz"] {
+        let taus: Vec<f64> = serde_json::from_value(peer[c][0].clone()).unwrap();
+        let adev: Vec<f64> = serde_json::from_value(peer[c][1].clone()).unwrap();
+        let list = taus
+            .iter()
+            .map(|t| t.to_string())
+            .collect::<Vec<_>>()
+            .join(",");
+        let ours = Command::new(env!("CARGO_BIN_EXE_imu-noise"))
+            .args([
+                "allan",
+                "--columns",
+                c,
+                "--taus",
+                &list,
+                csv.to_str().unwrap(),
+            ])
+            .output()
+            .unwrap();
+        assert!(
+            ours.status.success(),
+            "{}",
+            String::from_utf8_lossy(&ours.stderr)
+        );
+        let text = String::from_utf8(ours.stdout).unwrap();
+        let rows: Vec<Vec<f64>> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|f| f.parse().unwrap()).collect())
+            .collect();
+        assert_eq!(rows.len(), taus.len(), "{c}: τ count");
+        for (row, (t, a)) in rows.iter().zip(taus.iter().zip(&adev)) {
+            assert!((row[0] - t).abs() < 1e-12 * t, "{c}: τ {} vs {t}", row[0]);
+            assert!(
+                (row[1] / a - 1.0).abs() < 1e-9,
+                "{c} at τ {t}: {} vs {a}",
+                row[1]
+            );
+        }
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
