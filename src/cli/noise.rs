@@ -329,15 +329,27 @@ fn allan_mode(
             .collect(),
         None => allan::cluster_sizes(n, per_decade.max(1)),
     };
-    let mut cum = Vec::new();
-    let curves: Vec<Vec<AllanPoint>> = s
-        .data
-        .iter()
-        .map(|x| {
-            allan::cumulative(x, &mut cum);
-            allan::overlapping_adev(&cum, timing.rate, &ms)
-        })
-        .collect();
+    // Columns are independent: two threads (this machine class has two cores), each
+    // with one cumulative-sum buffer.
+    let curve_of = |x: &Vec<f64>, cum: &mut Vec<f64>| {
+        allan::cumulative(x, cum);
+        allan::overlapping_adev(cum, timing.rate, &ms)
+    };
+    let half = s.data.len().div_ceil(2);
+    let (first, second) = s.data.split_at(half);
+    let curves: Vec<Vec<AllanPoint>> = std::thread::scope(|scope| {
+        let other = scope.spawn(|| {
+            let mut cum = Vec::new();
+            second
+                .iter()
+                .map(|x| curve_of(x, &mut cum))
+                .collect::<Vec<_>>()
+        });
+        let mut cum = Vec::new();
+        let mut curves: Vec<_> = first.iter().map(|x| curve_of(x, &mut cum)).collect();
+        curves.extend(other.join().expect("the Allan thread does not panic"));
+        curves
+    });
     let omitted = ms.iter().filter(|&&m| m == 0 || 2 * m > n).count();
     if omitted > 0 {
         super::warn(
