@@ -14,7 +14,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 
 const G: f64 = 9.80665;
 
-fn motion(cmd: &str) -> imukit::cli::sim::AnyMotion {
+fn motion(cmd: &str) -> Box<dyn Motion> {
     let args = Args::parse_from(format!("imu-sim {cmd}").split_whitespace());
     build_motion(&args.motion, args.seed).unwrap()
 }

@@ -312,56 +312,12 @@ fn parse_triple(text: &str, what: &str) -> Result<[f64; 3]> {
     }
 }
 
-/// A motion chosen on the command line.
-pub enum AnyMotion {
-    /// `static`
-    Static(motions::StaticPose),
-    /// `multipos`
-    Multipos(motions::MultiPosition),
-    /// `square`
-    Square(motions::Square),
-    /// `circle`
-    Circle(motions::Circle),
-    /// `figure8`
-    Figure8(motions::Figure8),
-    /// `walk`
-    Walk(motions::Walk),
-    /// `waypoints`
-    Waypoints(motions::Waypoints),
-}
-
-impl Motion for AnyMotion {
-    fn duration(&self) -> f64 {
-        match self {
-            AnyMotion::Static(m) => m.duration(),
-            AnyMotion::Multipos(m) => m.duration(),
-            AnyMotion::Square(m) => m.duration(),
-            AnyMotion::Circle(m) => m.duration(),
-            AnyMotion::Figure8(m) => m.duration(),
-            AnyMotion::Walk(m) => m.duration(),
-            AnyMotion::Waypoints(m) => m.duration(),
-        }
-    }
-
-    fn at(&self, t: f64) -> crate::sim::kinematics::Kinematics {
-        match self {
-            AnyMotion::Static(m) => m.at(t),
-            AnyMotion::Multipos(m) => m.at(t),
-            AnyMotion::Square(m) => m.at(t),
-            AnyMotion::Circle(m) => m.at(t),
-            AnyMotion::Figure8(m) => m.at(t),
-            AnyMotion::Walk(m) => m.at(t),
-            AnyMotion::Waypoints(m) => m.at(t),
-        }
-    }
-}
-
 /// Builds the motion from its arguments; `seed` drives the `multipos` orientations.
-pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<AnyMotion> {
+pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<Box<dyn Motion>> {
     Ok(match motion {
         MotionArgs::Static { rpy, duration } => {
             let [r, p, y] = parse_triple(rpy, "--rpy")?;
-            AnyMotion::Static(motions::StaticPose {
+            Box::new(motions::StaticPose {
                 q: from_euler(r.to_radians(), p.to_radians(), y.to_radians()),
                 duration: positive(*duration, "--duration")?,
             })
@@ -376,7 +332,7 @@ pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<AnyMotion> {
                 return Err(Error::usage("--positions must be at least 2"));
             }
             let qs = motions::spread_orientations(*positions, &mut rng(seed, STREAM_MOTION));
-            AnyMotion::Multipos(motions::MultiPosition::new(
+            Box::new(motions::MultiPosition::new(
                 qs,
                 positive(*rest, "--rest")?,
                 positive(*hold, "--hold")?,
@@ -389,7 +345,7 @@ pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<AnyMotion> {
             pause,
             rest,
             tilt,
-        } => AnyMotion::Square(motions::Square::new(
+        } => Box::new(motions::Square::new(
             positive(*side, "--side")?,
             positive(*leg, "--leg")?,
             non_negative(*pause, "--pause")?,
@@ -402,7 +358,7 @@ pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<AnyMotion> {
             period,
             spin,
             rest,
-        } => AnyMotion::Circle(motions::Circle::new(
+        } => Box::new(motions::Circle::new(
             positive(*radius, "--radius")?,
             non_negative(*turns, "--turns")?,
             positive(*period, "--period")?,
@@ -415,7 +371,7 @@ pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<AnyMotion> {
             period,
             ramp,
             rest,
-        } => AnyMotion::Figure8(motions::Figure8::new(
+        } => Box::new(motions::Figure8::new(
             positive(*size, "--size")?,
             non_negative(*laps, "--laps")?,
             positive(*period, "--period")?,
@@ -431,7 +387,7 @@ pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<AnyMotion> {
             pitch,
             heading,
             rest,
-        } => AnyMotion::Walk(motions::Walk::new(WalkParams {
+        } => Box::new(motions::Walk::new(WalkParams {
             steps: *steps,
             stride: non_negative(*stride, "--stride")?,
             swing: positive(*swing, "--swing")?,
@@ -441,9 +397,7 @@ pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<AnyMotion> {
             heading: heading.to_radians(),
             rest: non_negative(*rest, "--rest")?,
         })),
-        MotionArgs::Waypoints { file } => {
-            AnyMotion::Waypoints(motions::Waypoints::new(read_waypoints(file)?)?)
-        }
+        MotionArgs::Waypoints { file } => Box::new(motions::Waypoints::new(read_waypoints(file)?)?),
     })
 }
 

@@ -27,6 +27,16 @@ pub trait Motion {
     fn at(&self, t: f64) -> Kinematics;
 }
 
+impl Motion for Box<dyn Motion> {
+    fn duration(&self) -> f64 {
+        self.as_ref().duration()
+    }
+
+    fn at(&self, t: f64) -> Kinematics {
+        self.as_ref().at(t)
+    }
+}
+
 /// Finds which of consecutive segments (given by their durations) holds time `t`:
 /// returns the index and the time since that segment began.
 pub(crate) fn locate(durations: &[f64], t: f64) -> (usize, f64) {
