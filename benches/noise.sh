@@ -32,12 +32,15 @@ run() { # NAME CMD... -> prints NAME wall_s peak_MB
   eval "secs_$name=$s"
 }
 echo "$rows rows x 6 columns ($(du -m "$csv" | cut -f1) MB)"
+run imukit_load "$bin/imu-noise" allan --taus 0.005 "$csv"
 run imukit_octave "$bin/imu-noise" allan --taus "$taus" "$csv"
 run imukit_default "$bin/imu-noise" allan "$csv"
 if [ -x "$peer_py" ] && [ -f "$peers" ] && "$peer_py" -c 'import allantools, pandas' 2>/dev/null; then
   run allantools "$peer_py" "$peers" allan "$csv" --rate "$rate"
   cat "$dir/allantools.out"
   awk -v a="$secs_allantools" -v b="$secs_imukit_octave" 'BEGIN { printf "pandas load + allantools (6 columns) / imu-noise allan, same taus: %.1fx\n", a / b }'
+  compute=$(sed -n 's/.*"compute": \([0-9.]*\).*/\1/p' "$dir/allantools.out")
+  awk -v a="$compute" -v o="$secs_imukit_octave" -v l="$secs_imukit_load" 'BEGIN { c = o - l; printf "deviation itself: allantools %.2f s, imu-noise %.2f s (octave run minus a one-tau run): %.1fx\n", a, c, a / c }'
 else
   echo "(no Python with pandas and allantools at $peer_py: peer skipped)"
 fi

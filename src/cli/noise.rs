@@ -199,7 +199,7 @@ pub struct NoiseReport {
 
 /// Runs `imu-noise`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-    let (series, timing) = load_series(args.common(), input)?;
+    let (mut series, timing) = load_series(args.common(), input)?;
     match &args.mode {
         None => report_mode(&args.report, &series, &timing, output),
         Some(Mode::Allan {
@@ -207,7 +207,19 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             taus,
             fit,
             ..
-        }) => allan_mode(&series, &timing, *per_decade, taus.as_deref(), *fit, output),
+        }) => {
+            // Only the columns are needed from here: the time stamps go, and each
+            // column becomes its own cumulative sum.
+            series.t = Vec::new();
+            allan_mode(
+                &mut series,
+                &timing,
+                *per_decade,
+                taus.as_deref(),
+                *fit,
+                output,
+            )
+        }
         Some(Mode::Hist { bins, .. }) => hist_mode(&series, *bins, output),
         Some(Mode::Acf { lags, .. }) => acf_mode(&series, *lags, output),
         Some(Mode::Psd { segment, .. }) => psd_mode(&series, &timing, *segment, output),
@@ -226,11 +238,17 @@ fn report_mode(
         segment: args.segment.max(16),
     };
     let mut scratch = Vec::new();
+    let bar = super::progress::bar((s.data.len() * timing.n) as u64, NAME);
     let reports: Vec<ColumnReport> = s
         .data
         .iter()
-        .map(|x| report::analyze(x, timing.rate, &opts, &mut scratch))
+        .map(|x| {
+            let r = report::analyze(x, timing.rate, &opts, &mut scratch);
+            bar.inc(timing.n as u64);
+            r
+        })
         .collect();
+    bar.finish_and_clear();
     let io = |e| Error::io("writing output", e);
     if args.kalibr {
         return write_kalibr(s, &reports, timing, output);
@@ -314,14 +332,14 @@ fn model_adev(f: &AllanFit, tau: f64) -> f64 {
 }
 
 fn allan_mode(
-    s: &Series,
+    s: &mut Series,
     timing: &Timing,
     per_decade: usize,
     taus: Option<&[f64]>,
     fit: bool,
     output: &mut dyn Write,
 ) -> Result<()> {
-    let n = s.t.len();
+    let n = timing.n;
     let ms: Vec<usize> = match taus {
         Some(t) => t
             .iter()
@@ -329,27 +347,24 @@ fn allan_mode(
             .collect(),
         None => allan::cluster_sizes(n, per_decade.max(1)),
     };
-    // Columns are independent: two threads (this machine class has two cores), each
-    // with one cumulative-sum buffer.
-    let curve_of = |x: &Vec<f64>, cum: &mut Vec<f64>| {
-        allan::cumulative(x, cum);
-        allan::overlapping_adev(cum, timing.rate, &ms)
+    // Columns are independent: two threads (this machine class has two cores); each
+    // column is turned into its own cumulative sum, so no buffer is added.
+    let bar = super::progress::bar((s.data.len() * ms.len() * n) as u64, NAME);
+    let curve_of = |x: &mut Vec<f64>| {
+        allan::cumulative_in_place(x);
+        let curve = allan::overlapping_adev(x, timing.rate, &ms);
+        bar.inc((ms.len() * n) as u64);
+        curve
     };
     let half = s.data.len().div_ceil(2);
-    let (first, second) = s.data.split_at(half);
+    let (first, second) = s.data.split_at_mut(half);
     let curves: Vec<Vec<AllanPoint>> = std::thread::scope(|scope| {
-        let other = scope.spawn(|| {
-            let mut cum = Vec::new();
-            second
-                .iter()
-                .map(|x| curve_of(x, &mut cum))
-                .collect::<Vec<_>>()
-        });
-        let mut cum = Vec::new();
-        let mut curves: Vec<_> = first.iter().map(|x| curve_of(x, &mut cum)).collect();
+        let other = scope.spawn(|| second.iter_mut().map(curve_of).collect::<Vec<_>>());
+        let mut curves: Vec<_> = first.iter_mut().map(curve_of).collect();
         curves.extend(other.join().expect("the Allan thread does not panic"));
         curves
     });
+    bar.finish_and_clear();
     let omitted = ms.iter().filter(|&&m| m == 0 || 2 * m > n).count();
     if omitted > 0 {
         super::warn(

@@ -54,6 +54,20 @@ pub fn cumulative(x: &[f64], cum: &mut Vec<f64>) {
     }
 }
 
+/// Turns `x` itself into its [`cumulative`] sum (one value longer), so a long
+/// series needs no second buffer.
+pub fn cumulative_in_place(x: &mut Vec<f64>) {
+    let mean = x.iter().sum::<f64>() / x.len().max(1) as f64;
+    x.reserve_exact(1);
+    let mut s = 0.0;
+    for v in x.iter_mut() {
+        let value = *v;
+        *v = s;
+        s += value - mean;
+    }
+    x.push(s);
+}
+
 /// Equivalent degrees of freedom of the overlapping Allan variance for white FM noise
 /// (Howe, Allan & Barnes 1981; IEEE Std 1139): [3(N−1)/(2m) − 2(N−2)/N]·4m²/(4m² + 5).
 pub fn edf_white(n: usize, m: usize) -> f64 {
@@ -69,37 +83,72 @@ pub fn edf_white(n: usize, m: usize) -> f64 {
 /// Sizes with fewer than one term are left out.
 pub fn overlapping_adev(cum: &[f64], rate: f64, ms: &[usize]) -> Vec<AllanPoint> {
     let n = cum.len().saturating_sub(1);
-    let mut out = Vec::with_capacity(ms.len());
-    for &m in ms {
-        if m == 0 || 2 * m > n {
-            continue;
+    let valid: Vec<usize> = ms
+        .iter()
+        .copied()
+        .filter(|&m| m > 0 && 2 * m <= n)
+        .collect();
+    let Some(&smallest) = valid.iter().min() else {
+        return Vec::new();
+    };
+    // One pass over the data in blocks serves every τ: a block of the sum stays in
+    // cache while each τ reads it, and octave τ share their shifted streams (2m of one
+    // is m of the next), so memory is read a few times instead of 3 × (number of τ).
+    const BLOCK: usize = 4096;
+    let mut sums = vec![0.0; valid.len()];
+    let longest = n + 1 - 2 * smallest;
+    for k0 in (0..longest).step_by(BLOCK) {
+        for (sum, &m) in sums.iter_mut().zip(&valid) {
+            let terms = n + 1 - 2 * m;
+            if k0 >= terms {
+                continue;
+            }
+            let k1 = (k0 + BLOCK).min(terms);
+            *sum += second_difference_energy(
+                &cum[k0..k1],
+                &cum[k0 + m..k1 + m],
+                &cum[k0 + 2 * m..k1 + 2 * m],
+            );
         }
-        let terms = n + 1 - 2 * m;
-        let mut sum = 0.0;
-        let (a, b, c) = (
-            &cum[..terms],
-            &cum[m..m + terms],
-            &cum[2 * m..2 * m + terms],
-        );
-        for i in 0..terms {
-            let d = c[i] - 2.0 * b[i] + a[i];
-            sum += d * d;
-        }
-        let avar = sum / (2.0 * terms as f64 * (m * m) as f64);
-        let adev = avar.sqrt();
-        let edf = edf_white(n, m);
-        let lo = adev * (edf / chi2_quantile(0.841_344_746, edf)).sqrt();
-        let hi = adev * (edf / chi2_quantile(0.158_655_254, edf)).sqrt();
-        out.push(AllanPoint {
-            tau: m as f64 / rate,
-            m,
-            adev,
-            lo,
-            hi,
-            edf,
-        });
     }
-    out
+    valid
+        .iter()
+        .zip(sums)
+        .map(|(&m, sum)| {
+            let terms = n + 1 - 2 * m;
+            let adev = (sum / (2.0 * terms as f64 * (m * m) as f64)).sqrt();
+            let edf = edf_white(n, m);
+            AllanPoint {
+                tau: m as f64 / rate,
+                m,
+                adev,
+                lo: adev * (edf / chi2_quantile(0.841_344_746, edf)).sqrt(),
+                hi: adev * (edf / chi2_quantile(0.158_655_254, edf)).sqrt(),
+                edf,
+            }
+        })
+        .collect()
+}
+
+/// Σ (c_i − 2b_i + a_i)² over equally long slices.
+fn second_difference_energy(a: &[f64], b: &[f64], c: &[f64]) -> f64 {
+    // Four partial sums let the compiler use SIMD lanes (f64 addition is not
+    // reassociated on its own).
+    let mut acc = [0.0f64; 4];
+    let (a4, b4, c4) = (a.chunks_exact(4), b.chunks_exact(4), c.chunks_exact(4));
+    let tail = a4.remainder().len();
+    for ((x, y), z) in a4.zip(b4).zip(c4) {
+        for l in 0..4 {
+            let d = z[l] - 2.0 * y[l] + x[l];
+            acc[l] += d * d;
+        }
+    }
+    let mut sum = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for i in a.len() - tail..a.len() {
+        let d = c[i] - 2.0 * b[i] + a[i];
+        sum += d * d;
+    }
+    sum
 }
 
 /// A noise coefficient read off the Allan curve, with its standard deviation.
@@ -235,6 +284,9 @@ mod tests {
             .collect();
         let mut cum = Vec::new();
         cumulative(&x, &mut cum);
+        let mut in_place = x.clone();
+        cumulative_in_place(&mut in_place);
+        assert_eq!(in_place, cum);
         let ms = [1, 2, 3, 5, 10, 50, 100, 333, 500];
         for p in overlapping_adev(&cum, 100.0, &ms) {
             let b = brute_force(&x, p.m, 100.0);

@@ -1,6 +1,8 @@
 //! Whole columns in memory, for the tools that need the whole series (noise, smoothing).
 
-use std::io::Read;
+use std::io::{BufRead, BufReader, Cursor, Read};
+
+use super::fastload::{Plan, load_columns};
 
 use super::reader::{ReadOptions, TableReader};
 use crate::error::{Error, Result};
@@ -19,50 +21,138 @@ pub struct Series {
 
 /// Reads `t` and the columns `names` (all of them must exist; `None`: the inertial
 /// columns present) into memory; every value must be a finite number and t must
-/// increase, or the error names the line.
+/// increase, or the error names the line. Comma-separated input is parsed on two
+/// threads ([`fastload`](super::fastload)); other delimiters by the streaming reader.
 pub fn load(input: impl Read, names: Option<&[String]>) -> Result<Series> {
-    let mut r = TableReader::new(input, &ReadOptions::default())?;
-    let names = match names {
-        Some(n) => n.to_vec(),
+    let mut buffered = BufReader::with_capacity(1 << 16, input);
+    let mut consumed: Vec<u8> = Vec::new();
+    let mut header = Vec::new();
+    let mut header_line = 0u64;
+    loop {
+        header.clear();
+        let n = buffered
+            .read_until(b'\n', &mut header)
+            .map_err(|e| Error::io("reading input", e))?;
+        if n == 0 {
+            return Err(Error::input("empty input: expected a CSV header line"));
+        }
+        header_line += 1;
+        consumed.extend_from_slice(&header);
+        let blank = header.iter().all(|b| b.is_ascii_whitespace());
+        if !blank && header.first() != Some(&b'#') {
+            break;
+        }
+    }
+    let comma = header.contains(&b',') || !(header.contains(&b';') || header.contains(&b'\t'));
+    if !comma || header.contains(&b'"') {
+        return load_streaming(Cursor::new(consumed).chain(buffered), names);
+    }
+    let text = String::from_utf8_lossy(&header);
+    let headers: Vec<String> = text
+        .trim_end_matches(['\n', '\r'])
+        .split(',')
+        .enumerate()
+        .map(|(i, h)| {
+            if i == 0 {
+                h.trim().trim_start_matches('#').trim()
+            } else {
+                h.trim()
+            }
+            .to_string()
+        })
+        .collect();
+    let names = choose(&headers, names)?;
+    let mut slots = vec![None; headers.len()];
+    let mut missing = Vec::new();
+    for (k, name) in std::iter::once(schema::T.to_string())
+        .chain(names.iter().cloned())
+        .enumerate()
+    {
+        match headers.iter().position(|h| *h == name) {
+            Some(i) => slots[i] = Some(k),
+            None => missing.push(name),
+        }
+    }
+    if !missing.is_empty() {
+        return Err(missing_columns(&missing, &headers));
+    }
+    let plan = Plan {
+        headers,
+        slots,
+        outputs: names.len() + 1,
+        header_line,
+    };
+    let mut columns = load_columns(&mut buffered, &plan)?;
+    let t = columns.remove(0);
+    if let Some(k) = (1..t.len()).find(|&k| t[k] <= t[k - 1]) {
+        // The line counts data rows after the header; blank lines in between would
+        // shift it (canonical tables have none).
+        return Err(Error::data(
+            header_line + 1 + k as u64,
+            schema::T,
+            &t[k].to_string(),
+            format!("{}{}", NOT_INCREASING, t[k - 1]),
+        ));
+    }
+    finish(t, names, columns)
+}
+
+const NOT_INCREASING: &str = "does not increase (sort the input, or drop duplicates with imu-capture --dedup); the previous time is ";
+
+fn choose(headers: &[String], names: Option<&[String]>) -> Result<Vec<String>> {
+    match names {
+        Some(n) => Ok(n.to_vec()),
         None => {
-            let found = present_imu_columns(r.headers());
+            let found = present_imu_columns(headers);
             if found.is_empty() {
                 return Err(Error::input(format!(
                     "no inertial columns (ax … gz) in the input: name them with --columns; it has {}",
-                    crate::error::NameList(r.headers())
+                    crate::error::NameList(headers)
                 )));
             }
-            found
+            Ok(found)
         }
-    };
-    let names = &names[..];
+    }
+}
+
+fn missing_columns(missing: &[String], headers: &[String]) -> Error {
+    Error::input(format!(
+        "missing column{} {}; the input has {}",
+        if missing.len() > 1 { "s" } else { "" },
+        crate::error::NameList(missing),
+        crate::error::NameList(headers)
+    ))
+}
+
+fn finish(t: Vec<f64>, names: Vec<String>, data: Vec<Vec<f64>>) -> Result<Series> {
+    if t.is_empty() {
+        return Err(Error::input("no data rows after the header"));
+    }
+    Ok(Series { t, names, data })
+}
+
+/// The same as [`load`] through the streaming reader (any delimiter, quoted headers).
+fn load_streaming(input: impl Read, names: Option<&[String]>) -> Result<Series> {
+    let mut r = TableReader::new(input, &ReadOptions::default())?;
+    let names = choose(r.headers(), names)?;
     let mut wanted: Vec<&str> = vec![schema::T];
     wanted.extend(names.iter().map(String::as_str));
     let idx = r.require(&wanted)?;
-    let mut s = Series {
-        t: Vec::new(),
-        names: names.to_vec(),
-        data: vec![Vec::new(); names.len()],
-    };
+    let mut t: Vec<f64> = Vec::new();
+    let mut data = vec![Vec::new(); names.len()];
     while r.read()? {
-        let t = r.f64(idx[0])?;
-        if let Some(&prev) = s.t.last()
-            && t <= prev
+        let v = r.f64(idx[0])?;
+        if let Some(&prev) = t.last()
+            && v <= prev
         {
-            return Err(r.field_error(
-                    idx[0],
-                    &format!("does not increase from the previous time {prev} s (sort it, or drop duplicates with imu-capture --dedup)"),
-                ));
+            return Err(r.field_error(idx[0], &format!("{NOT_INCREASING}{prev}")));
         }
-        s.t.push(t);
+        t.push(v);
         for (k, &i) in idx[1..].iter().enumerate() {
-            s.data[k].push(r.f64(i)?);
+            data[k].push(r.f64(i)?);
         }
     }
-    if s.t.is_empty() {
-        return Err(Error::input("no data rows after the header"));
-    }
-    Ok(s)
+    finish(t, names, data)
 }
 
 /// The inertial columns present in a header (`ax` … `gz`), in canonical order.
@@ -72,4 +162,52 @@ pub fn present_imu_columns(headers: &[String]) -> Vec<String> {
         .filter(|c| headers.iter().any(|h| h == *c))
         .map(|c| c.to_string())
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn big_table(rows: usize, bad_line: Option<usize>) -> String {
+        let mut s = String::from("# comment\nt,ax,note,gz\n");
+        for i in 0..rows {
+            let line = 3 + i;
+            if Some(line) == bad_line {
+                s.push_str(&format!("{},1.2.3,x,0\n", i as f64 * 0.005));
+            } else {
+                s.push_str(&format!(
+                    "{},{},\"a, b\",{}\r\n",
+                    i as f64 * 0.005,
+                    (i % 17) as f64 * 0.25,
+                    -(i as f64)
+                ));
+            }
+        }
+        s
+    }
+
+    #[test]
+    fn the_two_thread_loader_equals_the_streaming_one() {
+        let text = big_table(300_000, None);
+        let names = vec!["gz".to_string(), "ax".to_string()];
+        let fast = load(text.as_bytes(), Some(&names)).unwrap();
+        let slow = load_streaming(text.as_bytes(), Some(&names)).unwrap();
+        assert_eq!(fast.t, slow.t);
+        assert_eq!(fast.data, slow.data);
+        assert_eq!(fast.data[0][299_999], -299_999.0);
+    }
+
+    #[test]
+    fn errors_name_the_line_across_blocks() {
+        // Far past the first 4 MB block.
+        let text = big_table(300_000, Some(250_000));
+        let e = load(text.as_bytes(), None).unwrap_err().to_string();
+        assert_eq!(e, "line 250000, column \"ax\": \"1.2.3\" is not a number");
+        let ragged = "t,ax\n0,1\n0.1,2,3\n";
+        let e = load(ragged.as_bytes(), None).unwrap_err().to_string();
+        assert_eq!(e, "line 3: has 3 fields, the header has 2");
+        let back = "t,ax\n0,1\n0.1,2\n\n0.1,3\n";
+        let e = load(back.as_bytes(), None).unwrap_err().to_string();
+        assert!(e.contains("does not increase"), "{e}");
+    }
 }

@@ -5,6 +5,7 @@
 //! (shortest round-trip floats, one reused line buffer).
 
 pub mod columns;
+pub mod fastload;
 mod number;
 mod reader;
 mod whitespace;
