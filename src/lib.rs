@@ -6,6 +6,7 @@
 //! arguments to [`cli`]. Columns and units are in [`schema`]; streaming tables in
 //! [`table`]; foreign formats and serial capture in [`capture`].
 
+pub mod calib;
 pub mod capture;
 pub mod cli;
 pub mod error;

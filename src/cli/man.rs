@@ -8,6 +8,7 @@ pub fn commands() -> Vec<clap::Command> {
         super::capture::Args::command(),
         super::sim::Args::command(),
         super::noise::Args::command(),
+        super::calib::Args::command(),
     ]
 }
 

@@ -6,6 +6,7 @@
 
 pub mod columns;
 pub mod fastload;
+pub mod filter;
 mod number;
 mod reader;
 mod whitespace;

@@ -1,0 +1,380 @@
+//! The whole calibration from one multi-position recording: intervals, accelerometer,
+//! gyroscope, and the file that records them.
+
+use nalgebra::{Matrix3, Vector3};
+use serde_json::{Map, Value, json};
+
+use super::accel::{self, AccelModel, Positions};
+use super::file::{CALIB_FORMAT, CalibFile, TriadCalib};
+use super::gyro::{self, GyroModel, Rotations};
+use super::intervals::{self, Interval};
+use super::lm;
+use crate::error::{Error, Result};
+
+/// Which solver fits the accelerometer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Solver {
+    /// Levenberg–Marquardt (converges in a handful of iterations).
+    Lm,
+    /// Nelder–Mead, as the thesis's fminsearch (Frosio model only).
+    Nm,
+}
+
+/// Options of [`fit`].
+#[derive(Debug, Clone, Copy)]
+pub struct FitOptions {
+    /// Accelerometer model.
+    pub accel_model: AccelModel,
+    /// Gyroscope model.
+    pub gyro_model: GyroModel,
+    /// Accelerometer solver.
+    pub solver: Solver,
+    /// Gravity, m/s².
+    pub g: f64,
+    /// Detector window, s.
+    pub window: f64,
+    /// Initial still period that sets the detector's reference level, s.
+    pub init_static: f64,
+    /// Shortest static interval kept, s.
+    pub min_static: f64,
+    /// Threshold multiplier; `None` tries 2…10 and keeps the best accelerometer fit (imu_tk).
+    pub threshold: Option<f64>,
+    /// True when the columns are raw counts.
+    pub raw: bool,
+}
+
+/// The fit and what it was made from.
+#[derive(Debug, Clone)]
+pub struct Fitted {
+    /// The calibration file.
+    pub file: CalibFile,
+    /// The static intervals used.
+    pub intervals: Vec<Interval>,
+    /// The threshold multiplier used.
+    pub threshold: f64,
+}
+
+/// Smallest number of orientations the nine-parameter models need.
+pub const MIN_POSITIONS: usize = 9;
+/// Above this scaled condition number the orientations do not separate the parameters.
+pub const MAX_CONDITION: f64 = 1e8;
+
+fn rms(v: &[f64]) -> f64 {
+    (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt()
+}
+
+fn matrix_json(m: &Matrix3<f64>) -> Value {
+    json!([
+        [m[(0, 0)], m[(0, 1)], m[(0, 2)]],
+        [m[(1, 0)], m[(1, 1)], m[(1, 2)]],
+        [m[(2, 0)], m[(2, 1)], m[(2, 2)]]
+    ])
+}
+
+fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
+    [
+        [m[(0, 0)], m[(0, 1)], m[(0, 2)]],
+        [m[(1, 0)], m[(1, 1)], m[(1, 2)]],
+        [m[(2, 0)], m[(2, 1)], m[(2, 2)]],
+    ]
+}
+
+/// An accelerometer fit on averaged positions.
+#[derive(Debug, Clone)]
+pub struct AccelFit {
+    /// The correction with its statistics.
+    pub calib: TriadCalib,
+    /// RMS of |a| − g after the fit, m/s².
+    pub rms_after: f64,
+}
+
+/// Fits the accelerometer to averaged positions `v` (input units), weighted by
+/// `weights` (samples per position) when given.
+pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> Result<AccelFit> {
+    if v.len() < MIN_POSITIONS {
+        return Err(Error::input(format!(
+            "{} static positions found, at least {MIN_POSITIONS} are needed: record at least \
+             {MIN_POSITIONS} different orientations (20 in the thesis), each held still for \
+             longer than --min-static, with every axis pointing up and down at least once",
+            v.len()
+        )));
+    }
+    let problem = Positions {
+        v,
+        g: opts.g,
+        model: opts.accel_model,
+        weights,
+    };
+    let p0 = accel::initial(v, opts.g, opts.accel_model, opts.raw);
+    let before = rms(&problem.norm_errors(&p0));
+    let lm = accel::fit_lm(&problem, &p0);
+    let (p, iterations, solver) = match opts.solver {
+        Solver::Lm => (lm.p.clone(), lm.iterations, "levenberg-marquardt"),
+        Solver::Nm => {
+            if opts.accel_model != AccelModel::Frosio {
+                return Err(Error::usage("--solver nm fits the frosio model only"));
+            }
+            let p = accel::fit_nelder_mead(&problem, &p0).map_err(Error::input)?;
+            (p, 0, "nelder-mead")
+        }
+    };
+    // Statistics at the optimum found (the LM Jacobian describes either solver's point).
+    let at = lm::solve(&problem, &p, 0);
+    let cond = at.condition_number();
+    if cond.is_nan() || cond >= MAX_CONDITION {
+        return Err(Error::input(format!(
+            "the {} orientations do not excite all axes (condition number {cond:.2e}): turn \
+             the sensor so that each axis points up and down, and tilt it between them",
+            v.len()
+        )));
+    }
+    let sd = at.std_devs().unwrap_or_else(|| vec![f64::NAN; 9]);
+    let (s, o) = problem.matrices(&p);
+    let (s_sd, o_sd) = match opts.accel_model {
+        AccelModel::Frosio => accel::frosio_matrix(&sd),
+        // The full model's parameters are not S's elements: report them as they are.
+        AccelModel::Full => (
+            Matrix3::from_element(f64::NAN),
+            Vector3::new(sd[6], sd[7], sd[8]),
+        ),
+    };
+    let after = rms(&problem.norm_errors(&p));
+    let mut stats = Map::new();
+    if opts.accel_model == AccelModel::Frosio {
+        stats.insert("S_sd".into(), matrix_json(&s_sd));
+    } else {
+        stats.insert("params".into(), json!({"names": ["a_yx", "a_zx", "a_zy", "k_x", "k_y", "k_z", "b_x", "b_y", "b_z"], "values": p, "sd": sd}));
+    }
+    stats.insert("O_sd".into(), json!([o_sd[0], o_sd[1], o_sd[2]]));
+    stats.insert("residual_rms_before".into(), json!(before));
+    stats.insert("residual_rms_after".into(), json!(after));
+    stats.insert("residual_sigma".into(), json!(at.sigma2().sqrt()));
+    stats.insert("condition_number".into(), json!(cond));
+    stats.insert("solver".into(), json!(solver));
+    stats.insert("iterations".into(), json!(iterations));
+    Ok(AccelFit {
+        calib: TriadCalib {
+            model: format!("{:?}", opts.accel_model).to_lowercase(),
+            s: rows(&s),
+            o: [o[0], o[1], o[2]],
+            stats,
+        },
+        rms_after: after,
+    })
+}
+
+/// Detects the static intervals at threshold multiplier `k`.
+pub fn detect(
+    t: &[f64],
+    accel: [&[f64]; 3],
+    gyro: Option<[&[f64]; 3]>,
+    k: f64,
+    opts: &FitOptions,
+) -> Vec<Interval> {
+    let rate = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]).max(f64::MIN_POSITIVE);
+    let half = ((opts.window * rate / 2.0).round() as usize).max(1);
+    let det = intervals::variance_norm(accel, half);
+    let init = ((opts.init_static * rate) as usize).max(2);
+    let level = intervals::init_level(accel, init);
+    let min_len = (opts.min_static * rate).round() as usize;
+    intervals::static_intervals(t, accel, gyro, &det, k * level, min_len)
+}
+
+/// Calibrates from one continuous multi-position recording.
+pub fn fit(
+    t: &[f64],
+    accel: [&[f64]; 3],
+    gyro: Option<[&[f64]; 3]>,
+    opts: &FitOptions,
+) -> Result<Fitted> {
+    if t.len() < 10 {
+        return Err(Error::input(format!(
+            "{} samples are too few for a calibration",
+            t.len()
+        )));
+    }
+    let candidates: Vec<f64> = match opts.threshold {
+        Some(k) => vec![k],
+        None => (2..=10).map(f64::from).collect(),
+    };
+    let mut best: Option<(f64, Vec<Interval>, AccelFit)> = None;
+    let mut most = 0;
+    let mut last_err = None;
+    for k in candidates {
+        let found = detect(t, accel, gyro, k, opts);
+        most = most.max(found.len());
+        let v: Vec<[f64; 3]> = found.iter().map(|i| i.accel).collect();
+        let w: Vec<f64> = found.iter().map(|i| (i.end - i.start) as f64).collect();
+        match fit_accel(&v, Some(&w), opts) {
+            Ok(a) => {
+                if best.as_ref().is_none_or(|b| a.rms_after < b.2.rms_after) {
+                    best = Some((k, found, a));
+                }
+            }
+            Err(e) => last_err = Some(e),
+        }
+    }
+    let Some((threshold, found, accel_fit)) = best else {
+        return Err(
+            last_err.unwrap_or_else(|| Error::input(format!("{most} static intervals found")))
+        );
+    };
+    // Per-sample |a| − g over the intervals: the noise floor the fit should reach.
+    let (mut before, mut after) = (Vec::new(), Vec::new());
+    for iv in &found {
+        let range = iv.start..iv.end;
+        let (x, y, z) = (
+            &accel[0][range.clone()],
+            &accel[1][range.clone()],
+            &accel[2][range],
+        );
+        for ((&x, &y), &z) in x.iter().zip(y).zip(z) {
+            let v = Vector3::new(x, y, z);
+            before.push(v.norm() - opts.g);
+            after.push(accel_fit.calib.correct(v).norm() - opts.g);
+        }
+    }
+    let mut accel_fit = accel_fit;
+    if !opts.raw {
+        accel_fit
+            .calib
+            .stats
+            .insert("sample_residual_rms_before".into(), json!(rms(&before)));
+    }
+    accel_fit
+        .calib
+        .stats
+        .insert("sample_residual_rms_after".into(), json!(rms(&after)));
+    let gyro_calib = match gyro {
+        None => TriadCalib {
+            model: "none".into(),
+            s: rows(&Matrix3::identity()),
+            o: [0.0; 3],
+            stats: Map::new(),
+        },
+        Some(g) => fit_gyro(t, g, &found, &accel_fit.calib, opts)?,
+    };
+    let mut extra = Map::new();
+    extra.insert("positions".into(), json!(found.len()));
+    extra.insert("threshold_multiplier".into(), json!(threshold));
+    extra.insert(
+        "intervals".into(),
+        Value::Array(
+            found
+                .iter()
+                .map(
+                    |i| json!({"t_start": i.t_start, "t_end": i.t_end, "samples": i.end - i.start}),
+                )
+                .collect(),
+        ),
+    );
+    Ok(Fitted {
+        file: CalibFile {
+            format: CALIB_FORMAT.into(),
+            g: opts.g,
+            input: if opts.raw { "counts" } else { "si" }.into(),
+            accel: accel_fit.calib,
+            gyro: gyro_calib,
+            extra,
+        },
+        intervals: found,
+        threshold,
+    })
+}
+
+fn fit_gyro(
+    t: &[f64],
+    g: [&[f64]; 3],
+    found: &[Interval],
+    accel: &TriadCalib,
+    opts: &FitOptions,
+) -> Result<TriadCalib> {
+    let offset = gyro::static_offset(found);
+    let spread: Vec<f64> = (0..3)
+        .map(|i| {
+            let m: Vec<f64> = found.iter().map(|f| f.gyro[i]).collect();
+            let mean = m.iter().sum::<f64>() / m.len() as f64;
+            (m.iter().map(|x| (x - mean).powi(2)).sum::<f64>()
+                / (m.len().max(2) - 1) as f64
+                / m.len() as f64)
+                .sqrt()
+        })
+        .collect();
+    let mut stats = Map::new();
+    stats.insert("O_sd".into(), json!(spread));
+    let directions: Vec<Vector3<f64>> = found
+        .iter()
+        .map(|i| accel.correct(Vector3::from(i.accel)))
+        .collect();
+    let rots = gyro::rotations(found, &directions);
+    let problem = Rotations {
+        t,
+        gyro: g,
+        offset,
+        rotations: &rots,
+    };
+    let identity = Matrix3::identity();
+    match opts.gyro_model {
+        GyroModel::Offset => {
+            if opts.raw {
+                return Err(Error::usage(
+                    "raw gyroscope counts need a scale: use --gyro-model full, or capture in SI units",
+                ));
+            }
+            let errs = problem.angle_errors(&identity);
+            stats.insert("gravity_direction_rms_deg".into(), json!(rms(&errs)));
+            Ok(TriadCalib {
+                model: "offset".into(),
+                s: rows(&identity),
+                o: [offset[0], offset[1], offset[2]],
+                stats,
+            })
+        }
+        GyroModel::Full => {
+            if rots.len() < 3 {
+                return Err(Error::input(format!(
+                    "{} rotations between static intervals: --gyro-model full needs several, about every axis",
+                    rots.len()
+                )));
+            }
+            let scale = if opts.raw {
+                problem.initial_scale()
+            } else {
+                1.0
+            };
+            let s0 = identity * scale;
+            let before = problem.angle_errors(&s0);
+            let p0: Vec<f64> = rows(&s0).iter().flatten().copied().collect();
+            let sol = lm::solve(&problem, &p0, 200);
+            let s = gyro::matrix(&sol.p);
+            let after = problem.angle_errors(&s);
+            let sd = sol.std_devs().unwrap_or_else(|| vec![f64::NAN; 9]);
+            stats.insert(
+                "S_sd".into(),
+                json!([
+                    [sd[0], sd[1], sd[2]],
+                    [sd[3], sd[4], sd[5]],
+                    [sd[6], sd[7], sd[8]]
+                ]),
+            );
+            stats.insert(
+                "gravity_direction_rms_deg_before".into(),
+                json!(rms(&before)),
+            );
+            stats.insert("gravity_direction_rms_deg".into(), json!(rms(&after)));
+            stats.insert(
+                "gravity_direction_max_deg".into(),
+                json!(after.iter().fold(0.0f64, |a, b| a.max(*b))),
+            );
+            stats.insert("rotations".into(), json!(rots.len()));
+            stats.insert("iterations".into(), json!(sol.iterations));
+            stats.insert("condition_number".into(), json!(sol.condition_number()));
+            Ok(TriadCalib {
+                model: "full".into(),
+                s: rows(&s),
+                o: [offset[0], offset[1], offset[2]],
+                stats,
+            })
+        }
+    }
+}
