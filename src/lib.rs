@@ -11,6 +11,7 @@ pub mod capture;
 pub mod cli;
 pub mod error;
 pub mod noise;
+pub mod plot;
 pub mod schema;
 pub mod sim;
 pub mod table;

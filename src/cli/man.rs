@@ -9,6 +9,7 @@ pub fn commands() -> Vec<clap::Command> {
         super::sim::Args::command(),
         super::noise::Args::command(),
         super::calib::Args::command(),
+        super::svg::Args::command(),
     ]
 }
 

@@ -10,6 +10,7 @@ pub mod man;
 pub mod noise;
 pub mod progress;
 pub mod sim;
+pub mod svg;
 
 use std::fs::File;
 use std::io::{self, BufWriter, IsTerminal, Read, Write};

@@ -24,6 +24,31 @@ pub struct Series {
 /// increase, or the error names the line. Comma-separated input is parsed on two
 /// threads ([`fastload`](super::fastload)); other delimiters by the streaming reader.
 pub fn load(input: impl Read, names: Option<&[String]>) -> Result<Series> {
+    let (names, mut columns, header_line) = load_selected(input, |headers| {
+        let mut wanted = vec![schema::T.to_string()];
+        wanted.extend(choose(headers, names)?);
+        Ok(wanted)
+    })?;
+    let t = columns.remove(0);
+    if let Some(k) = (1..t.len()).find(|&k| t[k] <= t[k - 1]) {
+        // The line counts data rows after the header; blank lines in between would
+        // shift it (canonical tables have none).
+        return Err(Error::data(
+            header_line + 1 + k as u64,
+            schema::T,
+            &t[k].to_string(),
+            format!("{}{}", NOT_INCREASING, t[k - 1]),
+        ));
+    }
+    finish(t, names[1..].to_vec(), columns)
+}
+
+/// Reads the columns that `select` picks from the header into memory, as f64; returns
+/// their names, their values and the header's line number.
+pub fn load_selected(
+    input: impl Read,
+    select: impl FnOnce(&[String]) -> Result<Vec<String>>,
+) -> Result<(Vec<String>, Vec<Vec<f64>>, u64)> {
     let mut buffered = BufReader::with_capacity(1 << 16, input);
     let mut consumed: Vec<u8> = Vec::new();
     let mut header = Vec::new();
@@ -45,7 +70,8 @@ pub fn load(input: impl Read, names: Option<&[String]>) -> Result<Series> {
     }
     let comma = header.contains(&b',') || !(header.contains(&b';') || header.contains(&b'\t'));
     if !comma || header.contains(&b'"') {
-        return load_streaming(Cursor::new(consumed).chain(buffered), names);
+        let (names, data) = load_streaming(Cursor::new(consumed).chain(buffered), select)?;
+        return Ok((names, data, header_line));
     }
     let text = String::from_utf8_lossy(&header);
     let headers: Vec<String> = text
@@ -61,16 +87,13 @@ pub fn load(input: impl Read, names: Option<&[String]>) -> Result<Series> {
             .to_string()
         })
         .collect();
-    let names = choose(&headers, names)?;
+    let names = select(&headers)?;
     let mut slots = vec![None; headers.len()];
     let mut missing = Vec::new();
-    for (k, name) in std::iter::once(schema::T.to_string())
-        .chain(names.iter().cloned())
-        .enumerate()
-    {
-        match headers.iter().position(|h| *h == name) {
+    for (k, name) in names.iter().enumerate() {
+        match headers.iter().position(|h| h == name) {
             Some(i) => slots[i] = Some(k),
-            None => missing.push(name),
+            None => missing.push(name.clone()),
         }
     }
     if !missing.is_empty() {
@@ -79,22 +102,11 @@ pub fn load(input: impl Read, names: Option<&[String]>) -> Result<Series> {
     let plan = Plan {
         headers,
         slots,
-        outputs: names.len() + 1,
+        outputs: names.len(),
         header_line,
     };
-    let mut columns = load_columns(&mut buffered, &plan)?;
-    let t = columns.remove(0);
-    if let Some(k) = (1..t.len()).find(|&k| t[k] <= t[k - 1]) {
-        // The line counts data rows after the header; blank lines in between would
-        // shift it (canonical tables have none).
-        return Err(Error::data(
-            header_line + 1 + k as u64,
-            schema::T,
-            &t[k].to_string(),
-            format!("{}{}", NOT_INCREASING, t[k - 1]),
-        ));
-    }
-    finish(t, names, columns)
+    let columns = load_columns(&mut buffered, &plan)?;
+    Ok((names, columns, header_line))
 }
 
 const NOT_INCREASING: &str = "does not increase (sort the input, or drop duplicates with imu-capture --dedup); the previous time is ";
@@ -131,28 +143,22 @@ fn finish(t: Vec<f64>, names: Vec<String>, data: Vec<Vec<f64>>) -> Result<Series
     Ok(Series { t, names, data })
 }
 
-/// The same as [`load`] through the streaming reader (any delimiter, quoted headers).
-fn load_streaming(input: impl Read, names: Option<&[String]>) -> Result<Series> {
+/// The same as [`load_selected`] through the streaming reader (any delimiter, quoted headers).
+fn load_streaming(
+    input: impl Read,
+    select: impl FnOnce(&[String]) -> Result<Vec<String>>,
+) -> Result<(Vec<String>, Vec<Vec<f64>>)> {
     let mut r = TableReader::new(input, &ReadOptions::default())?;
-    let names = choose(r.headers(), names)?;
-    let mut wanted: Vec<&str> = vec![schema::T];
-    wanted.extend(names.iter().map(String::as_str));
+    let names = select(r.headers())?;
+    let wanted: Vec<&str> = names.iter().map(String::as_str).collect();
     let idx = r.require(&wanted)?;
-    let mut t: Vec<f64> = Vec::new();
     let mut data = vec![Vec::new(); names.len()];
     while r.read()? {
-        let v = r.f64(idx[0])?;
-        if let Some(&prev) = t.last()
-            && v <= prev
-        {
-            return Err(r.field_error(idx[0], &format!("{NOT_INCREASING}{prev}")));
-        }
-        t.push(v);
-        for (k, &i) in idx[1..].iter().enumerate() {
+        for (k, &i) in idx.iter().enumerate() {
             data[k].push(r.f64(i)?);
         }
     }
-    finish(t, names, data)
+    Ok((names, data))
 }
 
 /// The inertial columns present in a header (`ax` … `gz`), in canonical order.
@@ -191,9 +197,12 @@ mod tests {
         let text = big_table(300_000, None);
         let names = vec!["gz".to_string(), "ax".to_string()];
         let fast = load(text.as_bytes(), Some(&names)).unwrap();
-        let slow = load_streaming(text.as_bytes(), Some(&names)).unwrap();
-        assert_eq!(fast.t, slow.t);
-        assert_eq!(fast.data, slow.data);
+        let (_, slow) = load_streaming(text.as_bytes(), |_| {
+            Ok(vec!["t".into(), "gz".into(), "ax".into()])
+        })
+        .unwrap();
+        assert_eq!(fast.t, slow[0]);
+        assert_eq!(fast.data, slow[1..]);
         assert_eq!(fast.data[0][299_999], -299_999.0);
     }
 

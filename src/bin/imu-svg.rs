@@ -1,0 +1,4 @@
+//! `imu-svg`: see `imukit::cli::svg`.
+fn main() -> std::process::ExitCode {
+    imukit::cli::main::<imukit::cli::svg::Args>()
+}

@@ -1,0 +1,388 @@
+//! `imu-svg`: figures of imukit's tables as SVG.
+
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+use clap::{Parser, ValueEnum};
+
+use super::Tool;
+use crate::error::{Error, NameList, Result};
+use crate::plot::{self, Column, Figure, Lines};
+use crate::schema;
+use crate::table::columns::load_selected;
+
+const NAME: &str = "imu-svg";
+
+const EXAMPLES: &str = "\
+Examples:
+  # A trajectory against the truth (thesis figures 3.10–3.25):
+  imu-svg --plot xy --overlay truth.csv --label estimate traj.csv > square.svg
+
+  # Signals, one panel each, with the detected rests shaded:
+  imu-detect run.csv | imu-svg --plot time --columns ax,ay,az --stack --shade still > signals.svg
+
+  # The noise figures (thesis 3.6, 3.7) and the Allan deviation:
+  imu-noise hist static.csv | imu-svg --plot hist > hist.svg
+  imu-noise acf static.csv | imu-svg --plot acf > acf.svg
+  imu-noise allan --fit static.csv | imu-svg --plot allan > allan.svg";
+
+/// The kinds of figure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Kind {
+    /// Trajectory in the horizontal plane (px, py).
+    Xy,
+    /// Trajectory in the x–z plane (px, pz).
+    Xz,
+    /// Trajectory in the y–z plane (py, pz).
+    Yz,
+    /// Columns against t.
+    Time,
+    /// `imu-noise hist` output: bars and the fitted normal.
+    Hist,
+    /// `imu-noise acf` output, with the ±1.96/√N band.
+    Acf,
+    /// `imu-noise psd` output, log–log.
+    Psd,
+    /// `imu-noise allan` output, log–log, with bounds and fitted lines when present.
+    Allan,
+}
+
+/// Draw any imukit CSV as a clean SVG on stdout.
+///
+/// Axis labels carry the units of the columns (DESIGN.md's table); trajectories keep
+/// equal scale on both axes and mark the start (●) and end (■). Large inputs are
+/// decimated to the drawing's resolution — min/max per pixel column for time series,
+/// distance-based thinning for paths — so the SVG stays small whatever the input size.
+/// Drawn with the plotters crate's SVG backend.
+#[derive(Debug, Clone, Parser)]
+#[command(name = NAME, version, after_help = EXAMPLES)]
+pub struct Args {
+    /// What to draw.
+    #[arg(long, value_enum)]
+    pub plot: Kind,
+    /// Input files (default: standard input); several trajectories are overlaid.
+    #[arg(value_name = "FILE")]
+    pub files: Vec<PathBuf>,
+    /// Columns to draw (time: default the ax … gz present; hist/acf/psd/allan: default all).
+    #[arg(long, value_delimiter = ',', value_name = "COLS")]
+    pub columns: Option<Vec<String>>,
+    /// One panel per column (time).
+    #[arg(long)]
+    pub stack: bool,
+    /// Shade the rows where this 0/1 column is 1 (time), e.g. `still`.
+    #[arg(long, value_name = "COL")]
+    pub shade: Option<String>,
+    /// Legend label of each input, in order (default: the file name).
+    #[arg(long)]
+    pub label: Vec<String>,
+    /// A reference trajectory drawn under the others (e.g. imu-sim --truth).
+    #[arg(long, value_name = "FILE")]
+    pub overlay: Option<PathBuf>,
+    /// Title.
+    #[arg(long)]
+    pub title: Option<String>,
+    /// Width, px.
+    #[arg(long, default_value_t = 800)]
+    pub width: u32,
+    /// Height, px.
+    #[arg(long, default_value_t = 600)]
+    pub height: u32,
+    /// Write to this file instead of standard output.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+impl Tool for Args {
+    const NAME: &'static str = NAME;
+
+    fn input_path(&self) -> Option<&Path> {
+        None
+    }
+
+    fn output_path(&self) -> Option<&Path> {
+        self.output.as_deref()
+    }
+
+    fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+        run(self, input, output)
+    }
+}
+
+/// Loaded columns by name.
+struct Table {
+    columns: Vec<Column>,
+}
+
+impl Table {
+    fn get(&self, name: &str) -> Option<&Column> {
+        self.columns.iter().find(|c| c.name == name)
+    }
+}
+
+fn need(kind: Kind, wanted: &[&str], headers: &[String]) -> Result<()> {
+    let missing: Vec<String> = wanted
+        .iter()
+        .filter(|w| !headers.iter().any(|h| h == *w))
+        .map(|w| w.to_string())
+        .collect();
+    if missing.is_empty() {
+        return Ok(());
+    }
+    Err(Error::input(format!(
+        "--plot {} needs column{} {}; the input has {}",
+        format!("{kind:?}").to_lowercase(),
+        if missing.len() > 1 { "s" } else { "" },
+        NameList(&missing),
+        NameList(headers)
+    )))
+}
+
+/// The columns a figure reads from a header.
+fn select(args: &Args, kind: Kind, headers: &[String]) -> Result<Vec<String>> {
+    let has = |n: &str| headers.iter().any(|h| h == n);
+    let with_prefix = |p: &str| -> Vec<String> {
+        headers
+            .iter()
+            .filter_map(|h| h.strip_prefix(p))
+            .filter(|c| !c.ends_with("_lo") && !c.ends_with("_hi"))
+            .map(str::to_string)
+            .filter(|c| args.columns.as_ref().is_none_or(|w| w.contains(c)))
+            .collect()
+    };
+    let axes = |a: &str, b: &str| -> Result<Vec<String>> {
+        need(kind, &[a, b], headers)?;
+        Ok(vec![a.into(), b.into()])
+    };
+    let wanted: Vec<String> = match kind {
+        Kind::Xy => axes("px", "py")?,
+        Kind::Xz => axes("px", "pz")?,
+        Kind::Yz => axes("py", "pz")?,
+        Kind::Time => {
+            need(kind, &["t"], headers)?;
+            let cols = match &args.columns {
+                Some(c) => c.clone(),
+                None => {
+                    let imu: Vec<String> = schema::IMU6
+                        .iter()
+                        .filter(|c| has(c))
+                        .map(|c| c.to_string())
+                        .collect();
+                    if imu.is_empty() {
+                        headers.iter().filter(|h| *h != "t").cloned().collect()
+                    } else {
+                        imu
+                    }
+                }
+            };
+            let mut w = vec!["t".to_string()];
+            w.extend(cols);
+            if let Some(s) = &args.shade {
+                w.push(s.clone());
+            }
+            let refs: Vec<&str> = w.iter().map(String::as_str).collect();
+            need(kind, &refs, headers)?;
+            w
+        }
+        Kind::Hist => {
+            let cols = with_prefix("count_");
+            if cols.is_empty() {
+                need(kind, &["x_<col>", "count_<col>", "gauss_<col>"], headers)?;
+            }
+            cols.iter()
+                .flat_map(|c| [format!("x_{c}"), format!("count_{c}"), format!("gauss_{c}")])
+                .collect()
+        }
+        Kind::Acf | Kind::Psd | Kind::Allan => {
+            let (x, prefix) = match kind {
+                Kind::Acf => ("lag", "acf_"),
+                Kind::Psd => ("f", "psd_"),
+                _ => ("tau", "adev_"),
+            };
+            let cols = with_prefix(prefix);
+            if cols.is_empty() {
+                need(kind, &[x, &format!("{prefix}<col>")], headers)?;
+            }
+            need(kind, &[x], headers)?;
+            let mut w = vec![x.to_string()];
+            for c in &cols {
+                w.push(format!("{prefix}{c}"));
+                for extra in [
+                    format!("{prefix}{c}_lo"),
+                    format!("{prefix}{c}_hi"),
+                    format!("fit_{c}"),
+                ] {
+                    if has(&extra) {
+                        w.push(extra);
+                    }
+                }
+            }
+            if kind == Kind::Acf && has("band") {
+                w.push("band".into());
+            }
+            w
+        }
+    };
+    Ok(wanted)
+}
+
+fn read_table(args: &Args, kind: Kind, input: impl Read) -> Result<Table> {
+    let (names, data, _) = load_selected(input, |h| select(args, kind, h))?;
+    if data.first().is_none_or(Vec::is_empty) {
+        return Err(Error::input("no data rows after the header"));
+    }
+    Ok(Table {
+        columns: names
+            .into_iter()
+            .zip(data)
+            .map(|(name, values)| Column { name, values })
+            .collect(),
+    })
+}
+
+/// Runs `imu-svg`.
+pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    if args.width < 100 || args.height < 100 {
+        return Err(Error::usage("--width and --height must be at least 100 px"));
+    }
+    let kind = args.plot;
+    let mut tables = Vec::new();
+    let mut labels = Vec::new();
+    if args.files.is_empty() {
+        tables.push(read_table(args, kind, input)?);
+        labels.push(
+            args.label
+                .first()
+                .cloned()
+                .unwrap_or_else(|| "input".into()),
+        );
+    } else {
+        if !matches!(kind, Kind::Xy | Kind::Xz | Kind::Yz) && args.files.len() > 1 {
+            return Err(Error::usage(
+                "several inputs are overlaid for trajectories only (xy, xz, yz)",
+            ));
+        }
+        for (i, f) in args.files.iter().enumerate() {
+            tables.push(read_table(args, kind, super::open(f)?)?);
+            let stem = f
+                .file_stem()
+                .map_or("input".into(), |s| s.to_string_lossy().into_owned());
+            labels.push(args.label.get(i).cloned().unwrap_or(stem));
+        }
+    }
+    let title = args.title.clone().unwrap_or_default();
+    let fig = Figure {
+        width: args.width,
+        height: args.height,
+        title,
+    };
+    let svg = match kind {
+        Kind::Xy | Kind::Xz | Kind::Yz => {
+            let (a, b) = match kind {
+                Kind::Xy => ("px", "py"),
+                Kind::Xz => ("px", "pz"),
+                _ => ("py", "pz"),
+            };
+            let mut paths = Vec::new();
+            if let Some(o) = &args.overlay {
+                let t = read_table(args, kind, super::open(o)?)?;
+                paths.push(path_of(&t, a, b, "reference".into(), true));
+            }
+            for (t, l) in tables.iter().zip(labels) {
+                paths.push(path_of(t, a, b, l, false));
+            }
+            plot::trajectory(&paths, (a, b), &fig)?
+        }
+        Kind::Time => {
+            let t = &tables[0];
+            let time = t.get("t").expect("selected");
+            let shade = args.shade.as_deref().and_then(|s| t.get(s));
+            let cols: Vec<Column> = t
+                .columns
+                .iter()
+                .filter(|c| c.name != "t" && Some(c.name.as_str()) != args.shade.as_deref())
+                .cloned()
+                .collect();
+            plot::time_series(time, &cols, args.stack, shade, &fig)?
+        }
+        Kind::Hist => {
+            let t = &tables[0];
+            let panels: Vec<(String, Column, Column, Column)> = t
+                .columns
+                .chunks(3)
+                .map(|c| {
+                    (
+                        c[0].name.trim_start_matches("x_").to_string(),
+                        c[0].clone(),
+                        c[1].clone(),
+                        c[2].clone(),
+                    )
+                })
+                .collect();
+            plot::histogram(&panels, &fig)?
+        }
+        Kind::Acf | Kind::Psd | Kind::Allan => line_figure(kind, &tables[0], &fig)?,
+    };
+    output
+        .write_all(svg.as_bytes())
+        .map_err(|e| Error::io("writing output", e))
+}
+
+fn path_of(t: &Table, a: &str, b: &str, label: String, reference: bool) -> plot::Path {
+    plot::Path {
+        label,
+        x: t.get(a).map(|c| c.values.clone()).unwrap_or_default(),
+        y: t.get(b).map(|c| c.values.clone()).unwrap_or_default(),
+        reference,
+    }
+}
+
+fn line_figure(kind: Kind, t: &Table, fig: &Figure) -> Result<String> {
+    let (prefix, log) = match kind {
+        Kind::Acf => ("acf_", false),
+        Kind::Psd => ("psd_", true),
+        _ => ("adev_", true),
+    };
+    let x = &t.columns[0];
+    let ys: Vec<&Column> = t
+        .columns
+        .iter()
+        .filter(|c| {
+            c.name.starts_with(prefix) && !c.name.ends_with("_lo") && !c.name.ends_with("_hi")
+        })
+        .collect();
+    let base = |c: &Column| c.name.trim_start_matches(prefix).to_string();
+    let units: Vec<&str> = ys
+        .iter()
+        .filter_map(|c| schema::unit_of(&base(c)))
+        .collect();
+    let unit = units
+        .first()
+        .copied()
+        .filter(|u| units.iter().all(|v| v == u));
+    let y_label = match (kind, unit) {
+        (Kind::Acf, _) => "autocorrelation".to_string(),
+        (Kind::Psd, Some(u)) => format!("PSD (({u})²/Hz)"),
+        (Kind::Psd, None) => "PSD (units²/Hz)".to_string(),
+        (_, Some(u)) => format!("Allan deviation ({u})"),
+        (_, None) => "Allan deviation".to_string(),
+    };
+    let spec = Lines {
+        x,
+        bands: ys
+            .iter()
+            .map(|c| {
+                t.get(&format!("{}_lo", c.name))
+                    .zip(t.get(&format!("{}_hi", c.name)))
+            })
+            .collect(),
+        fits: ys
+            .iter()
+            .map(|c| t.get(&format!("fit_{}", base(c))))
+            .collect(),
+        y: ys,
+        plus_minus: t.get("band").and_then(|b| b.values.first().copied()),
+        log,
+        y_label,
+    };
+    plot::lines(&spec, fig)
+}
