@@ -10,6 +10,7 @@ pub mod calib;
 pub mod capture;
 pub mod cli;
 pub mod error;
+pub mod est;
 pub mod noise;
 pub mod plot;
 pub mod schema;

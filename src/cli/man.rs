@@ -10,6 +10,7 @@ pub fn commands() -> Vec<clap::Command> {
         super::noise::Args::command(),
         super::calib::Args::command(),
         super::svg::Args::command(),
+        super::est::Args::command(),
     ]
 }
 

@@ -1,0 +1,241 @@
+//! Estimators that respect the history of the signal (thesis 3.4): a Kalman filter per
+//! axis on a random-walk or constant-velocity signal model, its Rauch–Tung–Striebel
+//! smoother, and process noise by maximum likelihood on the innovations.
+
+use nalgebra::{Matrix2, Vector2};
+
+/// The signal's state-space model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SignalModel {
+    /// x_{k+1} = x_k + w, Var w = q·Δt (q in units²/s).
+    Rw,
+    /// Value and rate, the rate a random walk: F = [[1, Δt], [0, 1]],
+    /// Q = q·[[Δt³/3, Δt²/2], [Δt²/2, Δt]] (q in units²/s³).
+    Cv,
+}
+
+/// Filtered or smoothed estimate and its variance at one sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Estimate {
+    /// The signal, units.
+    pub value: f64,
+    /// Its variance, units².
+    pub variance: f64,
+}
+
+/// One axis's filter state.
+#[derive(Debug, Clone)]
+pub struct Filter {
+    model: SignalModel,
+    q: f64,
+    r: f64,
+    x: Vector2<f64>,
+    p: Matrix2<f64>,
+    last_t: Option<f64>,
+    /// Σ (ln S + ν²/S) so far: −2 log-likelihood up to a constant.
+    pub neg2_log_likelihood: f64,
+}
+
+/// What the smoother needs from each forward step.
+#[derive(Debug, Clone, Copy)]
+pub struct Step {
+    dt: f64,
+    x_pred: Vector2<f64>,
+    p_pred: Matrix2<f64>,
+    x: Vector2<f64>,
+    p: Matrix2<f64>,
+}
+
+fn transition(model: SignalModel, dt: f64, q: f64) -> (Matrix2<f64>, Matrix2<f64>) {
+    match model {
+        SignalModel::Rw => (
+            Matrix2::new(1.0, 0.0, 0.0, 0.0),
+            Matrix2::new(q * dt, 0.0, 0.0, 0.0),
+        ),
+        SignalModel::Cv => (
+            Matrix2::new(1.0, dt, 0.0, 1.0),
+            Matrix2::new(dt.powi(3) / 3.0, dt * dt / 2.0, dt * dt / 2.0, dt) * q,
+        ),
+    }
+}
+
+impl Filter {
+    /// A filter with process noise `q` and measurement variance `r` (units²).
+    pub fn new(model: SignalModel, q: f64, r: f64) -> Filter {
+        Filter {
+            model,
+            q,
+            r,
+            x: Vector2::zeros(),
+            p: Matrix2::zeros(),
+            last_t: None,
+            neg2_log_likelihood: 0.0,
+        }
+    }
+
+    /// Takes measurement `z` at time `t`; returns the filtered estimate and the step.
+    pub fn update(&mut self, t: f64, z: f64) -> (Estimate, Step) {
+        let Some(last) = self.last_t else {
+            self.last_t = Some(t);
+            self.x = Vector2::new(z, 0.0);
+            // The rate starts unknown: a prior wide enough not to matter.
+            let rate_var = if self.model == SignalModel::Cv {
+                1e6 * self.r.max(1e-30)
+            } else {
+                0.0
+            };
+            self.p = Matrix2::new(self.r, 0.0, 0.0, rate_var);
+            let est = Estimate {
+                value: z,
+                variance: self.r,
+            };
+            return (
+                est,
+                Step {
+                    dt: 0.0,
+                    x_pred: self.x,
+                    p_pred: self.p,
+                    x: self.x,
+                    p: self.p,
+                },
+            );
+        };
+        let dt = (t - last).max(0.0);
+        self.last_t = Some(t);
+        let (f, q) = transition(self.model, dt, self.q);
+        let (f, q) = if self.model == SignalModel::Rw {
+            (Matrix2::new(1.0, 0.0, 0.0, 0.0), q)
+        } else {
+            (f, q)
+        };
+        let x_pred = f * self.x;
+        let p_pred = f * self.p * f.transpose() + q;
+        let s = p_pred[(0, 0)] + self.r;
+        let k = Vector2::new(p_pred[(0, 0)], p_pred[(1, 0)]) / s;
+        let nu = z - x_pred[0];
+        self.neg2_log_likelihood += s.ln() + nu * nu / s;
+        self.x = x_pred + k * nu;
+        let i_kh = Matrix2::new(1.0 - k[0], 0.0, -k[1], 1.0);
+        // Joseph form keeps P symmetric and positive.
+        self.p = i_kh * p_pred * i_kh.transpose() + k * k.transpose() * self.r;
+        let est = Estimate {
+            value: self.x[0],
+            variance: self.p[(0, 0)],
+        };
+        (
+            est,
+            Step {
+                dt,
+                x_pred,
+                p_pred,
+                x: self.x,
+                p: self.p,
+            },
+        )
+    }
+}
+
+/// Rauch–Tung–Striebel smoothing of forward `steps` (Rauch, Tung & Striebel 1965).
+pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
+    let n = steps.len();
+    let mut out = vec![
+        Estimate {
+            value: 0.0,
+            variance: 0.0
+        };
+        n
+    ];
+    if n == 0 {
+        return out;
+    }
+    let mut xs = steps[n - 1].x;
+    let mut ps = steps[n - 1].p;
+    out[n - 1] = Estimate {
+        value: xs[0],
+        variance: ps[(0, 0)],
+    };
+    for k in (0..n - 1).rev() {
+        let next = &steps[k + 1];
+        let (f, _) = transition(model, next.dt, q);
+        let f = if model == SignalModel::Rw {
+            Matrix2::new(1.0, 0.0, 0.0, 0.0)
+        } else {
+            f
+        };
+        let pp = next.p_pred;
+        let g = if model == SignalModel::Rw {
+            let d = pp[(0, 0)];
+            Matrix2::new(
+                if d > 0.0 { steps[k].p[(0, 0)] / d } else { 0.0 },
+                0.0,
+                0.0,
+                0.0,
+            )
+        } else {
+            steps[k].p * f.transpose() * pp.try_inverse().unwrap_or_else(Matrix2::zeros)
+        };
+        xs = steps[k].x + g * (xs - next.x_pred);
+        ps = steps[k].p + g * (ps - pp) * g.transpose();
+        out[k] = Estimate {
+            value: xs[0],
+            variance: ps[(0, 0)],
+        };
+    }
+    out
+}
+
+/// Process noise q maximising the innovation likelihood of `z` at times `t` for
+/// measurement variance `r` (golden-section search on log q over twenty decades).
+pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
+    let dt = if t.len() > 1 {
+        (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64
+    } else {
+        1.0
+    };
+    let center = match model {
+        SignalModel::Rw => r / dt,
+        SignalModel::Cv => r / dt.powi(3),
+    };
+    let cost = |lq: f64| {
+        let mut f = Filter::new(model, lq.exp(), r);
+        for (ti, zi) in t.iter().zip(z) {
+            f.update(*ti, *zi);
+        }
+        f.neg2_log_likelihood
+    };
+    let (mut a, mut b) = ((center * 1e-14).ln(), (center * 1e6).ln());
+    let phi = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut c, mut d) = (b - phi * (b - a), a + phi * (b - a));
+    let (mut fc, mut fd) = (cost(c), cost(d));
+    for _ in 0..60 {
+        if fc < fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - phi * (b - a);
+            fc = cost(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + phi * (b - a);
+            fd = cost(d);
+        }
+        if b - a < 1e-3 {
+            break;
+        }
+    }
+    (0.5 * (a + b)).exp()
+}
+
+/// Per-sample white-noise variance of a smooth signal from its second differences:
+/// Var(x_{k+1} − 2x_k + x_{k−1}) = 6σ² when the signal's own curvature is negligible.
+pub fn noise_variance_from_data(z: &[f64]) -> f64 {
+    if z.len() < 3 {
+        return 0.0;
+    }
+    let d: Vec<f64> = z.windows(3).map(|w| w[2] - 2.0 * w[1] + w[0]).collect();
+    let m = d.iter().sum::<f64>() / d.len() as f64;
+    d.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (d.len() as f64 - 1.0).max(1.0) / 6.0
+}

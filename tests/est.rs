@@ -1,0 +1,309 @@
+//! `imu-est`: the block estimators are unbiased and reach the CRLB they print, the
+//! sliding fit is a least-squares fit of each window, the point estimator inverts the
+//! calibration, and the history-respecting estimators beat the block ones.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+use rand::SeedableRng;
+use rand_distr::{Distribution, Normal};
+
+fn est(args: &[&str], input: &[u8]) -> Vec<u8> {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_imu-est"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let data = input.to_vec();
+    let writer = std::thread::spawn(move || stdin.write_all(&data));
+    let out = child.wait_with_output().unwrap();
+    // --crlb reads only the first block's times and may close its input early.
+    if let Err(e) = writer.join().unwrap() {
+        assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe);
+    }
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+fn parse(csv: &[u8]) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = String::from_utf8(csv.to_vec()).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|f| f.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+/// Times with the jitter of the thesis's logger (about 5 ms, spread ±1 ms).
+fn jittered_times(n: usize, seed: u64) -> Vec<f64> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let d = Normal::new(0.005, 0.0007).unwrap();
+    let mut t = vec![0.0];
+    for _ in 1..n {
+        let dt: f64 = d.sample(&mut rng);
+        t.push(t.last().unwrap() + dt.clamp(0.002, 0.009));
+    }
+    t
+}
+
+#[test]
+fn block_models_are_unbiased_and_reach_the_crlb() {
+    // x(t) = 0.3 + 2t − 40t² + white noise σ; 1000 trials (one per block of a long
+    // table), each block model fitted over n = 5 jittered samples.
+    let sigma = 0.05;
+    let n = 5;
+    let trials = 1000;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(42);
+    let noise = Normal::new(0.0, sigma).unwrap();
+    // Every block has the same relative times, so one CRLB applies to all trials.
+    let block_t = jittered_times(n, 7);
+    let truth = |t: f64| 0.3 + 2.0 * t - 40.0 * t * t;
+    let mut csv = String::from("t,ax\n");
+    let mut clean = Vec::new();
+    for k in 0..trials {
+        for &bt in &block_t {
+            // Blocks are 1 s apart; the signal restarts in each block's own time.
+            let t = k as f64 + bt;
+            csv.push_str(&format!("{t},{}\n", truth(bt) + noise.sample(&mut rng)));
+            clean.push(truth(bt));
+        }
+    }
+    for (model, degree) in [("const", 0usize), ("line", 1), ("quad", 2)] {
+        // A constant or a line cannot follow the quadratic: compare those with their
+        // own least-squares projection of the truth; the quadratic with the truth.
+        let out = est(
+            &[
+                "--model",
+                model,
+                "-n",
+                "5",
+                "--columns",
+                "ax",
+                "--sd",
+                "--sigma-a",
+                &sigma.to_string(),
+            ],
+            csv.as_bytes(),
+        );
+        let (header, rows) = parse(&out);
+        assert_eq!(header, ["t", "ax", "ax_sd"]);
+        let crlb: serde_json::Value = serde_json::from_slice(&est(
+            &[
+                "--model",
+                model,
+                "-n",
+                "5",
+                "--columns",
+                "ax",
+                "--sigma-a",
+                &sigma.to_string(),
+                "--crlb",
+            ],
+            csv.as_bytes(),
+        ))
+        .unwrap();
+        let projected = |k: usize| -> Vec<f64> {
+            let d = imukit::est::poly::Design::new(&block_t, degree);
+            let c = d.fit(clean[k * n..(k + 1) * n].iter().copied());
+            block_t.iter().map(|&t| d.eval(&c, t)).collect()
+        };
+        for pos in 0..n {
+            let errors: Vec<f64> = (0..trials)
+                .map(|k| rows[k * n + pos][1] - projected(k)[pos])
+                .collect();
+            let mean = errors.iter().sum::<f64>() / trials as f64;
+            let var = errors.iter().map(|e| (e - mean).powi(2)).sum::<f64>() / (trials - 1) as f64;
+            let bound = crlb["columns"]["ax"]["value_variance"][pos]
+                .as_f64()
+                .unwrap();
+            assert!(
+                (rows[pos][2].powi(2) / bound - 1.0).abs() < 1e-9,
+                "--sd disagrees with --crlb"
+            );
+            let se = (var / trials as f64).sqrt();
+            assert!(
+                mean.abs() < 3.0 * se,
+                "{model} position {pos}: bias {mean:.2e} (se {se:.2e})"
+            );
+            // The sample variance of 1000 normal errors has a relative sd of 4.5 %.
+            assert!(
+                (var / bound - 1.0).abs() < 0.1,
+                "{model} position {pos}: variance {var:.3e} vs CRLB {bound:.3e}"
+            );
+        }
+    }
+    // The quadratic is unbiased for the quadratic truth itself.
+    let (_, rows) = parse(&est(
+        &["--model", "quad", "-n", "5", "--columns", "ax"],
+        csv.as_bytes(),
+    ));
+    let mean = rows.iter().zip(&clean).map(|(r, c)| r[1] - c).sum::<f64>() / rows.len() as f64;
+    assert!(
+        mean.abs() < 3.0 * sigma / (rows.len() as f64).sqrt() * 2.0,
+        "quad bias {mean}"
+    );
+}
+
+#[test]
+fn crlb_json_matches_the_formula() {
+    let csv = "t,ax\n0,1\n0.005,1\n0.01,1\n0.015,1\n0.02,1\n";
+    let out = est(
+        &["--model", "const", "-n", "5", "--sigma-a", "0.04", "--crlb"],
+        csv.as_bytes(),
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let var = v["columns"]["ax"]["value_variance"][2].as_f64().unwrap();
+    // The mean of n samples: σ²/n (thesis eq. 3.2).
+    assert!((var - 0.04f64.powi(2) / 5.0).abs() < 1e-15, "{var}");
+    assert!((v["columns"]["ax"]["variance_reduction"].as_f64().unwrap() - 0.2).abs() < 1e-12);
+}
+
+#[test]
+fn savitzky_golay_is_a_least_squares_fit_of_each_window_and_const_1_is_the_identity() {
+    let t = jittered_times(60, 3);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    let noise = Normal::new(0.0, 0.1).unwrap();
+    let x: Vec<f64> = t
+        .iter()
+        .map(|t| (8.0 * t).sin() + noise.sample(&mut rng))
+        .collect();
+    let mut csv = String::from("t,gx,note\n");
+    for (ti, xi) in t.iter().zip(&x) {
+        csv.push_str(&format!("{ti},{xi},7\n"));
+    }
+    let (_, rows) = parse(&est(
+        &["--model", "sg", "-n", "7", "--degree", "2"],
+        csv.as_bytes(),
+    ));
+    assert_eq!(rows.len(), 60);
+    for i in 0..60usize {
+        let start = i.saturating_sub(3).min(60 - 7);
+        let window: Vec<f64> = t[start..start + 7].to_vec();
+        // Direct least squares by the normal equations in unscaled, shifted time.
+        let a = nalgebra::DMatrix::from_fn(7, 3, |r, c| (window[r] - window[0]).powi(c as i32));
+        let y = nalgebra::DVector::from_column_slice(&x[start..start + 7]);
+        let coef = (a.transpose() * &a).try_inverse().unwrap() * a.transpose() * y;
+        let dt = t[i] - window[0];
+        let direct = coef[0] + coef[1] * dt + coef[2] * dt * dt;
+        assert!(
+            (rows[i][1] - direct).abs() < 1e-9,
+            "row {i}: {} vs {direct}",
+            rows[i][1]
+        );
+        assert_eq!(rows[i][2], 7.0);
+    }
+    let out = est(&["--model", "const", "-n", "1"], csv.as_bytes());
+    let (_, same) = parse(&out);
+    for (r, xi) in same.iter().zip(&x) {
+        assert_eq!(r[1], *xi);
+    }
+}
+
+#[test]
+fn point_with_a_calibration_inverts_the_forward_model() {
+    let dir = std::env::temp_dir().join(format!("imukit-est-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let calib = dir.join("calib.json");
+    std::fs::write(
+        &calib,
+        r#"{"format": "imukit.calib.v1", "g": 9.80665, "input": "si",
+            "accel": {"model": "frosio", "S": [[1.0928, 0.0158, 0.0108], [0.0158, 1.04, 0.0185], [0.0108, 0.0185, 1.0893]], "O": [-0.0951, 0.002, 0.0157]},
+            "gyro": {"model": "offset", "S": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "O": [0.0067, -0.0223, -0.0208]}}"#,
+    )
+    .unwrap();
+    // The forward model of imu-sim's sensor: V = S⁻¹A + O; the point estimate must return A.
+    let s = nalgebra::Matrix3::new(
+        1.0928, 0.0158, 0.0108, 0.0158, 1.04, 0.0185, 0.0108, 0.0185, 1.0893,
+    );
+    let o = nalgebra::Vector3::new(-0.0951, 0.002, 0.0157);
+    let truth = [
+        nalgebra::Vector3::new(0.3, -9.7, 1.2),
+        nalgebra::Vector3::new(9.81, 0.0, -0.2),
+    ];
+    let mut csv = String::from("t,ax,ay,az,gx,gy,gz\n");
+    for (k, a) in truth.iter().enumerate() {
+        let v = s.try_inverse().unwrap() * a + o;
+        csv.push_str(&format!(
+            "{},{},{},{},0.0067,-0.0223,-0.0208\n",
+            k as f64 * 0.005,
+            v[0],
+            v[1],
+            v[2]
+        ));
+    }
+    let (_, rows) = parse(&est(
+        &["--model", "point", "--calib", calib.to_str().unwrap()],
+        csv.as_bytes(),
+    ));
+    for (r, a) in rows.iter().zip(&truth) {
+        for i in 0..3 {
+            assert!((r[1 + i] - a[i]).abs() < 1e-12, "{} vs {}", r[1 + i], a[i]);
+            assert!(r[4 + i].abs() < 1e-15);
+        }
+    }
+    // Without a calibration, point is the identity.
+    let (_, same) = parse(&est(&["--model", "point"], csv.as_bytes()));
+    assert_eq!(same, parse(csv.as_bytes()).1);
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn history_respecting_estimators_beat_the_block_models_on_the_square() {
+    let dir = std::env::temp_dir().join(format!("imukit-est-sq-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let truth = dir.join("truth.csv");
+    let sim = Command::new(env!("CARGO_BIN_EXE_imu-sim"))
+        .args([
+            "square",
+            "--sensor",
+            "mpu9250",
+            "--seed",
+            "4",
+            "--truth",
+            truth.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    let (_, true_rows) = parse(&std::fs::read(&truth).unwrap());
+    // truth columns: t,px,py,pz,vx,vy,vz,qw,qx,qy,qz,still,ax,ay,az,gx,gy,gz
+    let rmse = |rows: &[Vec<f64>], col: usize, tcol: usize| -> f64 {
+        // The mpu9250 preset has the thesis's offsets and scale errors: compare after
+        // removing each estimate's mean error, so only the noise and lag count.
+        let e: Vec<f64> = rows
+            .iter()
+            .zip(&true_rows)
+            .map(|(r, t)| r[col] - t[tcol])
+            .collect();
+        let m = e.iter().sum::<f64>() / e.len() as f64;
+        (e.iter().map(|x| (x - m).powi(2)).sum::<f64>() / e.len() as f64).sqrt()
+    };
+    let (_, raw) = parse(&sim.stdout);
+    let raw_err = rmse(&raw, 1, 12);
+    let mut best_block = f64::INFINITY;
+    for n in ["3", "5", "9", "15"] {
+        for model in ["const", "line", "quad"] {
+            if model == "quad" && n == "3" {
+                continue;
+            }
+            let (_, rows) = parse(&est(&["--model", model, "-n", n], &sim.stdout));
+            best_block = best_block.min(rmse(&rows, 1, 12));
+        }
+    }
+    for model in ["kalman", "rts"] {
+        let (_, rows) = parse(&est(&["--model", model], &sim.stdout));
+        let e = rmse(&rows, 1, 12);
+        assert!(
+            e < raw_err && e < best_block,
+            "{model}: {e:.4} vs raw {raw_err:.4}, best block {best_block:.4}"
+        );
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
