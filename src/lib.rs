@@ -9,6 +9,7 @@
 pub mod calib;
 pub mod capture;
 pub mod cli;
+pub mod detect;
 pub mod error;
 pub mod est;
 pub mod noise;

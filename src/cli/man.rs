@@ -11,6 +11,7 @@ pub fn commands() -> Vec<clap::Command> {
         super::calib::Args::command(),
         super::svg::Args::command(),
         super::est::Args::command(),
+        super::detect::Args::command(),
     ]
 }
 

@@ -6,6 +6,7 @@
 
 pub mod calib;
 pub mod capture;
+pub mod detect;
 pub mod est;
 pub mod man;
 pub mod noise;

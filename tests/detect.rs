@@ -1,0 +1,272 @@
+//! `imu-detect`: agreement with the true rests of simulated walks and squares, the
+//! false-alarm rate each threshold promises, and the parameters of events.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+use imukit::detect::stats::{Detector, Window};
+use nalgebra::{UnitQuaternion, Vector3};
+use rand::SeedableRng;
+use rand_distr::{Distribution, Normal};
+
+fn run(bin: &str, args: &[&str], input: Option<&[u8]>) -> Vec<u8> {
+    let mut child = Command::new(bin)
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let data = input.unwrap_or_default().to_vec();
+    let writer = std::thread::spawn(move || stdin.write_all(&data));
+    let out = child.wait_with_output().unwrap();
+    let _ = writer.join();
+    assert!(
+        out.status.success(),
+        "{bin} {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+fn sim(args: &[&str]) -> Vec<u8> {
+    run(env!("CARGO_BIN_EXE_imu-sim"), args, None)
+}
+
+fn detect(args: &[&str], input: &[u8]) -> Vec<u8> {
+    run(env!("CARGO_BIN_EXE_imu-detect"), args, Some(input))
+}
+
+/// A column of a CSV by name.
+fn column(csv: &[u8], name: &str) -> Vec<f64> {
+    let text = String::from_utf8(csv.to_vec()).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let i = header
+        .iter()
+        .position(|h| *h == name)
+        .unwrap_or_else(|| panic!("no {name} in {header:?}"));
+    lines
+        .map(|l| l.split(',').nth(i).unwrap().parse().unwrap())
+        .collect()
+}
+
+fn temp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("imukit-detect-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn agreement(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).filter(|(x, y)| x == y).count() as f64 / a.len() as f64
+}
+
+/// The sample indices where a 0/1 column changes.
+fn transitions(x: &[f64]) -> Vec<usize> {
+    (1..x.len()).filter(|&i| x[i] != x[i - 1]).collect()
+}
+
+#[test]
+fn glrt_finds_the_stances_of_a_simulated_walk() {
+    let truth = temp("walk-truth.csv");
+    let data = sim(&[
+        "walk",
+        "--sensor",
+        "mpu9250-calibrated",
+        "--truth",
+        truth.to_str().unwrap(),
+    ]);
+    let out = detect(&[], &data);
+    let (got, want) = (
+        column(&out, "still"),
+        column(&std::fs::read(&truth).unwrap(), "still"),
+    );
+    let a = agreement(&got, &want);
+    assert!(a >= 0.97, "agreement {a}");
+    // Every true transition has a detected one within two windows (0.1 s = 20 samples).
+    let detected = transitions(&got);
+    for t in transitions(&want) {
+        assert!(
+            detected.iter().any(|d| d.abs_diff(t) <= 20),
+            "no detected transition near sample {t}"
+        );
+    }
+}
+
+#[test]
+fn the_aided_detector_sees_the_smooth_legs_of_the_square() {
+    let truth = temp("square-truth.csv");
+    let data = sim(&[
+        "square",
+        "--sensor",
+        "mpu9250-calibrated",
+        "--truth",
+        truth.to_str().unwrap(),
+    ]);
+    let t = std::fs::read(&truth).unwrap();
+    let want = column(&t, "still");
+    let speed: Vec<f64> = column(&t, "vx")
+        .iter()
+        .zip(column(&t, "vy"))
+        .map(|(a, b)| a.hypot(b))
+        .collect();
+    let out = detect(&["--detector", "aided", "--window", "0.2"], &data);
+    let got = column(&out, "still");
+    assert!(
+        agreement(&got, &want) >= 0.97,
+        "agreement {}",
+        agreement(&got, &want)
+    );
+    let mid_leg_false = got
+        .iter()
+        .zip(&speed)
+        .filter(|(s, v)| **s == 1.0 && **v > 0.05)
+        .count();
+    assert_eq!(mid_leg_false, 0, "false rests in the middle of a leg");
+    // The plain GLRT cannot tell constant velocity from rest: most of each leg looks still.
+    let plain = column(&detect(&[], &data), "still");
+    let fooled = plain
+        .iter()
+        .zip(&speed)
+        .filter(|(s, v)| **s == 1.0 && **v > 0.3)
+        .count();
+    assert!(fooled > 100, "plain GLRT fooled on {fooled} samples only");
+}
+
+#[test]
+fn an_uncalibrated_sensor_works_after_imu_calib_apply() {
+    let calib = temp("calib.json");
+    let mp = sim(&["multipos", "--sensor", "mpu9250", "--seed", "11"]);
+    let fit = run(
+        env!("CARGO_BIN_EXE_imu-calib"),
+        &["fit", "--gyro-model", "full"],
+        Some(&mp),
+    );
+    std::fs::write(&calib, fit).unwrap();
+    let truth = temp("walk2-truth.csv");
+    let data = sim(&[
+        "walk",
+        "--sensor",
+        "mpu9250",
+        "--seed",
+        "12",
+        "--truth",
+        truth.to_str().unwrap(),
+    ]);
+    let applied = run(
+        env!("CARGO_BIN_EXE_imu-calib"),
+        &["apply", calib.to_str().unwrap()],
+        Some(&data),
+    );
+    let got = column(&detect(&[], &applied), "still");
+    let want = column(&std::fs::read(&truth).unwrap(), "still");
+    assert!(
+        agreement(&got, &want) >= 0.97,
+        "agreement {}",
+        agreement(&got, &want)
+    );
+}
+
+#[test]
+fn each_threshold_gives_the_false_alarm_rate_it_promises() {
+    // Still, white Gaussian noise of known σ, gyro without bias: the fraction of windows
+    // with T > γ(P) is P, for every detector (Monte Carlo, 200,000 windows each).
+    let (sa, sg, g, rate) = (0.0416, 0.00247, 9.80665, 200.0);
+    let q = UnitQuaternion::from_euler_angles(0.3, -0.5, 1.0);
+    let f = q.inverse_transform_vector(&Vector3::new(0.0, 0.0, g));
+    let w = 10;
+    for det in [
+        Detector::Glrt,
+        Detector::Mv,
+        Detector::Mag,
+        Detector::Are,
+        Detector::Aided,
+    ] {
+        for pfa in [1e-2, 1e-3] {
+            let gamma = det.threshold_for_pfa(w, pfa);
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+            let na = Normal::new(0.0, sa).unwrap();
+            let ng = Normal::new(0.0, sg).unwrap();
+            let mut win = Window::new(det, w, sa, sg, g, f);
+            let (mut n, mut over) = (0usize, 0usize);
+            for _ in 0..200_000 {
+                let a = f + Vector3::from_fn(|_, _| na.sample(&mut rng));
+                let r = Vector3::from_fn(|_, _| ng.sample(&mut rng));
+                if let Some(t) = win.push(a, r, 1.0 / rate) {
+                    n += 1;
+                    over += usize::from(t > gamma);
+                    // As imu-detect does: re-level the carried direction at each rest.
+                    if det == Detector::Aided && t < gamma {
+                        win.relevel(win.mean_acc());
+                    }
+                }
+            }
+            let measured = over as f64 / n as f64;
+            assert!(
+                (pfa / 2.0..pfa * 2.0).contains(&measured),
+                "{det:?} at P = {pfa}: measured {measured}"
+            );
+        }
+    }
+}
+
+#[test]
+fn events_of_a_turntable_run() {
+    let out = detect(
+        &["--events"],
+        &sim(&["circle", "--sensor", "mpu9250-calibrated"]),
+    );
+    let text = String::from_utf8(out).unwrap();
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    let kinds: Vec<&str> = rows.iter().map(|r| r[3]).collect();
+    assert_eq!(kinds, ["still", "rotating", "still"], "{text}");
+    // 3 turns at full speed plus the two ramps (each half a ramp of full speed): 4 turns.
+    let angle: f64 = rows[1][7].parse().unwrap();
+    assert!((angle / 1440.0 - 1.0).abs() < 0.02, "angle {angle}°");
+    let axis_z: f64 = rows[1][10].parse().unwrap();
+    assert!(axis_z > 0.999);
+}
+
+#[test]
+fn the_foot_preset_gives_every_stance_of_the_real_walk_a_rest() {
+    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/data/gait-tracking/short_walk.csv");
+    if !path.exists() {
+        eprintln!(
+            "skipped: {} is absent (it is only beside the checkout in CI)",
+            path.display()
+        );
+        return;
+    }
+    let canonical = run(
+        env!("CARGO_BIN_EXE_imu-capture"),
+        &["-q", "--dedup", path.to_str().unwrap()],
+        None,
+    );
+    let out = detect(&["--preset", "foot", "--events"], &canonical);
+    let text = String::from_utf8(out).unwrap();
+    let moves: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .filter(|r| r[3] != "still")
+        .map(|r| r[2].parse().unwrap())
+        .collect();
+    // About 16 strides between the rests at 0.1–15.4 s and 33.9–41.5 s; no motion
+    // longer than one swing means no stance went without a zero-velocity update.
+    assert!(
+        (14..=20).contains(&moves.len()),
+        "{} motions: {text}",
+        moves.len()
+    );
+    let longest = moves.iter().fold(0.0f64, |a, b| a.max(*b));
+    assert!(
+        longest < 1.0,
+        "a motion of {longest} s: a stance was missed"
+    );
+}
