@@ -12,6 +12,8 @@ pub mod cli;
 pub mod detect;
 pub mod error;
 pub mod est;
+pub mod eval;
+pub mod nav;
 pub mod noise;
 pub mod plot;
 pub mod schema;

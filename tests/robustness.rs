@@ -77,6 +77,67 @@ fn garbage(seed: u64) -> Vec<u8> {
     out
 }
 
+/// Every tool that reads a table, with the arguments it is fuzzed with.
+const READERS: &[(&str, &str, &[&str])] = &[
+    ("imu-noise", env!("CARGO_BIN_EXE_imu-noise"), &[]),
+    ("imu-noise", env!("CARGO_BIN_EXE_imu-noise"), &["allan"]),
+    ("imu-calib", env!("CARGO_BIN_EXE_imu-calib"), &["fit"]),
+    (
+        "imu-svg",
+        env!("CARGO_BIN_EXE_imu-svg"),
+        &["--plot", "time"],
+    ),
+    ("imu-svg", env!("CARGO_BIN_EXE_imu-svg"), &["--plot", "xy"]),
+    (
+        "imu-est",
+        env!("CARGO_BIN_EXE_imu-est"),
+        &["--model", "quad"],
+    ),
+    (
+        "imu-est",
+        env!("CARGO_BIN_EXE_imu-est"),
+        &["--model", "rts"],
+    ),
+    ("imu-detect", env!("CARGO_BIN_EXE_imu-detect"), &[]),
+    ("imu-integrate", env!("CARGO_BIN_EXE_imu-integrate"), &[]),
+];
+
+#[test]
+fn no_table_makes_a_reader_panic() {
+    let mut inputs: Vec<Vec<u8>> = (0..40u64).map(garbage).collect();
+    // Well-formed tables that are too short, constant, or have non-finite values.
+    inputs.push(b"t,ax,ay,az,gx,gy,gz\n".to_vec());
+    inputs.push(b"t,ax,ay,az,gx,gy,gz\n0,0,0,9.8,0,0,0\n".to_vec());
+    inputs.push(b"t,ax,ay,az,gx,gy,gz,px,py\n0,0,0,9.8,0,0,0,0,0\n0.01,0,0,9.8,0,0,0,0,0\n0.02,0,0,9.8,0,0,0,0,0\n".to_vec());
+    inputs.push(b"t,ax,ay,az,gx,gy,gz\n0,inf,0,9.8,0,0,0\n".to_vec());
+    for input in &inputs {
+        for (name, bin, args) in READERS {
+            let mut child = Command::new(bin)
+                .args(*args)
+                .stdin(Stdio::piped())
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap();
+            let mut stdin = child.stdin.take().unwrap();
+            let data = input.clone();
+            let writer = std::thread::spawn(move || {
+                let _ = stdin.write_all(&data);
+            });
+            let out = child.wait_with_output().unwrap();
+            writer.join().unwrap();
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert!(
+                matches!(out.status.code(), Some(0..=2)),
+                "{name} {args:?} exited {:?} on {:?}: {err}",
+                out.status.code(),
+                String::from_utf8_lossy(input)
+            );
+            assert!(!err.contains("panicked"), "{name} {args:?}: {err}");
+        }
+    }
+}
+
 #[test]
 fn no_input_makes_a_tool_panic() {
     let formats = ["auto", "arduino7", "csv", "xio", "euroc"];

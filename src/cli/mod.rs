@@ -8,6 +8,8 @@ pub mod calib;
 pub mod capture;
 pub mod detect;
 pub mod est;
+pub mod eval;
+pub mod integrate;
 pub mod man;
 pub mod noise;
 pub mod progress;

@@ -1,0 +1,4 @@
+//! `imu-eval`: see `imukit::cli::eval`.
+fn main() -> std::process::ExitCode {
+    imukit::cli::main::<imukit::cli::eval::Args>()
+}

@@ -1,0 +1,3 @@
+//! Navigation: strapdown integration and levelling.
+
+pub mod strapdown;
