@@ -1,6 +1,6 @@
 # Experiments of the thesis, reproduced end to end with imukit's tools.
 #   make -C examples demo      the main job on built-in example data (about 10 s)
-#   make -C examples figures   the noise figures (thesis 3.6, 3.7) and the references
+#   make -C examples figures   the thesis's figures: noise (3.6, 3.7), trajectories (3.10-3.25)
 BIN ?= ../target/release
 OUT ?= out
 export PATH := $(abspath $(BIN)):$(PATH)
@@ -36,9 +36,17 @@ figures: demo
 	imu-noise acf --lags 50 --columns ax,gx $(OUT)/static.csv | imu-svg --plot acf --title "Autocorrelation (thesis fig. 3.7)" > $(OUT)/acf.svg
 	imu-noise allan --fit --columns gx,gy,gz $(OUT)/static.csv | imu-svg --plot allan --title "Gyroscope Allan deviation" > $(OUT)/allan.svg
 	imu-svg --plot time --columns ax,ay,az --stack --title "Calibrated square run" $(OUT)/square-calibrated.csv > $(OUT)/square-signals.svg
-	imu-sim circle --sensor ideal --truth $(OUT)/circle-truth.csv > /dev/null
-	imu-svg --plot xy --label square $(OUT)/square-truth.csv --title "Reference square (0.6 m)" > $(OUT)/square-truth.svg
-	imu-svg --plot xy --label circle $(OUT)/circle-truth.csv --title "Reference circle (r = 0.22 m)" > $(OUT)/circle-truth.svg
+	imu-sim circle --sensor mpu9250 --seed 4 --truth $(OUT)/circle-truth.csv > $(OUT)/circle.csv
+	imu-calib apply $(OUT)/calib.json $(OUT)/circle.csv > $(OUT)/circle-calibrated.csv
+	# Thesis figures 3.10-3.25: raw integration and an ML block estimator against the references.
+	imu-integrate --method thesis --2d --init-rest 1.5 $(OUT)/square-calibrated.csv > $(OUT)/square-raw-traj.csv
+	imu-est --model const --n-accel 5 --n-gyro 1 $(OUT)/square-calibrated.csv | imu-integrate --method thesis --2d --init-rest 1.5 > $(OUT)/square-const5-traj.csv
+	imu-svg --plot xy --overlay $(OUT)/square-truth.csv --label "raw (thesis scheme)" --label "ML const, n = 5 (thesis best)" \
+	  $(OUT)/square-raw-traj.csv $(OUT)/square-const5-traj.csv --title "Square: estimates against the 0.6 m reference" > $(OUT)/square-traj.svg
+	imu-integrate --init-rest 1.5 --2d $(OUT)/circle-calibrated.csv > $(OUT)/circle-raw-traj.csv
+	imu-est --model rts $(OUT)/circle-calibrated.csv | imu-integrate --init-rest 1.5 --2d > $(OUT)/circle-rts-traj.csv
+	imu-svg --plot xy --overlay $(OUT)/circle-truth.csv --label raw --label "RTS-smoothed signals" \
+	  $(OUT)/circle-raw-traj.csv $(OUT)/circle-rts-traj.csv --title "Circle: estimates against the r = 0.22 m reference" > $(OUT)/circle-traj.svg
 	@ls -1 $(OUT)/*.svg
 
 clean:

@@ -62,7 +62,8 @@ pub enum Preset {
 /// `--tune` shows the trade-off on data with a known truth.
 ///
 /// Output: every input row plus `still` (0/1) and `stat` (T), streaming with a delay of
-/// W/2 samples (plus `--min-still`/`--min-move` when given). `--events`: one row per
+/// W samples (W/2 for the centred window, W/2 more because a sample is still when any
+/// window containing it is; plus `--min-still`/`--min-move` when given). `--events`: one row per
 /// event (still, moving, rotating, impact) with its duration, peak and RMS dynamic
 /// acceleration (|‖a‖ − g|), mean rate, angle turned and mean axis.
 #[derive(Debug, Clone, Parser)]
