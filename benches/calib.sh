@@ -1,23 +1,9 @@
 #!/usr/bin/env bash
 # imu-calib fit on a 30-minute multi-position recording at 200 Hz (200 positions),
 # printed beside a canonical passthrough of the same file (reading and writing it).
-set -euo pipefail
-cd "$(dirname "$0")/.."
-cargo build --release --quiet --bins
-bin=target/release
-dir=bench-data
-mkdir -p "$dir"
+source "$(dirname "$0")/lib.sh"
 csv="$dir/multipos-30min.csv"
 [ -s "$csv" ] || "$bin/imu-sim" multipos --positions 200 --hold 7.5 --sensor mpu9250 --seed 2 > "$csv"
-best() { # best wall time of 3 runs of CMD...
-  local b=""
-  for _ in 1 2 3; do
-    /usr/bin/time -o "$dir/time.out" -f '%e' "$@" > /dev/null 2>&1
-    local s; s=$(tail -1 "$dir/time.out")
-    if [ -z "$b" ] || awk -v a="$s" -v b="$b" 'BEGIN{exit !(a<b)}'; then b=$s; fi
-  done
-  echo "$b"
-}
 rows=$(($(wc -l < "$csv") - 1))
 pass=$(best "$bin/imu-capture" -q "$csv")
 acc=$(best "$bin/imu-calib" fit "$csv")

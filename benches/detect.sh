@@ -1,24 +1,10 @@
 #!/usr/bin/env bash
 # Rows per second of imu-detect on 10^6 rows, as a ratio to the canonical passthrough
 # (imu-capture reading and writing the same file) in the same run. Aim: >= 50 %.
-set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/lib.sh"
 rows=${1:-1000000}
-cargo build --release --quiet --bins
-bin=target/release
-dir=bench-data
-mkdir -p "$dir"
 csv="$dir/walk-$rows.csv"
 [ -s "$csv" ] || "$bin/imu-sim" walk --steps "$((rows / 200 - 4))" --sensor mpu9250-calibrated | head -n "$((rows + 1))" > "$csv"
-best() {
-  local b=""
-  for _ in 1 2 3; do
-    /usr/bin/time -o "$dir/time.out" -f '%e' "$@" > /dev/null 2>&1
-    local s; s=$(tail -1 "$dir/time.out")
-    if [ -z "$b" ] || awk -v a="$s" -v b="$b" 'BEGIN{exit !(a<b)}'; then b=$s; fi
-  done
-  echo "$b"
-}
 pass=$(best "$bin/imu-capture" -q --format csv "$csv")
 for d in glrt aided; do
   s=$(best "$bin/imu-detect" --detector "$d" "$csv")

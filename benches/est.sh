@@ -2,24 +2,10 @@
 # Rows per second of every imu-est model on 10^6 rows, as a ratio to the canonical
 # passthrough (imu-capture reading and writing the same file) in the same run.
 # Aim: point, const, line, quad and sg at >= 50 % of the passthrough's speed.
-set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/lib.sh"
 rows=${1:-1000000}
-cargo build --release --quiet --bins
-bin=target/release
-dir=bench-data
-mkdir -p "$dir"
 csv="$dir/est-$rows.csv"
 [ -s "$csv" ] || "$bin/imu-sim" static --duration "$(awk -v n="$rows" 'BEGIN{printf "%.6f", (n-1)/200}')" --sensor mpu9250 > "$csv"
-best() {
-  local b=""
-  for _ in 1 2 3; do
-    /usr/bin/time -o "$dir/time.out" -f '%e' "$@" > /dev/null 2>&1
-    local s; s=$(tail -1 "$dir/time.out")
-    if [ -z "$b" ] || awk -v a="$s" -v b="$b" 'BEGIN{exit !(a<b)}'; then b=$s; fi
-  done
-  echo "$b"
-}
 pass=$(best "$bin/imu-capture" -q --format csv "$csv")
 printf '%-28s %7s %12s %10s\n' task "wall s" "rows/s" "vs pass"
 printf '%-28s %7.2f %12.3g %9.0f%%\n' passthrough "$pass" "$(awk -v n="$rows" -v s="$pass" 'BEGIN{print n/s}')" 100
