@@ -2,7 +2,9 @@
 //! uncertainties against the Monte Carlo spread, both solvers, refusals, and IMU-TK's
 //! real recording.
 
-use std::path::PathBuf;
+mod common;
+use common::shared;
+
 use std::process::Command;
 
 use clap::Parser;
@@ -255,21 +257,6 @@ fn too_few_and_ill_conditioned_positions_are_refused() {
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(err.contains("do not excite all axes"), "{err}");
     std::fs::remove_dir_all(dir).ok();
-}
-
-fn shared(rel: &str) -> Option<PathBuf> {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data")
-        .join(rel);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!(
-            "skipped: {} is absent (it is only beside the checkout in CI)",
-            p.display()
-        );
-        None
-    }
 }
 
 #[test]

@@ -1,6 +1,8 @@
 //! `imu-detect`: agreement with the true rests of simulated walks and squares, the
 //! false-alarm rate each threshold promises, and the parameters of events.
 
+mod common;
+
 use std::io::Write;
 use std::process::{Command, Stdio};
 
@@ -234,15 +236,9 @@ fn events_of_a_turntable_run() {
 
 #[test]
 fn the_foot_preset_gives_every_stance_of_the_real_walk_a_rest() {
-    let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data/gait-tracking/short_walk.csv");
-    if !path.exists() {
-        eprintln!(
-            "skipped: {} is absent (it is only beside the checkout in CI)",
-            path.display()
-        );
+    let Some(path) = common::shared("gait-tracking/short_walk.csv") else {
         return;
-    }
+    };
     let canonical = run(
         env!("CARGO_BIN_EXE_imu-capture"),
         &["-q", "--dedup", path.to_str().unwrap()],

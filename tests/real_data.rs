@@ -2,23 +2,10 @@
 //! units. These tests need that folder (present in CI beside the checkout) and skip
 //! with a message when it is absent.
 
-use std::path::PathBuf;
-use std::process::Command;
+mod common;
+use common::shared;
 
-fn shared(rel: &str) -> Option<PathBuf> {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/data")
-        .join(rel);
-    if p.exists() {
-        Some(p)
-    } else {
-        eprintln!(
-            "skipped: {} is absent (it is only beside the checkout in CI)",
-            p.display()
-        );
-        None
-    }
-}
+use std::process::Command;
 
 /// Runs imu-capture and returns (header, rows as numbers, stderr).
 fn capture(args: &[&str]) -> (Vec<String>, Vec<Vec<f64>>, String) {

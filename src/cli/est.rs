@@ -130,12 +130,8 @@ pub struct Args {
 impl Tool for Args {
     const NAME: &'static str = NAME;
 
-    fn input_path(&self) -> Option<&Path> {
-        self.io.input.as_deref()
-    }
-
-    fn output_path(&self) -> Option<&Path> {
-        self.io.output.as_deref()
+    fn io(&self) -> Option<&IoArgs> {
+        Some(&self.io)
     }
 
     fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {

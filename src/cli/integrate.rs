@@ -1,7 +1,6 @@
 //! `imu-integrate`: strapdown trajectory from a 6-axis recording.
 
 use std::io::{Read, Write};
-use std::path::Path;
 
 use clap::Parser;
 use nalgebra::{UnitQuaternion, Vector3};
@@ -68,12 +67,8 @@ pub struct Args {
 impl Tool for Args {
     const NAME: &'static str = NAME;
 
-    fn input_path(&self) -> Option<&Path> {
-        self.io.input.as_deref()
-    }
-
-    fn output_path(&self) -> Option<&Path> {
-        self.io.output.as_deref()
+    fn io(&self) -> Option<&IoArgs> {
+        Some(&self.io)
     }
 
     fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {

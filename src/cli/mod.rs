@@ -38,10 +38,18 @@ pub struct IoArgs {
 pub trait Tool: clap::Parser {
     /// The binary's name (`imu-capture`), used as the prefix of every message.
     const NAME: &'static str;
+    /// The shared input/output options, for tools that take them.
+    fn io(&self) -> Option<&IoArgs> {
+        None
+    }
     /// The input file, if one was given (`None` or `-`: standard input).
-    fn input_path(&self) -> Option<&Path>;
+    fn input_path(&self) -> Option<&Path> {
+        self.io().and_then(|io| io.input.as_deref())
+    }
     /// The output file, if one was given (`None`: standard output).
-    fn output_path(&self) -> Option<&Path>;
+    fn output_path(&self) -> Option<&Path> {
+        self.io().and_then(|io| io.output.as_deref())
+    }
     /// Runs the tool on `input`, writing its result to `output`.
     fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()>;
 }
