@@ -314,16 +314,8 @@ fn fit_positions(a: &FitArgs, path: &Path, output: &mut dyn Write) -> Result<()>
     write_json(output, &file)
 }
 
-fn read_calib(path: &Path) -> Result<CalibFile> {
-    let mut text = String::new();
-    super::open(path)?
-        .read_to_string(&mut text)
-        .map_err(|e| Error::io(format!("reading {}", path.display()), e))?;
-    CalibFile::from_json(&text, &path.display().to_string())
-}
-
 fn run_apply(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-    let calib = read_calib(&a.calib)?;
+    let calib = super::read_calib(&a.calib)?;
     let mut r = TableReader::new(input, &ReadOptions::default())?;
     let cols = calib.input_columns();
     let find = |names: &[String]| {
@@ -373,7 +365,7 @@ fn run_apply(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Res
 }
 
 fn run_check(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-    let calib = read_calib(&a.calib)?;
+    let calib = super::read_calib(&a.calib)?;
     let cols = calib.input_columns();
     let series = load(input, Some(&cols[..3]))?;
     let n = series.t.len();

@@ -8,8 +8,7 @@ use clap::{Parser, ValueEnum};
 use csv::ByteRecord;
 use nalgebra::Vector3;
 
-use super::{IoArgs, Tool};
-use crate::calib::file::CalibFile;
+use super::{IoArgs, NoiseArgs, Tool};
 use crate::detect::events::{Event, Segmenter};
 use crate::detect::stats::{Detector, Window};
 use crate::error::{Error, Result};
@@ -86,15 +85,8 @@ pub struct Args {
     /// False-alarm probability that sets γ (calling a still sensor moving).
     #[arg(long, default_value_t = 1e-3)]
     pub pfa: f64,
-    /// Accelerometer white-noise σ per sample, m/s².
-    #[arg(long, value_name = "S")]
-    pub sigma_a: Option<f64>,
-    /// Gyroscope white-noise σ per sample, rad/s.
-    #[arg(long, value_name = "S")]
-    pub sigma_g: Option<f64>,
-    /// A noise report (imukit.noise.v1) for σ.
-    #[arg(long, value_name = "FILE")]
-    pub noise: Option<PathBuf>,
+    #[command(flatten)]
+    pub noise: NoiseArgs,
     /// A calibration (imukit.calib.v1) whose gyro offset is removed first.
     #[arg(long, value_name = "FILE")]
     pub calib: Option<PathBuf>,
@@ -152,14 +144,6 @@ struct Sample {
     gyro: Vector3<f64>,
     stat: f64,
     still: bool,
-}
-
-fn read_file(path: &Path) -> Result<String> {
-    let mut s = String::new();
-    super::open(path)?
-        .read_to_string(&mut s)
-        .map_err(|e| Error::io(format!("reading {}", path.display()), e))?;
-    Ok(s)
 }
 
 /// Runs `imu-detect`.
@@ -322,37 +306,22 @@ fn settings(args: &Args, head: &[Sample]) -> Result<Settings> {
     let va = var(&|s| s.acc, ma);
     let vg = var(&|s| s.gyro, mg);
     let bias = match &args.calib {
-        Some(p) => Vector3::from(
-            CalibFile::from_json(&read_file(p)?, &p.display().to_string())?
-                .gyro
-                .o,
-        ),
+        Some(p) => Vector3::from(super::read_calib(p)?.gyro.o),
         None => mg,
     };
-    let from_noise = |prefix: &str| -> Option<f64> {
-        let path = args.noise.as_ref()?;
-        let v: serde_json::Value = serde_json::from_str(&read_file(path).ok()?).ok()?;
-        let rate = v["timing"]["rate"].as_f64()?;
-        let d: Vec<f64> = ["x", "y", "z"]
-            .iter()
-            .filter_map(|a| v["columns"][format!("{prefix}{a}")]["white_density_psd"].as_f64())
-            .collect();
-        (!d.is_empty()).then(|| d.iter().sum::<f64>() / d.len() as f64 * rate.sqrt())
-    };
+    let sigmas = args.noise.load()?;
     let preset = args
         .preset
         .map(|Preset::Foot| (0.025, 0.01, 0.1f64.to_radians(), 3e5));
     let sigma_a = preset
         .map(|p| p.1)
-        .or(args.sigma_a)
-        .or_else(|| from_noise("a"))
+        .or_else(|| sigmas.triad('a'))
         .unwrap_or((va.sum() / 3.0).sqrt());
     let sigma_g = preset
         .map(|p| p.2)
-        .or(args.sigma_g)
-        .or_else(|| from_noise("g"))
+        .or_else(|| sigmas.triad('g'))
         .unwrap_or((vg.sum() / 3.0).sqrt());
-    let uses_own_rest = args.sigma_a.is_none() && args.noise.is_none() && preset.is_none();
+    let uses_own_rest = sigmas.is_empty() && preset.is_none();
     let acc_dev = (ma.norm() - args.g).abs();
     if uses_own_rest
         && (acc_dev > 0.05 * args.g
@@ -594,7 +563,7 @@ fn tune(
             stats[a..b].iter().copied().fold(f64::INFINITY, f64::min)
         })
         .collect();
-    let truth_text = read_file(truth_path)?;
+    let truth_text = super::read_text(truth_path)?;
     let mut tr = TableReader::new(truth_text.as_bytes(), &ReadOptions::default())?;
     let ti = tr.require(&[schema::T, schema::STILL])?;
     let mut truth = Vec::new();

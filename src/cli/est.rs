@@ -2,14 +2,14 @@
 
 use std::collections::VecDeque;
 use std::io::{Read, Write};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
 use csv::ByteRecord;
 use nalgebra::Vector3;
 use serde_json::json;
 
-use super::{IoArgs, Tool};
+use super::{IoArgs, NoiseArgs, Tool};
 use crate::calib::file::CalibFile;
 use crate::error::{Error, NameList, Result};
 use crate::est::kalman::{self, Filter, SignalModel, Step};
@@ -95,15 +95,8 @@ pub struct Args {
     /// A calibration file (imukit.calib.v1): H = S⁻¹ and the offsets O.
     #[arg(long, value_name = "FILE")]
     pub calib: Option<PathBuf>,
-    /// A noise report (imukit.noise.v1) giving σ per column.
-    #[arg(long, value_name = "FILE")]
-    pub noise: Option<PathBuf>,
-    /// Accelerometer white-noise σ per sample, m/s².
-    #[arg(long, value_name = "S")]
-    pub sigma_a: Option<f64>,
-    /// Gyroscope white-noise σ per sample, rad/s.
-    #[arg(long, value_name = "S")]
-    pub sigma_g: Option<f64>,
+    #[command(flatten)]
+    pub noise: NoiseArgs,
     /// Columns to estimate (default: the ax … gz present).
     #[arg(long, value_delimiter = ',', value_name = "COLS")]
     pub columns: Option<Vec<String>>,
@@ -158,14 +151,6 @@ struct Row {
     done: Vec<bool>,
 }
 
-fn read_json(path: &Path) -> Result<String> {
-    let mut s = String::new();
-    super::open(path)?
-        .read_to_string(&mut s)
-        .map_err(|e| Error::io(format!("reading {}", path.display()), e))?;
-    Ok(s)
-}
-
 fn degree_of(model: Model, sg_degree: usize) -> usize {
     match model {
         Model::Const => 0,
@@ -178,26 +163,10 @@ fn degree_of(model: Model, sg_degree: usize) -> usize {
 /// Runs `imu-est`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
     let calib = match &args.calib {
-        Some(p) => Some(CalibFile::from_json(
-            &read_json(p)?,
-            &p.display().to_string(),
-        )?),
+        Some(p) => Some(super::read_calib(p)?),
         None => None,
     };
-    let noise: Option<serde_json::Value> = match &args.noise {
-        Some(p) => {
-            let v: serde_json::Value = serde_json::from_str(&read_json(p)?)
-                .map_err(|e| Error::input(format!("{}: not JSON: {e}", p.display())))?;
-            if v["format"] != "imukit.noise.v1" {
-                return Err(Error::input(format!(
-                    "{}: not an imukit.noise.v1 report",
-                    p.display()
-                )));
-            }
-            Some(v)
-        }
-        None => None,
-    };
+    let sigmas = args.noise.load()?;
     let mut r = TableReader::new(input, &ReadOptions::default())?;
     let t_col = r.require(&[schema::T])?[0];
     let names: Vec<String> = match (&args.columns, &calib) {
@@ -242,28 +211,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                 degree + 1
             )));
         }
-        let sigma = if name.starts_with('a') {
-            args.sigma_a
-        } else if is_gyro {
-            args.sigma_g
-        } else {
-            None
-        }
-        .or_else(|| {
-            let col = &noise.as_ref()?["columns"][name.trim_end_matches(schema::RAW_SUFFIX)];
-            let rate = noise.as_ref()?["timing"]["rate"].as_f64()?;
-            col["white_density_psd"]
-                .as_f64()
-                .map(|d| d * rate.sqrt())
-                .or_else(|| col["std"].as_f64())
-        });
-        if let Some(s) = sigma
-            && !(s.is_finite() && s > 0.0)
-        {
-            return Err(Error::usage(format!(
-                "σ of {name} must be a positive number, not {s}"
-            )));
-        }
+        let sigma = sigmas.column(name);
         targets.push(Target {
             input: i,
             output_name: name.trim_end_matches(schema::RAW_SUFFIX).to_string(),

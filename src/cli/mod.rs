@@ -90,6 +90,111 @@ pub fn open(path: &Path) -> Result<File> {
     File::open(path).map_err(|e| Error::io(format!("cannot open {}", path.display()), e))
 }
 
+/// The whole text of a small file (calibration, noise report, sensor file).
+pub fn read_text(path: &Path) -> Result<String> {
+    let mut s = String::new();
+    open(path)?
+        .read_to_string(&mut s)
+        .map_err(|e| Error::io(format!("reading {}", path.display()), e))?;
+    Ok(s)
+}
+
+/// Reads and checks a calibration file.
+pub fn read_calib(path: &Path) -> Result<crate::calib::file::CalibFile> {
+    crate::calib::file::CalibFile::from_json(&read_text(path)?, &path.display().to_string())
+}
+
+/// The white-noise σ options the estimators and detectors share.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct NoiseArgs {
+    /// Accelerometer white-noise σ per sample, m/s².
+    #[arg(long, value_name = "S")]
+    pub sigma_a: Option<f64>,
+    /// Gyroscope white-noise σ per sample, rad/s.
+    #[arg(long, value_name = "S")]
+    pub sigma_g: Option<f64>,
+    /// A noise report (imukit.noise.v1) giving σ per column (white density × √rate).
+    #[arg(long, value_name = "FILE")]
+    pub noise: Option<PathBuf>,
+}
+
+/// σ per sample from [`NoiseArgs`]: given values first, then the noise report.
+#[derive(Debug, Clone, Default)]
+pub struct Sigmas {
+    accel: Option<f64>,
+    gyro: Option<f64>,
+    report: Option<serde_json::Value>,
+}
+
+impl NoiseArgs {
+    /// Checks the given σ and reads the report, if any.
+    pub fn load(&self) -> Result<Sigmas> {
+        for (v, what) in [(self.sigma_a, "--sigma-a"), (self.sigma_g, "--sigma-g")] {
+            if let Some(s) = v
+                && !(s.is_finite() && s > 0.0)
+            {
+                return Err(Error::usage(format!(
+                    "{what} must be a positive number, not {s}"
+                )));
+            }
+        }
+        let report = match &self.noise {
+            Some(p) => {
+                let v: serde_json::Value = serde_json::from_str(&read_text(p)?)
+                    .map_err(|e| Error::input(format!("{}: not JSON: {e}", p.display())))?;
+                if v["format"] != "imukit.noise.v1" {
+                    return Err(Error::input(format!(
+                        "{}: not an imukit.noise.v1 report",
+                        p.display()
+                    )));
+                }
+                Some(v)
+            }
+            None => None,
+        };
+        Ok(Sigmas {
+            accel: self.sigma_a,
+            gyro: self.sigma_g,
+            report,
+        })
+    }
+}
+
+impl Sigmas {
+    /// σ of one column (`ax`, `gz_raw`, …): the given accelerometer or gyroscope σ,
+    /// else the report's white density × √rate (its std when it has no density).
+    pub fn column(&self, name: &str) -> Option<f64> {
+        let given = match name.chars().next() {
+            Some('a') => self.accel,
+            Some('g') => self.gyro,
+            _ => None,
+        };
+        given.or_else(|| {
+            let report = self.report.as_ref()?;
+            let col = &report["columns"][name.trim_end_matches(crate::schema::RAW_SUFFIX)];
+            let rate = report["timing"]["rate"].as_f64()?;
+            col["white_density_psd"]
+                .as_f64()
+                .map(|d| d * rate.sqrt())
+                .or_else(|| col["std"].as_f64())
+        })
+    }
+
+    /// The mean σ of a triad (`a` for ax, ay, az; `g` for gx, gy, gz), if known.
+    pub fn triad(&self, prefix: char) -> Option<f64> {
+        let v: Vec<f64> = ["x", "y", "z"]
+            .iter()
+            .filter_map(|a| self.column(&format!("{prefix}{a}")))
+            .collect();
+        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+    }
+
+    /// True when neither a σ nor a report was given.
+    pub fn is_empty(&self) -> bool {
+        self.accel.is_none() && self.gyro.is_none() && self.report.is_none()
+    }
+}
+
 /// Prints a warning on stderr, prefixed with the tool's name.
 pub fn warn(tool: &str, msg: &str) {
     eprintln!("{tool}: warning: {msg}");

@@ -285,10 +285,7 @@ pub fn sensor_params(args: &Args) -> Result<SensorParams> {
                     args.sensor
                 )));
             }
-            let mut text = String::new();
-            super::open(path)?
-                .read_to_string(&mut text)
-                .map_err(|e| Error::io(format!("reading {}", path.display()), e))?;
+            let text = super::read_text(path)?;
             SensorParams::from_json(&text, &args.sensor)?
         }
     };
