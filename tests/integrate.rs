@@ -1,56 +1,52 @@
 //! `imu-integrate` and `imu-eval`: an ideal sensor integrates back to the truth, and
 //! the evaluation measures what it should.
 
-use std::process::Command;
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::run;
+use serde_json::Value;
+
+const SIM: &str = env!("CARGO_BIN_EXE_imu-sim");
+const DETECT: &str = env!("CARGO_BIN_EXE_imu-detect");
+const INTEGRATE: &str = env!("CARGO_BIN_EXE_imu-integrate");
+const EVAL: &str = env!("CARGO_BIN_EXE_imu-eval");
 
 static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
-fn temp(name: &str) -> std::path::PathBuf {
+fn temp(name: &str) -> PathBuf {
     let k = CALLS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
     let dir = std::env::temp_dir().join(format!("imukit-integrate-{}-{k}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     dir.join(name)
 }
 
-fn eval_of(motion: &[&str], integrate: &[&str], eval: &[&str]) -> serde_json::Value {
+/// Simulates `motion` (imu-sim's arguments); returns the truth file and the data.
+fn simulate(motion: &[&str]) -> (PathBuf, Vec<u8>) {
     let truth = temp("truth.csv");
-    let data = temp("data.csv");
-    let traj = temp("traj.csv");
-    let mut sim_args = motion.to_vec();
-    sim_args.extend([
-        "--truth",
-        truth.to_str().unwrap(),
-        "-o",
-        data.to_str().unwrap(),
-    ]);
-    assert!(
-        Command::new(env!("CARGO_BIN_EXE_imu-sim"))
-            .args(&sim_args)
-            .status()
-            .unwrap()
-            .success()
-    );
-    let mut i_args = integrate.to_vec();
-    i_args.extend([data.to_str().unwrap(), "-o", traj.to_str().unwrap()]);
-    assert!(
-        Command::new(env!("CARGO_BIN_EXE_imu-integrate"))
-            .args(&i_args)
-            .status()
-            .unwrap()
-            .success()
-    );
-    let mut e_args = eval.to_vec();
-    e_args.extend([truth.to_str().unwrap(), traj.to_str().unwrap()]);
-    let out = Command::new(env!("CARGO_BIN_EXE_imu-eval"))
-        .args(&e_args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    let mut args = motion.to_vec();
+    args.extend(["--truth", truth.to_str().unwrap()]);
+    let data = run(SIM, &args, None);
+    (truth, data)
+}
+
+/// imu-eval's report of trajectory `traj` against `truth`.
+fn eval(truth: &Path, traj: &[u8], extra: &[&str]) -> Value {
+    let mut args = extra.to_vec();
+    args.push(truth.to_str().unwrap());
+    serde_json::from_slice(&run(EVAL, &args, Some(traj))).unwrap()
+}
+
+fn eval_of(motion: &[&str], integrate: &[&str], extra: &[&str]) -> Value {
+    let (truth, data) = simulate(motion);
+    eval(&truth, &run(INTEGRATE, integrate, Some(&data)), extra)
+}
+
+fn num(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} missing in {v}"))
 }
 
 #[test]
@@ -89,4 +85,261 @@ fn eval_reports_distances_and_aligns_by_yaw() {
     let s = eval_of(&["square", "--sensor", "ideal"], &[], &[]);
     assert!((s["path_length"].as_f64().unwrap() - 2.4).abs() < 1e-3);
     assert!(s["closing_error"].as_f64().unwrap() < 1e-3);
+}
+
+/// The last data row of a CSV table as a map from column to value.
+fn last_row(table: &[u8]) -> std::collections::HashMap<String, f64> {
+    let text = std::str::from_utf8(table).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let last = text.lines().last().unwrap();
+    header
+        .iter()
+        .zip(last.split(','))
+        .filter_map(|(h, v)| Some((h.to_string(), v.parse().ok()?)))
+        .collect()
+}
+
+const CALIBRATED: [&str; 2] = ["--sensor", "mpu9250-calibrated"];
+
+#[test]
+fn zero_velocity_updates_hold_the_square_to_the_noise_floor() {
+    // The thesis's square (0.6 m, 1 s pauses) at 200 Hz: aided detection, filter and
+    // smoother. A reference error-state filter reaches ~1 cm final, 0.6-1.3 cm RMSE.
+    for seed in ["1", "2", "3"] {
+        let mut motion = vec!["--seed", seed];
+        motion.extend(CALIBRATED);
+        motion.push("square");
+        let (truth, data) = simulate(&motion);
+        let labelled = run(
+            DETECT,
+            &["--detector", "aided", "--window", "0.2"],
+            Some(&data),
+        );
+        let smoothed = run(INTEGRATE, &["--zupt", "--smooth"], Some(&labelled));
+        let ours = eval(&truth, &smoothed, &[]);
+        let thesis = eval(
+            &truth,
+            &run(INTEGRATE, &["--method", "thesis", "--2d"], Some(&data)),
+            &[],
+        );
+        let (final_error, rmse) = (num(&ours, "final_error"), num(&ours, "rmse"));
+        eprintln!(
+            "square seed {seed}: --zupt --smooth final {final_error:.4} m, RMSE {rmse:.4} m; \
+             the thesis's pipeline final {:.3} m, RMSE {:.3} m",
+            num(&thesis, "final_error"),
+            num(&thesis, "rmse")
+        );
+        assert!(final_error < 0.02, "seed {seed}: {ours}");
+        assert!(rmse < 0.02, "seed {seed}: {ours}");
+        assert!(num(&thesis, "rmse") > 5.0 * rmse);
+        // The smoother cannot change the last state: it is the filter's.
+        let filtered = run(INTEGRATE, &["--zupt"], Some(&labelled));
+        let (a, b) = (last_row(&filtered), last_row(&smoothed));
+        for k in ["px", "py", "pz", "vx", "vy", "vz", "qw", "qx", "qy", "qz"] {
+            assert_eq!(a[k], b[k], "{k}");
+        }
+    }
+}
+
+#[test]
+fn the_circle_between_two_rests_stays_within_eight_centimetres() {
+    // Radius 0.22 m on a turntable, 10 s of motion between the rests at start and end;
+    // the built-in detector labels the rests.
+    for seed in ["1", "2"] {
+        let mut motion = vec!["--seed", seed];
+        motion.extend(CALIBRATED);
+        motion.push("circle");
+        let (truth, data) = simulate(&motion);
+        let r = eval(
+            &truth,
+            &run(INTEGRATE, &["--zupt", "--smooth"], Some(&data)),
+            &[],
+        );
+        eprintln!("circle seed {seed}: RMSE {:.4} m", num(&r, "rmse"));
+        assert!(num(&r, "rmse") < 0.08, "seed {seed}: {r}");
+    }
+}
+
+#[test]
+fn a_fifty_step_walk_ends_within_one_percent_of_its_length() {
+    let mut motion = vec!["--seed", "1"];
+    motion.extend(CALIBRATED);
+    motion.extend(["walk", "--steps", "50"]);
+    let (truth, data) = simulate(&motion);
+    let labelled = run(DETECT, &["--preset", "foot"], Some(&data));
+    let r = eval(&truth, &run(INTEGRATE, &["--zupt"], Some(&labelled)), &[]);
+    eprintln!(
+        "walk, 50 steps: final error {:.3} m, {:.2} % of {:.1} m",
+        num(&r, "final_error"),
+        num(&r, "final_error_pct"),
+        num(&r, "path_length")
+    );
+    assert!(num(&r, "path_length") > 34.0);
+    assert!(num(&r, "final_error_pct") < 1.0, "{r}");
+}
+
+#[test]
+fn the_real_closed_walk_ends_near_its_start() {
+    // x-io's Gait-Tracking recording: a foot-mounted loop of ~25 m that ends where it
+    // started. Their Fusion + zero-velocity pipeline ends 82 mm away.
+    let Some(path) = common::shared("gait-tracking/short_walk.csv") else {
+        return;
+    };
+    let data = run(
+        env!("CARGO_BIN_EXE_imu-capture"),
+        &["-q", "--dedup", path.to_str().unwrap()],
+        None,
+    );
+    let labelled = run(DETECT, &["--preset", "foot"], Some(&data));
+    let displacement = |args: &[&str]| {
+        let r = last_row(&run(INTEGRATE, args, Some(&labelled)));
+        (r["px"].powi(2) + r["py"].powi(2) + r["pz"].powi(2)).sqrt()
+    };
+    let level = displacement(&["--zupt", "--smooth", "--level"]);
+    let free = displacement(&["--zupt", "--smooth"]);
+    eprintln!("short_walk: final displacement {level:.3} m with --level, {free:.3} m without");
+    assert!(level < 0.082, "{level} m");
+    assert!(free > level);
+}
+
+/// The mpu9250-calibrated sensor without its fixed errors: white noise, Gauss–Markov
+/// and random-walk biases, quantisation — the errors the filter models.
+fn modelled_sensor() -> PathBuf {
+    let params = temp("params.json");
+    run(
+        SIM,
+        &[
+            "--sensor",
+            "mpu9250-calibrated",
+            "--params",
+            params.to_str().unwrap(),
+            "static",
+            "--duration",
+            "0.1",
+        ],
+        None,
+    );
+    let mut p: Value = serde_json::from_str(&std::fs::read_to_string(&params).unwrap()).unwrap();
+    for triad in ["accel", "gyro"] {
+        p[triad]["S"] = serde_json::json!([[1, 0, 0], [0, 1, 0], [0, 0, 1]]);
+        p[triad]["O"] = serde_json::json!([0, 0, 0]);
+    }
+    p.as_object_mut().unwrap().remove("simulation");
+    std::fs::write(&params, p.to_string()).unwrap();
+    params
+}
+
+/// The data with the truth's `still` column, so that the test is of the filter alone.
+fn with_true_rests(data: &[u8], truth: &Path) -> Vec<u8> {
+    let truth = std::fs::read_to_string(truth).unwrap();
+    let mut lines = truth.lines();
+    let col = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .position(|h| h == "still")
+        .unwrap();
+    let mut out = String::new();
+    let text = std::str::from_utf8(data).unwrap();
+    for (k, (row, t)) in text
+        .lines()
+        .zip(std::iter::once("").chain(lines))
+        .enumerate()
+    {
+        out.push_str(row);
+        out.push(',');
+        out.push_str(if k == 0 {
+            "still"
+        } else {
+            t.split(',').nth(col).unwrap()
+        });
+        out.push('\n');
+    }
+    out.into_bytes()
+}
+
+#[test]
+fn the_reported_standard_deviations_match_the_errors() {
+    // NEES over 30 seeds of the square, at instants in motion (3, 6.5, 9.5, 12.5 s):
+    // Σ e²/σ² over the three axes has expectation 3 when --sd is the error's σ. The
+    // zero-velocity pseudo-measurement is exact here (the truth's rests), so its σ is
+    // set small; the sensor's σ and bias model are the simulated ones.
+    let sensor = modelled_sensor();
+    let seeds = 30;
+    let rows = [600usize, 1300, 1900, 2500];
+    let mut nees = [[0.0f64; 4]; 2];
+    for mode in [0, 1] {
+        for seed in 1..=seeds {
+            let seed = seed.to_string();
+            let (truth, data) = simulate(&[
+                "--seed",
+                &seed,
+                "--sensor",
+                sensor.to_str().unwrap(),
+                "square",
+            ]);
+            let mut args = vec![
+                "--zupt",
+                "--sd",
+                "--zupt-sd",
+                "0.001",
+                "--sigma-a",
+                "0.0416",
+                "--sigma-g",
+                "0.00247",
+                "--accel-bias-sd",
+                "0.001",
+            ];
+            if mode == 1 {
+                args.push("--smooth");
+            }
+            let est = run(INTEGRATE, &args, Some(&with_true_rests(&data, &truth)));
+            let est = String::from_utf8(est).unwrap();
+            let truth = std::fs::read_to_string(&truth).unwrap();
+            let parse = |text: &str| -> (Vec<String>, Vec<Vec<f64>>) {
+                let mut l = text.lines();
+                let h = l.next().unwrap().split(',').map(String::from).collect();
+                (
+                    h,
+                    l.map(|r| r.split(',').map(|v| v.parse().unwrap()).collect())
+                        .collect(),
+                )
+            };
+            let (eh, e) = parse(&est);
+            let (th, t) = parse(&truth);
+            let at = |h: &[String], name: &str| h.iter().position(|x| x == name).unwrap();
+            for (i, &row) in rows.iter().enumerate() {
+                for axis in ["px", "py", "pz"] {
+                    let err = e[row][at(&eh, axis)] - t[row][at(&th, axis)];
+                    let sd = e[row][at(&eh, &format!("{axis}_sd"))];
+                    nees[mode][i] += err * err / (sd * sd) / (3.0 * seeds as f64);
+                }
+            }
+        }
+    }
+    eprintln!(
+        "NEES/3 of position, filter {:?}, smoother {:?}",
+        nees[0], nees[1]
+    );
+    for per_mode in nees {
+        for v in per_mode {
+            assert!((0.5..2.0).contains(&v), "{nees:?}");
+        }
+    }
+}
+
+#[test]
+fn aiding_options_are_checked() {
+    let out = std::process::Command::new(INTEGRATE)
+        .args(["--smooth"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let out = std::process::Command::new(INTEGRATE)
+        .args(["--zupt", "--2d"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
 }

@@ -100,6 +100,11 @@ const READERS: &[(&str, &str, &[&str])] = &[
     ),
     ("imu-detect", env!("CARGO_BIN_EXE_imu-detect"), &[]),
     ("imu-integrate", env!("CARGO_BIN_EXE_imu-integrate"), &[]),
+    (
+        "imu-integrate",
+        env!("CARGO_BIN_EXE_imu-integrate"),
+        &["--zupt", "--smooth", "--sd"],
+    ),
 ];
 
 #[test]

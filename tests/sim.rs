@@ -6,6 +6,7 @@ use std::process::Command;
 use clap::Parser;
 use imukit::capture::{AccelRange, GyroRange};
 use imukit::cli::sim::{Args, build_motion};
+use imukit::nav::strapdown::{Knot, State, advance};
 use imukit::sim::Simulator;
 use imukit::sim::kinematics::Kinematics;
 use imukit::sim::motions::Motion;
@@ -75,28 +76,30 @@ fn velocity_acceleration_and_rate_are_the_derivatives_of_the_truth() {
     }
 }
 
-/// A plain strapdown: attitude by the exponential map of the mean rate over each
-/// interval, specific force rotated to the navigation frame, gravity removed,
-/// trapezoidal velocity and position.
+/// The library's strapdown step ([`advance`], third order) from the true initial state.
 fn strapdown(
     samples: &[(f64, Vector3<f64>, Vector3<f64>)],
     start: &Kinematics,
 ) -> Vec<Vector3<f64>> {
-    let gravity = Vector3::new(0.0, 0.0, -G);
-    let mut q = start.q;
-    let mut v = start.v;
-    let mut p = start.p;
-    let mut out = vec![p];
-    let mut a_prev = q * samples[0].1 + gravity;
-    for w in samples.windows(2) {
-        let dt = w[1].0 - w[0].0;
-        let rate = (w[0].2 + w[1].2) * 0.5;
-        q *= UnitQuaternion::from_scaled_axis(rate * dt);
-        let a = q * w[1].1 + gravity;
-        p += v * dt + (a_prev * 2.0 + a) * (dt * dt / 6.0);
-        v += (a_prev + a) * (dt * 0.5);
-        a_prev = a;
-        out.push(p);
+    let nav = |q: &UnitQuaternion<f64>, f: &Vector3<f64>| q * f - Vector3::new(0.0, 0.0, G);
+    let mut s = State {
+        q: start.q,
+        v: start.v,
+        p: start.p,
+    };
+    let (t0, f0, w0) = samples[0];
+    let mut knots = vec![Knot {
+        t: t0,
+        w: w0,
+        a: nav(&s.q, &f0),
+    }];
+    let mut out = vec![s.p];
+    for &(t, f, w) in &samples[1..] {
+        let n = knots.len();
+        let before = (n > 1).then(|| knots[n - 2]);
+        let k = advance(&mut s, before.as_ref(), &knots[n - 1], t, w, &f, nav);
+        knots.push(k);
+        out.push(s.p);
     }
     out
 }
@@ -134,16 +137,17 @@ fn an_ideal_sensor_integrates_back_to_the_truth() {
         let e = max_position_error(name, 200.0);
         assert!(e < 1e-3, "{name}: max position error {e} m");
     }
-    // The walk's swings rotate the foot at up to ~9 rad/s while it accelerates at ~3 g:
-    // a second-order strapdown leaves a sculling error there that falls as dt²
-    // (measured over 10 steps, 7 m: 54 mm at 200 Hz, 14 mm at 400 Hz, 3.4 mm at 800 Hz).
-    // Without the pitch the walk integrates back to 0.14 mm at 200 Hz.
+    // The walk's swings rotate the foot at up to ~9 rad/s while it accelerates at ~3 g.
+    // A second-order strapdown's attitude error within a step follows ω̇ (h²ω̇/12) and
+    // correlates with the specific force, 54 mm over 10 steps (7 m) at 200 Hz; the
+    // third-order scheme leaves 2.9 mm at 200 Hz and falls as h³.
     let e200 = max_position_error("walk --steps 10", 200.0);
     let e400 = max_position_error("walk --steps 10", 400.0);
-    assert!(e400 < 0.02, "walk at 400 Hz: {e400} m");
+    eprintln!("walk, 10 steps: {e200} m at 200 Hz, {e400} m at 400 Hz");
+    assert!(e200 < 0.005, "walk at 200 Hz: {e200} m");
     assert!(
-        (3.5..4.5).contains(&(e200 / e400)),
-        "not second order: {e200} / {e400}"
+        (6.0..10.0).contains(&(e200 / e400)),
+        "not third order: {e200} / {e400}"
     );
     assert!(max_position_error("walk --steps 10 --pitch 0", 200.0) < 1e-3);
 }

@@ -1,3 +1,7 @@
-//! Navigation: strapdown integration and levelling.
+//! Navigation: strapdown integration and levelling, the error-state Kalman filter with
+//! zero-velocity updates, and its smoother.
 
+pub mod eskf;
+pub mod smooth;
 pub mod strapdown;
+pub mod zupt;

@@ -1,6 +1,32 @@
-//! Helpers shared by the integration tests.
+//! Helpers shared by the integration tests (each test crate uses some of them).
+#![allow(dead_code)]
 
+use std::io::Write;
 use std::path::PathBuf;
+use std::process::{Command, Stdio};
+
+/// Runs `bin` with `args` and `input` on its stdin; returns its stdout, failing the
+/// test with its stderr when it does not succeed.
+pub fn run(bin: &str, args: &[&str], input: Option<&[u8]>) -> Vec<u8> {
+    let mut child = Command::new(bin)
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdin = child.stdin.take().unwrap();
+    let data = input.unwrap_or_default().to_vec();
+    let writer = std::thread::spawn(move || stdin.write_all(&data));
+    let out = child.wait_with_output().unwrap();
+    let _ = writer.join();
+    assert!(
+        out.status.success(),
+        "{bin} {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
 
 /// A file of the real recordings in `../shared/data`, or `None` (with a message) when
 /// that folder is absent: it is beside the checkout in CI, not on a user's machine.

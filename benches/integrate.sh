@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# One hour of a 200 Hz foot-mounted walk (720,000 rows) through imu-integrate: the
+# plain strapdown, the filter, and filter + smoother, with wall time and peak memory,
+# beside the canonical passthrough (imu-capture reading and writing the same file).
+# Aims: --zupt --smooth within 10x of the passthrough's time and under 1 GB.
+source "$(dirname "$0")/lib.sh"
+rows=${1:-720000}
+csv="$dir/walk-labelled-$rows.csv"
+if [ ! -s "$csv" ]; then
+  "$bin/imu-sim" walk --steps "$((rows / 212 + 10))" --sensor mpu9250-calibrated \
+    | head -n "$((rows + 1))" | "$bin/imu-detect" --preset foot > "$csv"
+fi
+# peak CMD... : peak resident memory (MB) of one run.
+peak() {
+  /usr/bin/time -o "$dir/mem.out" -f '%M' "$@" > /dev/null 2>&1
+  awk '{ printf "%.0f", $1 / 1024 }' "$dir/mem.out"
+}
+pass=$(best "$bin/imu-capture" -q --format csv "$csv")
+printf "passthrough                       %6.2f s %6s MB\n" "$pass" "$(peak "$bin/imu-capture" -q --format csv "$csv")"
+for mode in "" "--zupt" "--zupt --smooth" "--zupt --smooth --sd"; do
+  # shellcheck disable=SC2086
+  s=$(best "$bin/imu-integrate" $mode "$csv")
+  # shellcheck disable=SC2086
+  m=$(peak "$bin/imu-integrate" $mode "$csv")
+  awk -v d="imu-integrate $mode" -v s="$s" -v p="$pass" -v m="$m" \
+    'BEGIN { printf "%-33s %6.2f s %6s MB  %5.1fx the passthrough\n", d, s, m, s / p }'
+done

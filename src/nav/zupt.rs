@@ -1,0 +1,112 @@
+//! Zero-velocity aided navigation (OpenShoe; Skog et al., "Zero-velocity detection —
+//! an algorithm evaluation", IEEE TBME 2010): the error-state filter of [`super::eskf`]
+//! propagated by every sample and corrected wherever the sample is labelled still by
+//! pseudo-measurements — zero velocity, optionally zero angular rate, and optionally
+//! the flat-floor height of gaitmap's level-walking update.
+
+use nalgebra::Vector3;
+
+use super::eskf::{Filter, Mat15, Nominal, Transition, Vec15, idx};
+
+/// One input sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time, s.
+    pub t: f64,
+    /// Specific force, sensor frame, m/s².
+    pub f: Vector3<f64>,
+    /// Angular rate, sensor frame, rad/s.
+    pub w: Vector3<f64>,
+    /// True where the sensor is at rest.
+    pub still: bool,
+}
+
+/// The pseudo-measurements applied at rest, with their standard deviations.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aiding {
+    /// Zero velocity, σ in m/s.
+    pub zupt_sd: f64,
+    /// Zero angular rate (the gyro reads its bias), σ in rad/s; `None` to skip.
+    pub zaru_sd: Option<f64>,
+    /// Flat floor: the height at a rest equals the previous rest's, σ in m; `None` to skip.
+    pub level_sd: Option<f64>,
+}
+
+/// What one sample did to the filter, for the smoother.
+#[derive(Debug, Clone, Copy)]
+pub struct Step {
+    /// The interval's transition (none for the first sample).
+    pub transition: Option<Transition>,
+    /// The covariance after prediction, before any update (P⁻).
+    pub prior: Mat15,
+    /// The correction the updates injected (zero without update).
+    pub correction: Vec15,
+}
+
+/// The aided filter fed one sample at a time. Cloning it is a checkpoint: running the
+/// clone over the same samples reproduces the same numbers bit for bit.
+#[derive(Debug, Clone)]
+pub struct Tracker {
+    filter: Filter,
+    aiding: Aiding,
+    /// Height the flat-floor update holds a rest to, m.
+    floor: f64,
+    resting: bool,
+}
+
+impl Tracker {
+    /// A tracker over `filter` with the given aiding.
+    pub fn new(filter: Filter, aiding: Aiding) -> Tracker {
+        let floor = filter.x.nav.p.z;
+        Tracker {
+            filter,
+            aiding,
+            floor,
+            resting: false,
+        }
+    }
+
+    /// The nominal state after the last sample.
+    pub fn state(&self) -> &Nominal {
+        &self.filter.x
+    }
+
+    /// The error covariance after the last sample.
+    pub fn covariance(&self) -> &Mat15 {
+        &self.filter.cov
+    }
+
+    /// Takes one sample: predicts, then applies the rest's pseudo-measurements.
+    pub fn step(&mut self, s: &Sample) -> Step {
+        let transition = self.filter.predict(s.t, s.f, s.w);
+        let prior = self.filter.cov;
+        let mut correction = Vec15::zeros();
+        if s.still {
+            let mut rows: Vec<(usize, f64, f64)> = Vec::with_capacity(7);
+            let v = self.filter.x.nav.v;
+            let zupt_var = self.aiding.zupt_sd * self.aiding.zupt_sd;
+            for k in 0..3 {
+                rows.push((idx::V + k, -v[k], zupt_var));
+            }
+            if let (Some(sd), Some(w)) = (self.aiding.zaru_sd, self.filter.rate()) {
+                for k in 0..3 {
+                    // The gyro reads its bias: measured − nominal bias = the bias-free rate.
+                    rows.push((idx::BG + k, w[k], sd * sd));
+                }
+            }
+            if let Some(sd) = self.aiding.level_sd {
+                rows.push((idx::P + 2, self.floor - self.filter.x.nav.p.z, sd * sd));
+            }
+            correction = self.filter.observe(&rows);
+        } else if self.resting {
+            // A rest just ended: its height is the next rest's floor.
+            self.floor = self.filter.x.nav.p.z;
+        }
+        self.resting = s.still;
+        Step {
+            transition,
+            prior,
+            correction,
+        }
+    }
+}
