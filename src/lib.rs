@@ -14,6 +14,7 @@ pub mod error;
 pub mod est;
 pub mod eval;
 pub mod nav;
+pub mod network;
 pub mod noise;
 pub mod plot;
 pub mod schema;

@@ -47,7 +47,7 @@ fn multipos(params: SensorParams, seed: u64) -> Run {
         "--seed",
         &seed.to_string(),
     ]);
-    let motion = build_motion(&args.motion, seed).unwrap();
+    let motion = build_motion(args.motion.motion(), seed).unwrap();
     let mut run = Run {
         t: Vec::new(),
         cols: vec![Vec::new(); 6],

@@ -17,7 +17,7 @@ const G: f64 = 9.80665;
 
 fn motion(cmd: &str) -> Box<dyn Motion> {
     let args = Args::parse_from(format!("imu-sim {cmd}").split_whitespace());
-    build_motion(&args.motion, args.seed).unwrap()
+    build_motion(args.motion.motion(), args.seed).unwrap()
 }
 
 const MOTIONS: [&str; 6] = [

@@ -14,6 +14,7 @@ pub fn commands() -> Vec<clap::Command> {
         super::detect::Args::command(),
         super::integrate::Args::command(),
         super::eval::Args::command(),
+        super::fuse::Args::command(),
     ]
 }
 

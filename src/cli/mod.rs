@@ -9,6 +9,7 @@ pub mod capture;
 pub mod detect;
 pub mod est;
 pub mod eval;
+pub mod fuse;
 pub mod integrate;
 pub mod man;
 pub mod noise;
@@ -207,3 +208,76 @@ pub fn stderr_is_terminal() -> bool {
 
 /// Warnings of one kind are printed this many times, then only counted.
 pub const WARN_LIMIT: u64 = 10;
+
+/// The options that choose an IMU array (`imu-sim array`, `imu-fuse`, `imu-design`).
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct GeometryArgs {
+    /// The array: grid4x4x2, tetra, cube, line:N, point:N, or an imukit.array.v1 file.
+    #[arg(long, value_name = "PRESET|FILE")]
+    pub geometry: Option<String>,
+    /// Pitch (grid, line) or edge (tetra, cube) of a preset, m.
+    #[arg(long, value_name = "M")]
+    pub spacing: Option<f64>,
+    /// Use only these sensors (indices into the array, comma separated).
+    #[arg(long, value_name = "K,K,…", value_delimiter = ',')]
+    pub subset: Option<Vec<usize>>,
+    /// Body origin: `centroid` (of the sensors used) or x,y,z in m.
+    #[arg(long, value_name = "centroid|X,Y,Z", allow_hyphen_values = true)]
+    pub origin: Option<String>,
+}
+
+impl GeometryArgs {
+    /// The array and, per sensor used, its index in the full array (its column `ax.k`);
+    /// `None` when no `--geometry` was given.
+    pub fn load(&self) -> Result<Option<(crate::network::geometry::Geometry, Vec<usize>)>> {
+        use crate::network::geometry::Geometry;
+        let Some(name) = &self.geometry else {
+            return Ok(None);
+        };
+        if let Some(s) = self.spacing
+            && !(s.is_finite() && s > 0.0)
+        {
+            return Err(Error::usage(format!("--spacing must be positive, not {s}")));
+        }
+        let path = Path::new(name);
+        let full = if path.exists() && !name.starts_with("point:") && !name.starts_with("line:") {
+            Geometry::from_json(&read_text(path)?, name)?
+        } else {
+            Geometry::preset(name, self.spacing)?
+        };
+        let ids: Vec<usize> = match &self.subset {
+            Some(ids) => ids.clone(),
+            None => (0..full.len()).collect(),
+        };
+        let mut g = full.subset(&ids)?;
+        match self.origin.as_deref() {
+            None => {}
+            Some("centroid") => g = g.with_origin(&g.centroid()),
+            Some(text) => {
+                let v: Vec<f64> = text
+                    .split(',')
+                    .map(|s| s.trim().parse::<f64>())
+                    .collect::<std::result::Result<_, _>>()
+                    .ok()
+                    .filter(|v: &Vec<f64>| v.len() == 3 && v.iter().all(|x| x.is_finite()))
+                    .ok_or_else(|| {
+                        Error::usage(format!(
+                            "--origin takes centroid or x,y,z in m, not {text:?}"
+                        ))
+                    })?;
+                g = g.with_origin(&nalgebra::Vector3::new(v[0], v[1], v[2]));
+            }
+        }
+        Ok(Some((g, ids)))
+    }
+
+    /// [`GeometryArgs::load`] for tools that need an array.
+    pub fn require(&self) -> Result<(crate::network::geometry::Geometry, Vec<usize>)> {
+        self.load()?.ok_or_else(|| {
+            Error::usage(format!(
+                "--geometry is needed: {}",
+                crate::network::geometry::PRESETS
+            ))
+        })
+    }
+}

@@ -11,6 +11,7 @@ use super::{Tool, progress};
 use crate::capture::{AccelRange, GyroRange, arduino};
 use crate::error::{Error, Result};
 use crate::schema;
+use crate::sim::array::ArraySimulator;
 use crate::sim::kinematics::from_euler;
 use crate::sim::motions::{self, Motion, Waypoint, walk::WalkParams};
 use crate::sim::sensor::{Preset, SensorParams};
@@ -41,6 +42,37 @@ pub enum SimFormat {
     Si,
     /// The thesis's Arduino log: `ax ay az gx gy gz dt` in counts and ms.
     Arduino7,
+}
+
+/// What `imu-sim` simulates: one sensor on a motion, or an array of them.
+#[derive(Debug, Clone, Subcommand)]
+pub enum SimCommand {
+    #[command(flatten)]
+    Single(MotionArgs),
+    /// An IMU array on a rigid body: every sensor of --geometry on the motion that
+    /// follows, each with its own error draw; one wide table ax.0…gz.(N−1) (DESIGN's
+    /// <col>.<k>), the truth for the body origin. Sampled at the nominal rate (no jitter).
+    Array {
+        #[command(flatten)]
+        geometry: super::GeometryArgs,
+        /// Share one bias among all sensors (the preset's offsets and bias processes, in
+        /// the body frame); each sensor keeps its white noise. Default: each sensor draws
+        /// its own offsets (the preset's per axis times a standard normal) and biases.
+        #[arg(long)]
+        common_bias: bool,
+        /// The motion of the body.
+        #[command(subcommand)]
+        motion: MotionArgs,
+    },
+}
+
+impl SimCommand {
+    /// The motion, of the single sensor or of the array's body.
+    pub fn motion(&self) -> &MotionArgs {
+        match self {
+            SimCommand::Single(m) | SimCommand::Array { motion: m, .. } => m,
+        }
+    }
 }
 
 /// The motions `imu-sim` knows.
@@ -175,7 +207,7 @@ pub enum MotionArgs {
 pub struct Args {
     /// The motion.
     #[command(subcommand)]
-    pub motion: MotionArgs,
+    pub motion: SimCommand,
     /// Sample rate, Hz.
     #[arg(long, global = true, default_value_t = 200.0)]
     pub rate: f64,
@@ -257,7 +289,7 @@ fn non_negative(v: f64, what: &str) -> Result<f64> {
 
 /// The ranges: given, or the motion's defaults.
 fn ranges(args: &Args) -> (AccelRange, GyroRange) {
-    let walk = matches!(args.motion, MotionArgs::Walk { .. });
+    let walk = matches!(args.motion.motion(), MotionArgs::Walk { .. });
     (
         args.accel_range.unwrap_or(if walk {
             AccelRange::G16
@@ -430,8 +462,17 @@ pub const TRUTH_COLUMNS: [&str; 18] = [
 ];
 
 fn write_truth_row(w: &mut TableWriter<impl Write>, s: &Sample) -> Result<()> {
-    let k = &s.truth;
-    w.f64(s.t);
+    write_truth(w, s.t, &s.truth, &s.f)
+}
+
+/// One truth row: time, state, the true specific force `f` and rate (body frame).
+fn write_truth(
+    w: &mut TableWriter<impl Write>,
+    t: f64,
+    k: &crate::sim::kinematics::Kinematics,
+    f: &nalgebra::Vector3<f64>,
+) -> Result<()> {
+    w.f64(t);
     for v in [k.p, k.v] {
         for x in v.iter() {
             w.f64(*x);
@@ -442,7 +483,7 @@ fn write_truth_row(w: &mut TableWriter<impl Write>, s: &Sample) -> Result<()> {
         w.f64(x);
     }
     w.int(i64::from(k.still));
-    for x in s.f.iter().chain(k.w_b.iter()) {
+    for x in f.iter().chain(k.w_b.iter()) {
         w.f64(*x);
     }
     w.end_row()
@@ -461,7 +502,7 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
     positive(args.rate, "--rate")?;
     positive(args.g, "--g")?;
     let params = sensor_params(args)?;
-    let motion = build_motion(&args.motion, args.seed)?;
+    let motion = build_motion(args.motion.motion(), args.seed)?;
     let (ar, gr) = ranges(args);
     if let Some(path) = &args.params {
         let mut doc = serde_json::to_value(&params)?;
@@ -487,6 +528,26 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
         }
         None => None,
     };
+    if let SimCommand::Array {
+        geometry,
+        common_bias,
+        ..
+    } = &args.motion
+    {
+        let (geometry, _) = geometry.require()?;
+        if args.format != SimFormat::Si {
+            return Err(Error::usage("imu-sim array writes only --format si"));
+        }
+        let sim = ArraySimulator::new(
+            motion,
+            geometry,
+            &params,
+            args.rate,
+            args.seed,
+            *common_bias,
+        );
+        return write_array(args, sim, truth, output);
+    }
     let total = (motion.duration() * args.rate) as u64 + 1;
     let bar = progress::bar(total, NAME);
     let mut out = TableWriter::new(output, args.precision);
@@ -530,6 +591,38 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
         }
     }
     bar.finish_and_clear();
+    if let Some(mut w) = truth {
+        w.flush()?;
+    }
+    Ok(())
+}
+
+/// Writes an array simulation: t, then ax.k … gz.k for every sensor k.
+fn write_array(
+    args: &Args,
+    sim: ArraySimulator<Box<dyn Motion>>,
+    mut truth: Option<TableWriter<BufWriter<File>>>,
+    output: &mut dyn Write,
+) -> Result<()> {
+    let n = sim.len();
+    let mut names = vec![schema::T.to_string()];
+    for k in 0..n {
+        names.extend(schema::IMU6.iter().map(|c| schema::indexed(c, k)));
+    }
+    let mut out = TableWriter::new(output, args.precision);
+    out.header(&names)?;
+    for s in sim {
+        out.f64(s.t);
+        for r in &s.readings {
+            for v in r.si {
+                out.f64(v);
+            }
+        }
+        out.end_row()?;
+        if let Some(w) = truth.as_mut() {
+            write_truth(w, s.t, &s.truth, &s.f)?;
+        }
+    }
     if let Some(mut w) = truth {
         w.flush()?;
     }

@@ -5,6 +5,7 @@
 //! [`SensorModel`](sensor::SensorModel). Every random choice comes from one seed,
 //! in separate streams for the sensor noise, the clock and the motion.
 
+pub mod array;
 pub mod clock;
 pub mod kinematics;
 pub mod motions;

@@ -7,7 +7,7 @@
 pub mod columns;
 pub mod fastload;
 pub mod filter;
-mod number;
+pub mod number;
 mod reader;
 mod whitespace;
 mod writer;
