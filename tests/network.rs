@@ -121,3 +121,187 @@ fn on_the_32_imu_board_only_the_gyros_inform_the_rate() {
     assert!(off > 1.2, "{off}");
     assert!((centred - 1.0).abs() < 0.01, "{centred}");
 }
+
+mod common;
+
+fn design(args: &[&str]) -> serde_json::Value {
+    let mut a = args.to_vec();
+    a.push("--json");
+    serde_json::from_slice(&common::run(env!("CARGO_BIN_EXE_imu-design"), &a, None)).unwrap()
+}
+
+fn term(report: &serde_json::Value, name: &str) -> f64 {
+    report["terms"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["term"] == name)
+        .unwrap()["one"]
+        .as_f64()
+        .unwrap()
+}
+
+#[test]
+fn the_mpu9250_needs_about_175_sensors_for_a_centimetre_in_ten_seconds() {
+    let r = design(&["--horizon", "10", "--target-pos", "0.01"]);
+    let one = r["total_one"].as_f64().unwrap();
+    assert!((one - 0.132).abs() < 0.001, "{r}");
+    assert!((term(&r, "velocity_random_walk") - 0.054).abs() < 0.001);
+    assert!((term(&r, "angle_random_walk") - 0.121).abs() < 0.001);
+    let n = r["smallest_n"].as_u64().unwrap();
+    assert!((170..=180).contains(&n), "N = {n}");
+    assert!(r["total_array"].as_f64().unwrap() <= 0.01);
+    // A shared bias of 3 mg cannot be averaged away: no N meets 5 cm, and the advice
+    // names a horizon that would.
+    let r = design(&[
+        "--horizon",
+        "10",
+        "--target-pos",
+        "0.05",
+        "--ba",
+        "0.03",
+        "--shared-bias",
+    ]);
+    assert!(r["smallest_n"].is_null(), "{r}");
+    let t = r["advice"]["longest_horizon_s"].as_f64().unwrap();
+    let shorter = design(&[
+        "--horizon",
+        &t.to_string(),
+        "--target-pos",
+        "0.05",
+        "--ba",
+        "0.03",
+        "--shared-bias",
+    ]);
+    assert!(shorter["smallest_n"].as_u64().is_some(), "{shorter}");
+}
+
+#[test]
+fn each_error_term_agrees_with_free_inertial_monte_carlo() {
+    // One term at a time, one sensor, 10 s at 100 Hz, 300 runs (600 pooled x/y errors:
+    // the RMS has a relative σ of ~3 %, so 10 % is three of them).
+    let cases: [(&str, &str, &str); 6] = [
+        ("velocity_random_walk", "--na", "0.003"),
+        ("angle_random_walk", "--ng", "0.00017"),
+        ("accel_bias", "--ba", "0.003"),
+        ("gyro_bias", "--bg", "0.0001"),
+        ("accel_rate_random_walk", "--ka", "0.0001"),
+        ("gyro_rate_random_walk", "--kg", "0.00001"),
+    ];
+    for (name, flag, value) in cases {
+        let mut args = vec!["--horizon", "10", "--rate", "100", "-n", "1", "--mc", "300"];
+        for white in ["--na", "--ng"] {
+            if white != flag {
+                args.extend([white, "0"]);
+            }
+        }
+        args.extend([flag, value]);
+        let r = design(&args);
+        let predicted = term(&r, name);
+        let ratio = r["mc"]["ratio"].as_f64().unwrap();
+        eprintln!("{name}: predicted {predicted:.4e} m, observed / predicted {ratio:.3}");
+        assert!(predicted > 0.0);
+        assert!((0.9..1.1).contains(&ratio), "{name}: {r}");
+    }
+}
+
+#[test]
+fn the_monte_carlo_check_of_an_array_is_within_twenty_percent() {
+    // 16 sensors with every term, independent biases.
+    let r = design(&[
+        "--horizon",
+        "5",
+        "--rate",
+        "100",
+        "-n",
+        "16",
+        "--mc",
+        "60",
+        "--ka",
+        "1e-4",
+        "--kg",
+        "1e-5",
+        "--ba",
+        "0.003",
+        "--bg",
+        "5e-5",
+    ]);
+    let ratio = r["mc"]["ratio"].as_f64().unwrap();
+    eprintln!("16 sensors: observed / predicted {ratio:.3}");
+    assert!((0.8..1.2).contains(&ratio), "{r}");
+    // The same biases shared do not average: the prediction is larger, and so is the
+    // observation.
+    let shared = design(&[
+        "--horizon",
+        "5",
+        "--rate",
+        "100",
+        "-n",
+        "16",
+        "--mc",
+        "60",
+        "--ka",
+        "1e-4",
+        "--kg",
+        "1e-5",
+        "--ba",
+        "0.003",
+        "--bg",
+        "5e-5",
+        "--shared-bias",
+    ]);
+    let ratio = shared["mc"]["ratio"].as_f64().unwrap();
+    assert!((0.8..1.2).contains(&ratio), "{shared}");
+    assert!(
+        shared["mc"]["observed"].as_f64().unwrap() > 2.0 * r["mc"]["observed"].as_f64().unwrap()
+    );
+}
+
+#[test]
+fn the_design_bound_of_the_board_is_the_gyro_average() {
+    let r = design(&["--geometry", "grid4x4x2", "--omega", "0,0,35"]);
+    let c = &r["crlb"];
+    let avg = c["w_sd_gyro_average"].as_f64().unwrap();
+    for v in c["w_sd"].as_array().unwrap() {
+        assert!((v.as_f64().unwrap() / avg - 1.0).abs() < 0.01, "{c}");
+    }
+}
+
+#[test]
+fn a_simulated_array_fuses_into_one_better_imu() {
+    // 32 sensors at rest: the fused rate's scatter is σ_g/√32, as imu-fuse's --sd says.
+    let array = common::run(
+        env!("CARGO_BIN_EXE_imu-sim"),
+        &[
+            "--sensor",
+            "mpu9250-calibrated",
+            "array",
+            "--geometry",
+            "grid4x4x2",
+            "static",
+            "--duration",
+            "20",
+        ],
+        None,
+    );
+    let fused = common::run(
+        env!("CARGO_BIN_EXE_imu-fuse"),
+        &["--geometry", "grid4x4x2", "--sd"],
+        Some(&array),
+    );
+    let text = String::from_utf8(fused).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let col = |n: &str| header.iter().position(|h| *h == n).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let gz: Vec<f64> = rows.iter().map(|r| r[col("gz")]).collect();
+    let mean = gz.iter().sum::<f64>() / gz.len() as f64;
+    let sd = (gz.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (gz.len() - 1) as f64).sqrt();
+    let bound = rows[0][col("gz_sd")];
+    eprintln!("fused gz: scatter {sd:.4e}, bound {bound:.4e}");
+    assert!((sd / bound - 1.0).abs() < 0.1, "{sd} vs {bound}");
+    assert!((bound / (SIGMA_G / 32f64.sqrt()) - 1.0).abs() < 0.01);
+}

@@ -105,6 +105,11 @@ const READERS: &[(&str, &str, &[&str])] = &[
         env!("CARGO_BIN_EXE_imu-integrate"),
         &["--zupt", "--smooth", "--sd"],
     ),
+    (
+        "imu-fuse",
+        env!("CARGO_BIN_EXE_imu-fuse"),
+        &["--geometry", "tetra", "--sd"],
+    ),
 ];
 
 #[test]

@@ -143,18 +143,18 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         let noise = noise.as_ref().expect("set above");
         for record in held.drain(..) {
             let row = read_sensors(&r, &record, &cols, args, &geometry, &mut y, &mut dropped)?;
-            write_fused(&mut w, &record, &keep, &geometry, noise, &row, args.sd)?;
+            write_fused(&mut w, &record, &keep, &geometry, noise, row, args.sd)?;
         }
         let record = r.record().clone();
         let row = read_sensors(&r, &record, &cols, args, &geometry, &mut y, &mut dropped)?;
-        write_fused(&mut w, &record, &keep, &geometry, noise, &row, args.sd)?;
+        write_fused(&mut w, &record, &keep, &geometry, noise, row, args.sd)?;
     }
     if !held.is_empty() {
         // A single row: the datasheet σ at 200 Hz.
         let noise = sensor_noise(&sigmas, &ids, 200.0);
         for record in held.drain(..) {
             let row = read_sensors(&r, &record, &cols, args, &geometry, &mut y, &mut dropped)?;
-            write_fused(&mut w, &record, &keep, &geometry, &noise, &row, args.sd)?;
+            write_fused(&mut w, &record, &keep, &geometry, &noise, row, args.sd)?;
         }
     }
     if dropped > 0 {

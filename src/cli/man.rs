@@ -15,6 +15,7 @@ pub fn commands() -> Vec<clap::Command> {
         super::integrate::Args::command(),
         super::eval::Args::command(),
         super::fuse::Args::command(),
+        super::design::Args::command(),
     ]
 }
 

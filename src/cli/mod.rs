@@ -6,6 +6,7 @@
 
 pub mod calib;
 pub mod capture;
+pub mod design;
 pub mod detect;
 pub mod est;
 pub mod eval;

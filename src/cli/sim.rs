@@ -55,9 +55,10 @@ pub enum SimCommand {
     Array {
         #[command(flatten)]
         geometry: super::GeometryArgs,
-        /// Share one bias among all sensors (the preset's offsets and bias processes, in
-        /// the body frame); each sensor keeps its white noise. Default: each sensor draws
-        /// its own offsets (the preset's per axis times a standard normal) and biases.
+        /// Share one bias among all sensors (the preset's offsets and Gauss–Markov bias, in
+        /// the body frame); each sensor keeps its white noise and bias random walk.
+        /// Default: each sensor draws its own offsets (the preset's per axis times a
+        /// standard normal) and biases.
         #[arg(long)]
         common_bias: bool,
         /// The motion of the body.

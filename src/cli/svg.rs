@@ -45,6 +45,9 @@ pub enum Kind {
     Psd,
     /// `imu-noise allan` output, log–log, with bounds and fitted lines when present.
     Allan,
+    /// Any table, log–log: the first column against the others (or --columns), e.g.
+    /// `imu-design --sweep n`.
+    Loglog,
 }
 
 /// Draw any imukit CSV as a clean SVG on stdout.
@@ -78,6 +81,9 @@ pub struct Args {
     /// A reference trajectory drawn under the others (e.g. imu-sim --truth).
     #[arg(long, value_name = "FILE")]
     pub overlay: Option<PathBuf>,
+    /// Label of the vertical axis (loglog).
+    #[arg(long, value_name = "TEXT")]
+    pub ylabel: Option<String>,
     /// Title.
     #[arg(long)]
     pub title: Option<String>,
@@ -191,6 +197,20 @@ fn select(args: &Args, kind: Kind, headers: &[String]) -> Result<Vec<String>> {
             cols.iter()
                 .flat_map(|c| [format!("x_{c}"), format!("count_{c}"), format!("gauss_{c}")])
                 .collect()
+        }
+        Kind::Loglog => {
+            let first = headers
+                .first()
+                .cloned()
+                .ok_or_else(|| Error::input("a table without columns"))?;
+            let mut w = vec![first.clone()];
+            match &args.columns {
+                Some(c) => w.extend(c.iter().filter(|c| **c != first).cloned()),
+                None => w.extend(headers.iter().skip(1).cloned()),
+            }
+            let refs: Vec<&str> = w.iter().map(String::as_str).collect();
+            need(kind, &refs, headers)?;
+            w
         }
         Kind::Acf | Kind::Psd | Kind::Allan => {
             let (x, prefix) = match kind {
@@ -321,6 +341,20 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             plot::histogram(&panels, &fig)?
         }
         Kind::Acf | Kind::Psd | Kind::Allan => line_figure(kind, &tables[0], &fig)?,
+        Kind::Loglog => {
+            let t = &tables[0];
+            let ys: Vec<&Column> = t.columns.iter().skip(1).collect();
+            let spec = Lines {
+                x: &t.columns[0],
+                bands: vec![None; ys.len()],
+                fits: vec![None; ys.len()],
+                y: ys,
+                plus_minus: None,
+                log: true,
+                y_label: args.ylabel.clone().unwrap_or_else(|| "value".into()),
+            };
+            plot::lines(&spec, &fig)?
+        }
     };
     output
         .write_all(svg.as_bytes())

@@ -10,7 +10,7 @@
 //! Averaging N sensors divides the white and random-walk terms by √N; a bias shared by
 //! all sensors does not average away.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The noise model of one sensor (densities and residual biases).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -32,7 +32,7 @@ pub struct NoiseModel {
 }
 
 /// The error terms, in the order of [`Term::ALL`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Term {
     /// Accelerometer white noise.

@@ -206,6 +206,21 @@ pub fn fuse(geometry: &Geometry, noise: &Noise, y: &Readings) -> Option<Estimate
     if wn == 0.0 || sn == 0.0 {
         return None;
     }
+    if geometry.radius() == 0.0 {
+        // Co-located sensors: the ML estimate is the weighted mean; ω̇ is unobservable.
+        let mut crlb = Mat9::zeros();
+        for i in 0..3 {
+            crlb[(i, i)] = 1.0 / wn;
+            crlb[(3 + i, 3 + i)] = f64::INFINITY;
+            crlb[(6 + i, 6 + i)] = 1.0 / sn;
+        }
+        return Some(Estimate {
+            w: wsum / wn,
+            dw: Vector3::zeros(),
+            s: ssum / sn,
+            crlb,
+        });
+    }
     let mut theta = Vec9::zeros();
     theta.fixed_rows_mut::<3>(0).copy_from(&(wsum / wn));
     theta.fixed_rows_mut::<3>(6).copy_from(&(ssum / sn));

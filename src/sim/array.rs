@@ -51,9 +51,9 @@ fn drawn(o: [f64; 3], rng: &mut ChaCha8Rng) -> [f64; 3] {
 impl<M: Motion> ArraySimulator<M> {
     /// Every sensor of `geometry` with `params`. Independently (the default), each draws
     /// its own offsets (the preset's per axis times a standard normal) and its own bias
-    /// processes. With `common_bias`, the sensors keep only white noise and scale
-    /// errors, and one bias — the preset's offsets plus its bias processes, in the body
-    /// frame — is added to all.
+    /// processes. With `common_bias`, one bias — the preset's offsets plus its
+    /// Gauss–Markov bias, in the body frame — is added to all sensors, which keep their
+    /// own white noise, bias random walk and scale errors.
     pub fn new(
         motion: M,
         geometry: Geometry,
@@ -71,7 +71,6 @@ impl<M: Motion> ArraySimulator<M> {
                 for t in [&mut p.accel, &mut p.gyro] {
                     t.o = [0.0; 3];
                     t.bias_instability = 0.0;
-                    t.random_walk = 0.0;
                 }
             } else {
                 p.accel.o = drawn(p.accel.o, &mut draws);
@@ -85,6 +84,7 @@ impl<M: Motion> ArraySimulator<M> {
             let bias_only = |t: &TriadParams| TriadParams {
                 s: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
                 noise_density: 0.0,
+                random_walk: 0.0,
                 full_scale: 0.0,
                 lsb: 0.0,
                 ..t.clone()
