@@ -1,14 +1,16 @@
 # Experiments of the thesis, reproduced end to end with imukit's tools.
 #   make -C examples demo      the main job, end to end, on generated data (about 10 s)
 #   make -C examples figures   the thesis's figures: noise (3.6, 3.7), trajectories (3.10-3.25)
-BIN ?= ../target/release
+# PROFILE=dev reuses the build of `cargo test` (CI does; the tools are optimised there too).
+PROFILE ?= release
+BIN ?= ../target/$(if $(filter dev,$(PROFILE)),debug,$(PROFILE))
 OUT ?= out
 export PATH := $(abspath $(BIN)):$(PATH)
 
 .PHONY: demo figures build clean
 
 build:
-	cargo build --release --quiet --bins
+	cargo build --profile $(PROFILE) --quiet --bins
 
 $(OUT):
 	mkdir -p $(OUT)

@@ -1,7 +1,9 @@
 # The thesis's open question, answered for the MPU-9250: which sensor network (how many
 # sensors, what geometry) reaches a target precision of the trajectory?
 #   make -C examples/network          the report, the figures and a fused array on the turntable
-BIN ?= ../../target/release
+# PROFILE=dev reuses the build of `cargo test` (CI does; the tools are optimised there too).
+PROFILE ?= release
+BIN ?= ../../target/$(if $(filter dev,$(PROFILE)),debug,$(PROFILE))
 OUT ?= out
 export PATH := $(abspath $(BIN)):$(PATH)
 
@@ -41,7 +43,7 @@ all: build | $(OUT)
 	@ls -1 $(OUT)/*.svg
 
 build:
-	cargo build --release --quiet --bins
+	cargo build --profile $(PROFILE) --quiet --bins
 
 $(OUT):
 	mkdir -p $(OUT)

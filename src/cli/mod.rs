@@ -15,6 +15,7 @@ pub mod integrate;
 pub mod man;
 pub mod noise;
 pub mod progress;
+pub mod repl;
 pub mod sim;
 pub mod svg;
 
@@ -60,7 +61,12 @@ pub trait Tool: clap::Parser {
 /// 0 on success or a closed output pipe, 1 for bad data or I/O, 2 for usage errors.
 pub fn main<T: Tool>() -> ExitCode {
     let args = T::parse();
-    match run_with_io(&args) {
+    let result = run_on(
+        &args,
+        &mut io::stdin().lock(),
+        &mut BufWriter::with_capacity(1 << 16, io::stdout().lock()),
+    );
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.is_broken_pipe() => ExitCode::SUCCESS,
         Err(e) => {
@@ -70,19 +76,31 @@ pub fn main<T: Tool>() -> ExitCode {
     }
 }
 
-fn run_with_io<T: Tool>(args: &T) -> Result<()> {
-    let mut input: Box<dyn Read> = match args.input_path() {
-        Some(p) if p.as_os_str() != "-" => Box::new(open(p)?),
-        _ => Box::new(io::stdin().lock()),
+/// Runs a parsed tool the way its binary does: on its input file if it names one
+/// (else `stdin`), writing to its `-o` file if it names one (else `stdout`), flushed.
+/// The binaries and the REPL share it.
+pub fn run_on<T: Tool>(args: &T, stdin: &mut dyn Read, stdout: &mut dyn Write) -> Result<()> {
+    let mut file;
+    let input: &mut dyn Read = match args.input_path() {
+        Some(p) if p.as_os_str() != "-" => {
+            file = open(p)?;
+            &mut file
+        }
+        _ => stdin,
     };
-    let mut output: Box<dyn Write> = match args.output_path() {
-        Some(p) => Box::new(BufWriter::with_capacity(
-            1 << 16,
-            File::create(p).map_err(|e| Error::io(format!("cannot create {}", p.display()), e))?,
-        )),
-        None => Box::new(BufWriter::with_capacity(1 << 16, io::stdout().lock())),
+    let mut created;
+    let output: &mut dyn Write = match args.output_path() {
+        Some(p) => {
+            created = BufWriter::with_capacity(
+                1 << 16,
+                File::create(p)
+                    .map_err(|e| Error::io(format!("cannot create {}", p.display()), e))?,
+            );
+            &mut created
+        }
+        None => stdout,
     };
-    let result = args.run(&mut input, &mut output);
+    let result = args.run(input, output);
     let flushed = output.flush().map_err(|e| Error::io("writing output", e));
     result.and(flushed)
 }

@@ -1,0 +1,532 @@
+//! `imu`: an interactive shell over the tools, for experiments.
+//!
+//! Every command is one of the tools, run in-process on in-memory tables through the
+//! same `Args` and `run` as the binaries ([`crate::cli::run_on`]), so a pipeline here
+//! writes the bytes the same pipeline of binaries writes in a shell.
+
+mod complete;
+pub mod line;
+pub mod tools;
+
+use std::collections::BTreeMap;
+use std::io::{BufRead, IsTerminal, Read, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use clap::Parser;
+
+use super::Tool;
+use crate::error::{Error, Result};
+use crate::table::{ReadOptions, TableReader};
+
+const NAME: &str = "imu";
+
+const EXAMPLES: &str = "\
+Examples:
+  imu                         # interactive: history, Ctrl-R, Tab completion
+  imu experiment.imu          # run a script of the same commands
+  imu < experiment.imu        # the same from standard input, without prompts
+
+A session:
+  sq = sim square --truth truth.csv
+  load truth.csv as truth
+  w = sq | est --model quad -n 5 | detect --detector aided --window 0.2 | integrate --zupt
+  w | eval truth
+  w | svg --plot xy --overlay truth > fig.svg
+  sweep est --model const -n 2..47:5 on sq | integrate --init-rest 1.5 | eval truth
+  :time sq | integrate --zupt --smooth
+  show w 3";
+
+/// The REPL's own commands, for `help` and completion.
+pub const COMMANDS: [(&str, &str); 10] = [
+    (
+        "load",
+        "load FILE [as NAME]      read a table (NAME: the file's stem)",
+    ),
+    ("save", "save NAME FILE           write a table"),
+    (
+        "tables",
+        "tables                   the tables, with rows and columns",
+    ),
+    (
+        "show",
+        "show NAME [N]            the first N rows (5) and a summary per column",
+    ),
+    ("drop", "drop NAME                forget a table"),
+    (
+        "help",
+        "help [TOOL]              this text, or the tool's own help",
+    ),
+    (
+        "sweep",
+        "sweep TOOL … A..B[:S] … on TABLE [| …]   the pipeline for each value, one row each",
+    ),
+    (
+        ":time",
+        ":time PIPELINE           wall time and rows per second (result kept if bound or written)",
+    ),
+    (
+        "quit",
+        "quit                     end the session (also Ctrl-D)",
+    ),
+    (
+        "=",
+        "[NAME =] TABLE|TOOL … | TOOL … [> FILE]   a pipeline; = binds, > writes",
+    ),
+];
+
+/// An interactive shell over imukit's tools.
+///
+/// Commands: `load FILE [as NAME]`, `save NAME FILE`, `tables`, `show NAME [N]`,
+/// `drop NAME`, `help [TOOL]`, `:time PIPELINE`, `sweep …`, `quit`, and pipelines
+/// `[NAME =] SOURCE | TOOL ARGS | … [> FILE]`, where SOURCE is a table or a tool that
+/// reads nothing (`sim square`), TOOL is any imu-* tool without its prefix, and ARGS
+/// are the binary's own flags. A table's name where a tool takes a file (`eval truth`,
+/// `svg --overlay truth`) stands for that table. `sweep` runs the pipeline once for
+/// each value of the one `A..B[:STEP]` argument and prints one row per value: the
+/// numbers of a JSON result (imu-eval's RMSE, final error …), else the row count.
+/// An error prints one line and keeps the session. History is kept in the user's data
+/// directory (imukit/history.txt); Tab completes commands, tools, their flags, tables
+/// and file names.
+///
+/// With a SCRIPT, or with a standard input that is not a terminal, the commands are
+/// read from it without prompts; the exit status is 1 if any command failed.
+#[derive(Debug, Clone, Parser)]
+#[command(name = NAME, version, after_help = EXAMPLES)]
+pub struct Args {
+    /// A script of commands (one per line, `#` comments).
+    #[arg(value_name = "SCRIPT")]
+    pub script: Option<PathBuf>,
+}
+
+impl Tool for Args {
+    const NAME: &'static str = NAME;
+
+    fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+        run(self, input, output)
+    }
+}
+
+/// A session: the tables and a folder where tables become files for tools.
+pub struct Session {
+    tables: BTreeMap<String, Vec<u8>>,
+    scratch: PathBuf,
+}
+
+impl Default for Session {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.scratch);
+    }
+}
+
+/// What a statement asks of the loop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Flow {
+    /// Go on.
+    Continue,
+    /// End the session.
+    Quit,
+}
+
+impl Session {
+    /// An empty session.
+    pub fn new() -> Session {
+        static SESSIONS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let k = SESSIONS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+        Session {
+            tables: BTreeMap::new(),
+            scratch: std::env::temp_dir().join(format!("imukit-repl-{}-{k}", std::process::id())),
+        }
+    }
+
+    /// The table names.
+    pub fn names(&self) -> Vec<String> {
+        self.tables.keys().cloned().collect()
+    }
+
+    /// Runs one line, writing what it prints to `out`.
+    pub fn execute(&mut self, text: &str, out: &mut dyn Write) -> Result<Flow> {
+        let text = text.trim();
+        if text.is_empty() || text.starts_with('#') {
+            return Ok(Flow::Continue);
+        }
+        let first = text.split_whitespace().next().unwrap_or_default();
+        let rest = text[first.len()..].trim();
+        let write = |out: &mut dyn Write, s: &str| {
+            out.write_all(s.as_bytes())
+                .map_err(|e| Error::io("writing output", e))
+        };
+        match first {
+            "quit" | "exit" => return Ok(Flow::Quit),
+            "load" => self.load(&line::words(rest)?)?,
+            "save" => {
+                let w = line::words(rest)?;
+                let [name, file] = &w[..] else {
+                    return Err(Error::usage("save NAME FILE"));
+                };
+                std::fs::write(file, self.table(name)?)
+                    .map_err(|e| Error::io(format!("cannot write {file}"), e))?;
+            }
+            "tables" => {
+                let mut s = String::new();
+                for (name, data) in &self.tables {
+                    let (rows, cols) = shape(data);
+                    s.push_str(&format!("{name}\t{rows} rows\t{cols} columns\n"));
+                }
+                write(out, &s)?;
+            }
+            "show" => {
+                let w = line::words(rest)?;
+                let (name, n) = match &w[..] {
+                    [name] => (name, 5),
+                    [name, n] => (
+                        name,
+                        n.parse()
+                            .map_err(|_| Error::usage(format!("show NAME [N], not N = {n:?}")))?,
+                    ),
+                    _ => return Err(Error::usage("show NAME [N]")),
+                };
+                write(out, &show(self.table(name)?, n)?)?;
+            }
+            "drop" => {
+                let w = line::words(rest)?;
+                for name in &w {
+                    self.tables
+                        .remove(name)
+                        .ok_or_else(|| Error::usage(format!("no table {name:?}")))?;
+                }
+            }
+            "help" => write(out, &help(rest)?)?,
+            ":time" => {
+                let start = Instant::now();
+                let p = line::pipeline(rest)?;
+                let rows_in = p
+                    .stages
+                    .first()
+                    .filter(|s| s.len() == 1)
+                    .and_then(|s| self.tables.get(&s[0]))
+                    .map(|d| shape(d).0);
+                let result = self.run_pipeline(&p.stages)?;
+                let secs = start.elapsed().as_secs_f64();
+                let rows = rows_in.unwrap_or_else(|| shape(&result).0);
+                // The result is kept only when bound or written; timing is the point.
+                if p.bind.is_some() || p.redirect.is_some() {
+                    self.deliver(&p, result, out)?;
+                }
+                write(
+                    out,
+                    &format!(
+                        "time: {secs:.3} s, {rows} rows, {:.0} rows/s\n",
+                        rows as f64 / secs.max(1e-9)
+                    ),
+                )?;
+            }
+            "sweep" => {
+                let p = line::pipeline(text)?;
+                let table = self.sweep(&p.stages)?;
+                self.deliver(&p, table, out)?;
+            }
+            _ => {
+                let p = line::pipeline(text)?;
+                let result = self.run_pipeline(&p.stages)?;
+                self.deliver(&p, result, out)?;
+            }
+        }
+        Ok(Flow::Continue)
+    }
+
+    /// Binds, writes or prints a pipeline's result.
+    fn deliver(&mut self, p: &line::Pipeline, result: Vec<u8>, out: &mut dyn Write) -> Result<()> {
+        if let Some(name) = &p.bind {
+            self.tables.insert(name.clone(), result);
+        } else if let Some(file) = &p.redirect {
+            std::fs::write(file, &result)
+                .map_err(|e| Error::io(format!("cannot write {file}"), e))?;
+        } else {
+            out.write_all(&result)
+                .map_err(|e| Error::io("writing output", e))?;
+        }
+        Ok(())
+    }
+
+    fn table(&self, name: &str) -> Result<&[u8]> {
+        self.tables
+            .get(name)
+            .map(Vec::as_slice)
+            .ok_or_else(|| Error::usage(format!("no table {name:?} (`tables` lists them)")))
+    }
+
+    fn load(&mut self, w: &[String]) -> Result<()> {
+        let (file, name) = match w {
+            [file] => {
+                let stem = Path::new(file)
+                    .file_stem()
+                    .and_then(|s| s.to_str())
+                    .unwrap_or("table")
+                    .to_string();
+                (file, stem)
+            }
+            [file, as_, name] if as_ == "as" => (file, name.clone()),
+            _ => return Err(Error::usage("load FILE [as NAME]")),
+        };
+        if !line::is_name(&name) {
+            return Err(Error::usage(format!("{name:?} is not a table name")));
+        }
+        let data = std::fs::read(file).map_err(|e| Error::io(format!("cannot open {file}"), e))?;
+        self.tables.insert(name, data);
+        Ok(())
+    }
+
+    /// A file holding table `name`, for a tool that takes a file.
+    fn as_file(&self, name: &str) -> Result<String> {
+        std::fs::create_dir_all(&self.scratch)
+            .map_err(|e| Error::io(format!("cannot create {}", self.scratch.display()), e))?;
+        let path = self.scratch.join(format!("{name}.csv"));
+        std::fs::write(&path, self.table(name)?)
+            .map_err(|e| Error::io(format!("cannot write {}", path.display()), e))?;
+        Ok(path.to_string_lossy().into_owned())
+    }
+
+    /// Runs the stages, each on the previous one's output.
+    pub fn run_pipeline(&self, stages: &[Vec<String>]) -> Result<Vec<u8>> {
+        let mut data: Vec<u8> = Vec::new();
+        for (i, stage) in stages.iter().enumerate() {
+            let head = &stage[0];
+            if i == 0 && stage.len() == 1 && self.tables.contains_key(head) {
+                data = self.table(head)?.to_vec();
+                continue;
+            }
+            let tool = tools::find(head).ok_or_else(|| {
+                Error::usage(if i == 0 {
+                    format!("{head:?} is neither a table nor a tool (`help` lists them)")
+                } else {
+                    format!("{head:?} is not a tool (`help` lists them)")
+                })
+            })?;
+            let mut argv: Vec<String> = stage[1..].to_vec();
+            let slots = tools::file_slots(&(tool.command)(), &argv);
+            for (arg, is_file) in argv.iter_mut().zip(slots) {
+                if is_file && self.tables.contains_key(arg.as_str()) && !Path::new(arg).exists() {
+                    *arg = self.as_file(arg)?;
+                }
+            }
+            let mut out = Vec::new();
+            (tool.run)(&argv, &mut data.as_slice(), &mut out).map_err(|e| match e {
+                Error::Usage(m) => Error::Usage(format!("{}: {m}", tool.name)),
+                other => Error::input(format!("{}: {other}", tool.name)),
+            })?;
+            data = out;
+        }
+        Ok(data)
+    }
+
+    /// `sweep TOOL … A..B[:S] … on TABLE [| …]`: one row per value.
+    fn sweep(&self, stages: &[Vec<String>]) -> Result<Vec<u8>> {
+        let first = &stages[0];
+        let on = first
+            .iter()
+            .position(|w| w == "on")
+            .ok_or_else(|| Error::usage("sweep TOOL ARGS … on TABLE [| …]"))?;
+        let [source] = &first[on + 1..] else {
+            return Err(Error::usage("sweep … on TABLE: one table after `on`"));
+        };
+        let tool: Vec<String> = first[1..on].to_vec();
+        let ranged: Vec<(usize, Vec<String>)> = stages
+            .iter()
+            .enumerate()
+            .flat_map(|(s, st)| st.iter().enumerate().map(move |(k, w)| (s, k, w)))
+            .filter_map(|(s, k, w)| line::range(w).map(|v| ((s, k), v)))
+            .map(|((s, k), v)| (s * 1000 + k, v))
+            .collect();
+        let [(at, values)] = &ranged[..] else {
+            return Err(Error::usage("sweep needs exactly one A..B[:STEP] argument"));
+        };
+        let mut rows: Vec<(String, Vec<(String, String)>)> = Vec::new();
+        for v in values {
+            let mut st: Vec<Vec<String>> = Vec::with_capacity(stages.len() + 1);
+            st.push(vec![source.clone()]);
+            st.push(tool.clone());
+            st.extend(stages[1..].iter().cloned());
+            // Put the value where the range was (stage 0's words shift by one: `sweep`).
+            let (s, k) = (at / 1000, at % 1000);
+            if s == 0 {
+                st[1][k - 1] = v.clone();
+            } else {
+                st[s + 1][k] = v.clone();
+            }
+            let out = self.run_pipeline(&st)?;
+            rows.push((v.clone(), numbers(&out)));
+        }
+        let columns: Vec<String> = rows
+            .first()
+            .map(|r| r.1.iter().map(|(k, _)| k.clone()).collect())
+            .unwrap_or_default();
+        let mut w = crate::table::TableWriter::new(Vec::new(), None);
+        let mut header = vec!["value".to_string()];
+        header.extend(columns.iter().cloned());
+        w.header(&header)?;
+        for (v, nums) in &rows {
+            w.text(v.as_bytes());
+            for c in &columns {
+                let cell = nums
+                    .iter()
+                    .find(|(k, _)| k == c)
+                    .map_or("NaN", |x| x.1.as_str());
+                w.text(cell.as_bytes());
+            }
+            w.end_row()?;
+        }
+        w.flush()?;
+        Ok(w.get_mut().clone())
+    }
+}
+
+/// The numbers of a result, as written: a JSON object's numeric fields in order, or
+/// the row count.
+fn numbers(out: &[u8]) -> Vec<(String, String)> {
+    match serde_json::from_slice::<serde_json::Value>(out) {
+        Ok(serde_json::Value::Object(map)) => {
+            let mut v: Vec<(String, String)> = map
+                .iter()
+                .filter(|(_, x)| x.is_number())
+                .map(|(k, x)| (k.clone(), x.to_string()))
+                .collect();
+            // imu-eval's headline numbers first.
+            let rank = |k: &str| {
+                ["rmse", "final_error", "max_error", "final_error_pct"]
+                    .iter()
+                    .position(|x| *x == k)
+                    .unwrap_or(99)
+            };
+            v.sort_by_key(|(k, _)| rank(k));
+            v
+        }
+        _ => vec![("rows".to_string(), shape(out).0.to_string())],
+    }
+}
+
+/// Rows (lines after the header) and columns of a CSV table.
+fn shape(data: &[u8]) -> (usize, usize) {
+    let mut lines = data
+        .split(|&b| b == b'\n')
+        .filter(|l| !l.is_empty() && l[0] != b'#');
+    let cols = lines
+        .next()
+        .map_or(0, |h| h.iter().filter(|&&b| b == b',').count() + 1);
+    (lines.count(), cols)
+}
+
+/// The first `n` rows and a per-column summary with units.
+fn show(data: &[u8], n: usize) -> Result<String> {
+    let text = String::from_utf8_lossy(data);
+    let mut s = String::new();
+    for l in text.lines().filter(|l| !l.starts_with('#')).take(n + 1) {
+        s.push_str(l);
+        s.push('\n');
+    }
+    let mut r = TableReader::new(data, &ReadOptions::default())?;
+    let names = r.headers().to_vec();
+    let mut stats = vec![(f64::INFINITY, f64::NEG_INFINITY, 0.0f64, 0usize); names.len()];
+    while r.read()? {
+        for (i, st) in stats.iter_mut().enumerate() {
+            if let Ok(v) = r.f64(i) {
+                st.0 = st.0.min(v);
+                st.1 = st.1.max(v);
+                st.2 += v;
+                st.3 += 1;
+            }
+        }
+    }
+    s.push_str(&format!(
+        "{} rows\n{:<12} {:>8} {:>14} {:>14} {:>14}\n",
+        r.rows(),
+        "column",
+        "unit",
+        "min",
+        "mean",
+        "max"
+    ));
+    for (name, st) in names.iter().zip(&stats) {
+        let unit = crate::schema::unit_of(name).unwrap_or("");
+        if st.3 == 0 {
+            s.push_str(&format!("{name:<12} {unit:>8} {:>14}\n", "(text)"));
+        } else {
+            s.push_str(&format!(
+                "{name:<12} {unit:>8} {:>14.6e} {:>14.6e} {:>14.6e}\n",
+                st.0,
+                st.2 / st.3 as f64,
+                st.1
+            ));
+        }
+    }
+    Ok(s)
+}
+
+fn help(topic: &str) -> Result<String> {
+    if topic.is_empty() {
+        let mut s = String::from("Commands:\n");
+        for (_, text) in COMMANDS {
+            s.push_str(&format!("  {text}\n"));
+        }
+        s.push_str("Tools (help TOOL for its flags):\n ");
+        for t in tools::all() {
+            s.push_str(&format!(" {}", t.name));
+        }
+        s.push('\n');
+        return Ok(s);
+    }
+    let tool = tools::find(topic)
+        .ok_or_else(|| Error::usage(format!("no tool {topic:?} (`help` lists them)")))?;
+    Ok((tool.command)().render_long_help().to_string())
+}
+
+/// Runs commands from `input` without prompts; returns how many failed. Errors go to
+/// stderr as `imu: line N: …`.
+pub fn run_script(session: &mut Session, input: &mut dyn BufRead, out: &mut dyn Write) -> usize {
+    let mut failed = 0;
+    for (k, text) in input.lines().enumerate() {
+        let Ok(text) = text else {
+            eprintln!("{NAME}: line {}: not text", k + 1);
+            failed += 1;
+            break;
+        };
+        match session.execute(&text, out) {
+            Ok(Flow::Quit) => break,
+            Ok(Flow::Continue) => {}
+            Err(e) => {
+                if e.is_broken_pipe() {
+                    break;
+                }
+                eprintln!("{NAME}: line {}: {e}", k + 1);
+                failed += 1;
+            }
+        }
+        let _ = out.flush();
+    }
+    failed
+}
+
+/// Runs `imu`.
+pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    let mut session = Session::new();
+    let failed = match &args.script {
+        Some(path) => {
+            let file = super::open(path)?;
+            run_script(&mut session, &mut std::io::BufReader::new(file), output)
+        }
+        None if !std::io::stdin().is_terminal() => {
+            run_script(&mut session, &mut std::io::BufReader::new(input), output)
+        }
+        None => return complete::interactive(&mut session, output),
+    };
+    if failed > 0 {
+        return Err(Error::input(format!("{failed} command(s) failed")));
+    }
+    Ok(())
+}
