@@ -2,34 +2,17 @@
 //! sliding fit is a least-squares fit of each window, the point estimator inverts the
 //! calibration, and the history-respecting estimators beat the block ones.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+mod common;
+
+use std::process::Command;
 
 use rand::SeedableRng;
 use rand_distr::{Distribution, Normal};
 
 fn est(args: &[&str], input: &[u8]) -> Vec<u8> {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_imu-est"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut stdin = child.stdin.take().unwrap();
-    let data = input.to_vec();
-    let writer = std::thread::spawn(move || stdin.write_all(&data));
-    let out = child.wait_with_output().unwrap();
-    // --crlb reads only the first block's times and may close its input early.
-    if let Err(e) = writer.join().unwrap() {
-        assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe);
-    }
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
+    // --crlb reads only the first block's times and may close its input early: the
+    // helper ignores the writer's broken pipe.
+    common::run(env!("CARGO_BIN_EXE_imu-est"), args, Some(input))
 }
 
 fn parse(csv: &[u8]) -> (Vec<String>, Vec<Vec<f64>>) {

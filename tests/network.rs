@@ -208,7 +208,7 @@ fn each_error_term_agrees_with_free_inertial_monte_carlo() {
 #[test]
 fn the_monte_carlo_check_of_an_array_is_within_twenty_percent() {
     // 16 sensors with every term, independent biases.
-    let r = design(&[
+    let mut args = vec![
         "--horizon",
         "5",
         "--rate",
@@ -225,31 +225,15 @@ fn the_monte_carlo_check_of_an_array_is_within_twenty_percent() {
         "0.003",
         "--bg",
         "5e-5",
-    ]);
+    ];
+    let r = design(&args);
     let ratio = r["mc"]["ratio"].as_f64().unwrap();
     eprintln!("16 sensors: observed / predicted {ratio:.3}");
     assert!((0.8..1.2).contains(&ratio), "{r}");
     // The same biases shared do not average: the prediction is larger, and so is the
     // observation.
-    let shared = design(&[
-        "--horizon",
-        "5",
-        "--rate",
-        "100",
-        "-n",
-        "16",
-        "--mc",
-        "60",
-        "--ka",
-        "1e-4",
-        "--kg",
-        "1e-5",
-        "--ba",
-        "0.003",
-        "--bg",
-        "5e-5",
-        "--shared-bias",
-    ]);
+    args.push("--shared-bias");
+    let shared = design(&args);
     let ratio = shared["mc"]["ratio"].as_f64().unwrap();
     assert!((0.8..1.2).contains(&ratio), "{shared}");
     assert!(

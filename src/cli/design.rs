@@ -167,20 +167,11 @@ fn check_density(v: Option<f64>, what: &str) -> Result<Option<f64>> {
 
 /// The noise model from the options and the report.
 fn noise_model(args: &Args) -> Result<NoiseModel> {
-    let report = match &args.noise {
-        Some(p) => {
-            let v: Value = serde_json::from_str(&super::read_text(p)?)
-                .map_err(|e| Error::input(format!("{}: not JSON: {e}", p.display())))?;
-            if v["format"] != "imukit.noise.v1" {
-                return Err(Error::input(format!(
-                    "{}: not an imukit.noise.v1 report",
-                    p.display()
-                )));
-            }
-            Some(v)
-        }
-        None => None,
-    };
+    let report = args
+        .noise
+        .as_deref()
+        .map(super::read_noise_report)
+        .transpose()?;
     // Mean over a triad of the report's field (a JSON pointer), if present.
     let from_report = |prefix: char, field: &str| -> Option<f64> {
         let r = report.as_ref()?;
@@ -360,6 +351,8 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
             "dw_sd": &sd[3..6],
             "s_sd": &sd[6..9],
             "w_sd_gyro_average": sg / k.sqrt(),
+            // Information about ω beyond the gyros' (0: only the √N averaging counts).
+            "w_accel_information_gain": (sg / k.sqrt() / sd[0..3].iter().cloned().fold(f64::INFINITY, f64::min)).powi(2) - 1.0,
             "s_sd_average": sa / k.sqrt(),
         });
     }
@@ -485,7 +478,7 @@ fn write_text(report: &Value, goal: &Goal, output: &mut dyn Write) -> Result<()>
         };
         s.push_str(&format!(
             "Cramér–Rao bound per sample, {} sensors within {:.4} m, ω = ({}) rad/s, {} Hz:\n\
-             \x20 ω   {} rad/s   (gyro average σ_g/√N = {:.4e})\n\
+             \x20 ω   {} rad/s   (gyro average σ_g/√N = {:.4e}; the accelerometers add up to {:.1} % information)\n\
              \x20 ω̇   {} rad/s²\n\
              \x20 s   {} m/s²   (average σ_a/√N = {:.4e})\n",
             c["sensors"],
@@ -494,6 +487,7 @@ fn write_text(report: &Value, goal: &Goal, output: &mut dyn Write) -> Result<()>
             c["rate_hz"],
             v("w_sd"),
             c["w_sd_gyro_average"].as_f64().unwrap_or(f64::NAN),
+            100.0 * c["w_accel_information_gain"].as_f64().unwrap_or(f64::NAN),
             v("dw_sd"),
             v("s_sd"),
             c["s_sd_average"].as_f64().unwrap_or(f64::NAN),

@@ -124,6 +124,19 @@ pub fn read_calib(path: &Path) -> Result<crate::calib::file::CalibFile> {
     crate::calib::file::CalibFile::from_json(&read_text(path)?, &path.display().to_string())
 }
 
+/// Reads and checks a noise report (imukit.noise.v1).
+pub fn read_noise_report(path: &Path) -> Result<serde_json::Value> {
+    let v: serde_json::Value = serde_json::from_str(&read_text(path)?)
+        .map_err(|e| Error::input(format!("{}: not JSON: {e}", path.display())))?;
+    if v["format"] != "imukit.noise.v1" {
+        return Err(Error::input(format!(
+            "{}: not an imukit.noise.v1 report",
+            path.display()
+        )));
+    }
+    Ok(v)
+}
+
 /// The white-noise σ options the estimators and detectors share.
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct NoiseArgs {
@@ -158,20 +171,7 @@ impl NoiseArgs {
                 )));
             }
         }
-        let report = match &self.noise {
-            Some(p) => {
-                let v: serde_json::Value = serde_json::from_str(&read_text(p)?)
-                    .map_err(|e| Error::input(format!("{}: not JSON: {e}", p.display())))?;
-                if v["format"] != "imukit.noise.v1" {
-                    return Err(Error::input(format!(
-                        "{}: not an imukit.noise.v1 report",
-                        p.display()
-                    )));
-                }
-                Some(v)
-            }
-            None => None,
-        };
+        let report = self.noise.as_deref().map(read_noise_report).transpose()?;
         Ok(Sigmas {
             accel: self.sigma_a,
             gyro: self.sigma_g,
