@@ -82,22 +82,28 @@ impl Tracker {
         let prior = self.filter.cov;
         let mut correction = Vec15::zeros();
         if s.still {
-            let mut rows: Vec<(usize, f64, f64)> = Vec::with_capacity(7);
+            // Up to 7 rows: zero velocity, zero rate, height; no allocation per sample.
+            let mut rows = [(0usize, 0.0f64, 0.0f64); 7];
+            let mut n = 0;
+            let mut push = |row: (usize, f64, f64)| {
+                rows[n] = row;
+                n += 1;
+            };
             let v = self.filter.x.nav.v;
             let zupt_var = self.aiding.zupt_sd * self.aiding.zupt_sd;
             for k in 0..3 {
-                rows.push((idx::V + k, -v[k], zupt_var));
+                push((idx::V + k, -v[k], zupt_var));
             }
             if let (Some(sd), Some(w)) = (self.aiding.zaru_sd, self.filter.rate()) {
                 for k in 0..3 {
                     // The gyro reads its bias: measured − nominal bias = the bias-free rate.
-                    rows.push((idx::BG + k, w[k], sd * sd));
+                    push((idx::BG + k, w[k], sd * sd));
                 }
             }
             if let Some(sd) = self.aiding.level_sd {
-                rows.push((idx::P + 2, self.floor - self.filter.x.nav.p.z, sd * sd));
+                push((idx::P + 2, self.floor - self.filter.x.nav.p.z, sd * sd));
             }
-            correction = self.filter.observe(&rows);
+            correction = self.filter.observe(&rows[..n]);
         } else if self.resting {
             // A rest just ended: its height is the next rest's floor.
             self.floor = self.filter.x.nav.p.z;
