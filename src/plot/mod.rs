@@ -67,6 +67,21 @@ fn draw_err<E: std::fmt::Debug>(e: E) -> Error {
     Error::input(format!("drawing the figure failed: {e:?}"))
 }
 
+/// Draws the series labels of `chart`: a white box with a black border, text of
+/// `size` px.
+fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    size: u32,
+) -> Result<()> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", size))
+        .draw()
+        .map_err(draw_err)
+}
+
 /// An axis label from a column name and its unit (`ax (m/s²)`).
 pub fn label(name: &str) -> String {
     match crate::schema::unit_of(name) {
@@ -219,13 +234,7 @@ pub fn trajectory(paths: &[Path], axes: (&str, &str), fig: &Figure) -> Result<St
                     .map_err(draw_err)?;
             }
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 14))
-            .draw()
-            .map_err(draw_err)?;
+        legend(&mut chart, 14)?;
         Ok(())
     })
 }
@@ -319,13 +328,7 @@ pub fn time_series(
                     });
             }
             if group.len() > 1 || shade.is_some() {
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK)
-                    .label_font(("sans-serif", 13))
-                    .draw()
-                    .map_err(draw_err)?;
+                legend(&mut chart, 13)?;
             }
         }
         Ok(())
@@ -484,13 +487,7 @@ pub fn lines(spec: &Lines, fig: &Figure) -> Result<String> {
                             .map_err(draw_err)?;
                     }
                 }
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK)
-                    .label_font(("sans-serif", 13))
-                    .draw()
-                    .map_err(draw_err)?;
+                legend(&mut chart, 13)?;
             }};
         }
         let mut builder = ChartBuilder::on(area);
