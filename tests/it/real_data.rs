@@ -2,7 +2,7 @@
 //! units. These tests need that folder (present in CI beside the checkout) and skip
 //! with a message when it is absent.
 
-mod common;
+use crate::common;
 use common::shared;
 
 use std::process::Command;

@@ -2,7 +2,7 @@
 //! uncertainties against the Monte Carlo spread, both solvers, refusals, and IMU-TK's
 //! real recording.
 
-mod common;
+use crate::common;
 use common::shared;
 
 use std::process::Command;

@@ -1,5 +1,5 @@
 //! Helpers shared by the integration tests (each test crate uses some of them).
-#![allow(dead_code)]
+
 
 use std::io::Write;
 use std::path::PathBuf;

@@ -1,7 +1,7 @@
 //! `imu-integrate` and `imu-eval`: an ideal sensor integrates back to the truth, and
 //! the evaluation measures what it should.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

@@ -1,7 +1,7 @@
 //! `imu-detect`: agreement with the true rests of simulated walks and squares, the
 //! false-alarm rate each threshold promises, and the parameters of events.
 
-mod common;
+use crate::common;
 
 use common::run;
 

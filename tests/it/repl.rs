@@ -1,7 +1,7 @@
 //! `imu`, the REPL: a pipeline in it writes the bytes the same pipeline of binaries
 //! writes in a shell, and in a terminal Tab completes a tool's flags.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 

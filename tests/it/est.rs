@@ -2,7 +2,7 @@
 //! sliding fit is a least-squares fit of each window, the point estimator inverts the
 //! calibration, and the history-respecting estimators beat the block ones.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 

@@ -122,7 +122,7 @@ fn on_the_32_imu_board_only_the_gyros_inform_the_rate() {
     assert!((centred - 1.0).abs() < 0.01, "{centred}");
 }
 
-mod common;
+use crate::common;
 
 fn design(args: &[&str]) -> serde_json::Value {
     let mut a = args.to_vec();

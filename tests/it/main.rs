@@ -1,0 +1,18 @@
+//! The integration tests, as one test binary (one link instead of one per file).
+
+mod common;
+
+mod calib;
+mod cli;
+mod detect;
+mod est;
+mod integrate;
+mod live_capture;
+mod man_pages;
+mod network;
+mod noise;
+mod real_data;
+mod repl;
+mod robustness;
+mod sim;
+mod svg;
