@@ -10,6 +10,7 @@ pub mod calib;
 pub mod capture;
 pub mod cli;
 pub mod detect;
+pub mod document;
 pub mod error;
 pub mod est;
 pub mod eval;
@@ -18,6 +19,7 @@ pub mod network;
 pub mod noise;
 pub mod plot;
 pub mod schema;
+pub mod sensor;
 pub mod sim;
 pub mod table;
 

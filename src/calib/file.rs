@@ -3,6 +3,7 @@
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::document::{self, Document};
 use crate::error::{Error, Result};
 
 /// The `format` field of a calibration file.
@@ -59,17 +60,14 @@ pub struct CalibFile {
     pub extra: serde_json::Map<String, serde_json::Value>,
 }
 
+impl Document for CalibFile {
+    const FORMAT: &'static str = CALIB_FORMAT;
+}
+
 impl CalibFile {
     /// Reads and checks a calibration file.
     pub fn from_json(text: &str, what: &str) -> Result<Self> {
-        let c: CalibFile = serde_json::from_str(text)
-            .map_err(|e| Error::input(format!("{what}: not an {CALIB_FORMAT} file: {e}")))?;
-        if c.format != CALIB_FORMAT {
-            return Err(Error::input(format!(
-                "{what}: format is {:?}, expected {CALIB_FORMAT:?}",
-                c.format
-            )));
-        }
+        let c: CalibFile = document::parse(text, what)?;
         if c.input != "si" && c.input != "counts" {
             return Err(Error::input(format!(
                 "{what}: input must be \"si\" or \"counts\", not {:?}",

@@ -4,9 +4,8 @@
 pub mod arduino;
 pub mod columns;
 pub mod interrupt;
-pub mod ranges;
 pub mod serial;
 pub mod timebase;
 pub mod timing;
 
-pub use ranges::{AccelRange, GyroRange};
+

@@ -12,7 +12,7 @@ use crate::network::budget::{NoiseModel, Term, budget, smallest_n};
 use crate::network::fuse::{Noise, crlb};
 use crate::network::montecarlo::{self, Config};
 use crate::schema;
-use crate::sim::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
+use crate::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
 use crate::table::TableWriter;
 
 const NAME: &str = "imu-design";

@@ -8,9 +8,9 @@ use nalgebra::Vector3;
 use super::{GeometryArgs, IoArgs, NoiseArgs, Tool, warn};
 use crate::error::{Error, Result};
 use crate::network::fuse::{Noise, Readings, fuse};
-use crate::network::geometry::Geometry;
+use crate::sensor::geometry::Geometry;
 use crate::schema;
-use crate::sim::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
+use crate::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-fuse";

@@ -13,7 +13,7 @@ use crate::nav::smooth::{position_velocity_sd, smooth};
 use crate::nav::strapdown::{Method, State, Strapdown, level};
 use crate::nav::zupt::{Aiding, Sample, Tracker};
 use crate::schema;
-use crate::sim::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
+use crate::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-integrate";

@@ -248,8 +248,8 @@ pub struct GeometryArgs {
 impl GeometryArgs {
     /// The array and, per sensor used, its index in the full array (its column `ax.k`);
     /// `None` when no `--geometry` was given.
-    pub fn load(&self) -> Result<Option<(crate::network::geometry::Geometry, Vec<usize>)>> {
-        use crate::network::geometry::Geometry;
+    pub fn load(&self) -> Result<Option<(crate::sensor::geometry::Geometry, Vec<usize>)>> {
+        use crate::sensor::geometry::Geometry;
         let Some(name) = &self.geometry else {
             return Ok(None);
         };
@@ -291,11 +291,11 @@ impl GeometryArgs {
     }
 
     /// [`GeometryArgs::load`] for tools that need an array.
-    pub fn require(&self) -> Result<(crate::network::geometry::Geometry, Vec<usize>)> {
+    pub fn require(&self) -> Result<(crate::sensor::geometry::Geometry, Vec<usize>)> {
         self.load()?.ok_or_else(|| {
             Error::usage(format!(
                 "--geometry is needed: {}",
-                crate::network::geometry::PRESETS
+                crate::sensor::geometry::PRESETS
             ))
         })
     }

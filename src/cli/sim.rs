@@ -8,7 +8,8 @@ use clap::{Parser, Subcommand, ValueEnum};
 use nalgebra::UnitQuaternion;
 
 use super::{Tool, progress};
-use crate::capture::{AccelRange, GyroRange, arduino};
+use crate::capture::arduino;
+use crate::sensor::{AccelRange, GyroRange};
 use crate::error::{Error, Result};
 use crate::schema;
 use crate::sim::array::ArraySimulator;

@@ -11,7 +11,7 @@
 
 use nalgebra::{Matrix3, SMatrix, SVector, SymmetricEigen, Vector3};
 
-use super::geometry::Geometry;
+use crate::sensor::Geometry;
 
 /// 9×9 matrix over θ = [ω, ω̇, s].
 pub type Mat9 = SMatrix<f64, 9, 9>;

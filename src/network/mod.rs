@@ -4,5 +4,4 @@
 
 pub mod budget;
 pub mod fuse;
-pub mod geometry;
 pub mod montecarlo;

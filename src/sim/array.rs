@@ -11,7 +11,7 @@ use super::kinematics::Kinematics;
 use super::motions::Motion;
 use super::sensor::{Reading, SensorModel, SensorParams, TriadParams};
 use super::{STREAM_MOTION, rng};
-use crate::network::geometry::Geometry;
+use crate::sensor::geometry::Geometry;
 
 /// First random stream of the array's sensors (sensor k uses this + k; the shared
 /// bias uses the one before).

@@ -12,7 +12,7 @@ use imukit::calib::accel::{AccelModel, Positions};
 use imukit::calib::fit::{self, FitOptions, Solver};
 use imukit::calib::gyro::GyroModel;
 use imukit::calib::{accel, lm};
-use imukit::capture::{AccelRange, GyroRange};
+use imukit::sensor::{AccelRange, GyroRange};
 use imukit::cli::sim::{Args as SimArgs, build_motion};
 use imukit::sim::Simulator;
 use imukit::sim::sensor::{Preset, SensorParams};

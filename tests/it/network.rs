@@ -3,7 +3,7 @@
 //! agrees with free-inertial Monte Carlo.
 
 use imukit::network::fuse::{Noise, Readings, crlb, fuse};
-use imukit::network::geometry::Geometry;
+use imukit::sensor::geometry::Geometry;
 use nalgebra::Vector3;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;

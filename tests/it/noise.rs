@@ -3,7 +3,7 @@
 
 use std::process::Command;
 
-use imukit::capture::{AccelRange, GyroRange};
+use imukit::sensor::{AccelRange, GyroRange};
 use imukit::noise::moments::Moments;
 use imukit::noise::normality::{anderson_darling, jarque_bera};
 use imukit::noise::report::{Options, analyze};

@@ -4,7 +4,7 @@
 use std::process::Command;
 
 use clap::Parser;
-use imukit::capture::{AccelRange, GyroRange};
+use imukit::sensor::{AccelRange, GyroRange};
 use imukit::cli::sim::{Args, build_motion};
 use imukit::nav::strapdown::{Knot, State, advance};
 use imukit::sim::Simulator;

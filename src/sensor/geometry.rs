@@ -2,12 +2,45 @@
 //! mounted (`imukit.array.v1`), with the presets of the literature.
 
 use nalgebra::{Rotation3, Vector3};
-use serde_json::{Value, json};
+use std::collections::BTreeMap;
 
+use serde::{Deserialize, Serialize};
+
+use crate::document::{self, Document};
 use crate::error::{Error, Result};
 
 /// The format tag of a geometry file.
 pub const FORMAT: &str = "imukit.array.v1";
+
+/// The `imukit.array.v1` file: one entry per sensor, in column order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ArrayFile {
+    /// Always `imukit.array.v1`.
+    pub format: String,
+    /// Units of the fields, for the reader of the file.
+    #[serde(default)]
+    pub units: BTreeMap<String, String>,
+    /// The sensors.
+    pub sensors: Vec<MountFile>,
+}
+
+impl Document for ArrayFile {
+    const FORMAT: &'static str = FORMAT;
+}
+
+/// One sensor of an [`ArrayFile`]: its position and, optionally, its mounting as a
+/// rotation matrix (sensor to body) or as roll, pitch, yaw.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MountFile {
+    /// Position in the body frame, m (three numbers).
+    pub position: Vec<f64>,
+    /// Mounting rotation, sensor to body, three rows of three.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotation: Option<Vec<Vec<f64>>>,
+    /// Mounting as roll, pitch, yaw (ZYX), degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rpy_deg: Option<Vec<f64>>,
+}
 
 /// One sensor of the array.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -122,34 +155,26 @@ impl Geometry {
 
     /// Reads an `imukit.array.v1` document; `origin` names it in errors.
     pub fn from_json(text: &str, origin: &str) -> Result<Geometry> {
+        let file: ArrayFile = document::parse(text, origin)?;
         let bad = |why: String| Error::input(format!("{origin}: {why}"));
-        let v: Value = serde_json::from_str(text).map_err(|e| bad(format!("not JSON: {e}")))?;
-        if v["format"] != FORMAT {
-            return Err(bad(format!("not an {FORMAT} geometry")));
-        }
-        let list = v["sensors"]
-            .as_array()
-            .ok_or_else(|| bad("no \"sensors\" list".into()))?;
-        let numbers = |x: &Value, n: usize, what: &str, k: usize| -> Result<Vec<f64>> {
-            let a = x.as_array().filter(|a| a.len() == n);
-            let vals: Option<Vec<f64>> = a.and_then(|a| {
-                a.iter()
-                    .map(|e| e.as_f64().filter(|f| f.is_finite()))
-                    .collect()
-            });
-            vals.ok_or_else(|| bad(format!("sensor {k}: \"{what}\" must be {n} numbers")))
+        let numbers = |x: &[f64], n: usize, what: &str, k: usize| -> Result<()> {
+            if x.len() == n && x.iter().all(|v| v.is_finite()) {
+                Ok(())
+            } else {
+                Err(bad(format!("sensor {k}: \"{what}\" must be {n} numbers")))
+            }
         };
-        let mut sensors = Vec::with_capacity(list.len());
-        for (k, s) in list.iter().enumerate() {
-            let p = numbers(&s["position"], 3, "position", k)?;
-            let c = if !s["rotation"].is_null() {
-                let rows = s["rotation"]
-                    .as_array()
-                    .filter(|r| r.len() == 3)
-                    .ok_or_else(|| bad(format!("sensor {k}: \"rotation\" must be 3 rows")))?;
+        let mut sensors = Vec::with_capacity(file.sensors.len());
+        for (k, s) in file.sensors.iter().enumerate() {
+            numbers(&s.position, 3, "position", k)?;
+            let p = &s.position;
+            let c = if let Some(rows) = &s.rotation {
+                if rows.len() != 3 {
+                    return Err(bad(format!("sensor {k}: \"rotation\" must be 3 rows")));
+                }
                 let mut m = nalgebra::Matrix3::zeros();
                 for (i, row) in rows.iter().enumerate() {
-                    let row = numbers(row, 3, "rotation", k)?;
+                    numbers(row, 3, "rotation", k)?;
                     for j in 0..3 {
                         m[(i, j)] = row[j];
                     }
@@ -163,8 +188,8 @@ impl Geometry {
                     )));
                 }
                 Rotation3::from_matrix_unchecked(m)
-            } else if !s["rpy_deg"].is_null() {
-                let a = numbers(&s["rpy_deg"], 3, "rpy_deg", k)?;
+            } else if let Some(a) = &s.rpy_deg {
+                numbers(a, 3, "rpy_deg", k)?;
                 Rotation3::from_euler_angles(
                     a[0].to_radians(),
                     a[1].to_radians(),
@@ -184,24 +209,31 @@ impl Geometry {
         Ok(Geometry { sensors })
     }
 
-    /// The `imukit.array.v1` document.
-    pub fn to_json(&self) -> Value {
-        let sensors: Vec<Value> = self
+    /// The `imukit.array.v1` document of this array (mountings as roll, pitch, yaw).
+    pub fn to_document(&self) -> ArrayFile {
+        let sensors = self
             .sensors
             .iter()
             .map(|m| {
                 let (r, p, y) = m.c.euler_angles();
-                json!({
-                    "position": [m.r.x, m.r.y, m.r.z],
-                    "rpy_deg": [r.to_degrees(), p.to_degrees(), y.to_degrees()],
-                })
+                MountFile {
+                    position: vec![m.r.x, m.r.y, m.r.z],
+                    rotation: None,
+                    rpy_deg: Some(vec![r.to_degrees(), p.to_degrees(), y.to_degrees()]),
+                }
             })
             .collect();
-        json!({
-            "format": FORMAT,
-            "units": {"position": "m, body frame", "rpy_deg": "degrees, sensor to body"},
-            "sensors": sensors,
-        })
+        ArrayFile {
+            format: FORMAT.to_string(),
+            units: [
+                ("position", "m, body frame"),
+                ("rpy_deg", "degrees, sensor to body"),
+            ]
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect(),
+            sensors,
+        }
     }
 
     /// The mean position of the sensors, m.
@@ -266,7 +298,7 @@ mod tests {
     #[test]
     fn the_file_round_trips() {
         let g = Geometry::preset("grid4x4x2", None).unwrap();
-        let back = Geometry::from_json(&g.to_json().to_string(), "test").unwrap();
+        let back = Geometry::from_json(&serde_json::to_string(&g.to_document()).unwrap(), "test").unwrap();
         for (a, b) in g.sensors.iter().zip(&back.sensors) {
             assert!((a.r - b.r).norm() < 1e-15);
             assert!((a.c.matrix() - b.c.matrix()).abs().max() < 1e-12);

@@ -1,0 +1,17 @@
+//! What a sensor is, independent of what is done with it: the MPU-9250's ranges and
+//! sensitivities (thesis 3.1), the error parameters of each triad and the built-in
+//! presets with their datasheet figures, and the geometry of an IMU array.
+//!
+//! A leaf of the library: `capture`, `sim`, `network` and the tools' defaults all use
+//! it, and it uses none of them.
+
+pub mod geometry;
+pub mod params;
+pub mod ranges;
+
+pub use geometry::{Geometry, Mount};
+pub use params::{
+    MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY, Preset, SENSOR_FORMAT, SensorParams,
+    TriadParams,
+};
+pub use ranges::{AccelRange, GyroRange};
