@@ -1,6 +1,5 @@
 //! `imu-detect`: stillness detection and event segmentation.
 
-use std::collections::VecDeque;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
@@ -10,9 +9,13 @@ use nalgebra::Vector3;
 
 use super::{IoArgs, NoiseArgs, Tool};
 use crate::detect::events::{Event, Segmenter};
-use crate::detect::stats::{Detector, Window};
+use crate::detect::labeller::{self, Config, Labelled, Labeller, Threshold, WindowLength};
+use crate::detect::roc::roc;
+use crate::detect::stats::Detector;
 use crate::error::{Error, Result};
+use crate::nav::rest::Rest;
 use crate::schema;
+use crate::sensor::Sample;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-detect";
@@ -125,52 +128,69 @@ impl Tool for Args {
     }
 }
 
-/// The settings after presets, files and the initial rest.
-#[derive(Debug, Clone, Copy)]
-struct Settings {
-    detector: Detector,
-    w: usize,
-    gamma: f64,
-    sigma_a: f64,
-    sigma_g: f64,
-    bias: Vector3<f64>,
-    up: Vector3<f64>,
+/// The checked configuration, from the flags alone (no input read yet).
+struct Plan {
+    config: Config,
+    init_rest: f64,
+    /// The calibration's gyro offset, when given; else the rest's mean rate.
+    bias: Option<Vector3<f64>>,
 }
 
-struct Sample {
-    record: ByteRecord,
-    t: f64,
-    acc: Vector3<f64>,
-    gyro: Vector3<f64>,
-    stat: f64,
-    still: bool,
-}
+impl TryFrom<&Args> for Plan {
+    type Error = Error;
 
-/// Runs `imu-detect`.
-pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-    let mut r = TableReader::new(input, &ReadOptions::default())?;
-    let mut wanted = vec![schema::T];
-    wanted.extend(schema::IMU6);
-    let idx = r.require(&wanted)?;
-    let read = |r: &mut TableReader| -> Result<Option<Sample>> {
-        if !r.read()? {
-            return Ok(None);
+    fn try_from(args: &Args) -> Result<Plan> {
+        if !(args.pfa > 0.0 && args.pfa < 1.0) {
+            return Err(Error::usage("--pfa must be between 0 and 1"));
         }
-        let v: Vec<f64> = idx.iter().map(|&i| r.f64(i)).collect::<Result<_>>()?;
-        Ok(Some(Sample {
-            record: r.record().clone(),
-            t: v[0],
-            acc: Vector3::new(v[1], v[2], v[3]),
-            gyro: Vector3::new(v[4], v[5], v[6]),
-            stat: 0.0,
-            still: false,
-        }))
-    };
-    // The initial rest.
-    let mut head: Vec<Sample> = Vec::new();
-    while let Some(s) = read(&mut r)? {
-        let done = head.first().is_some_and(|f| s.t - f.t >= args.init_rest);
-        head.push(s);
+        let sigmas = args.noise.load()?;
+        let bias = match &args.calib {
+            Some(p) => Some(Vector3::from(super::read_calib(p)?.gyro.o)),
+            None => None,
+        };
+        let mut config = Config {
+            detector: args.detector,
+            window: match args.samples {
+                Some(n) => WindowLength::Samples(n),
+                None => WindowLength::Seconds(args.window),
+            },
+            threshold: match args.threshold {
+                Some(g) => Threshold::Gamma(g),
+                None => Threshold::FalseAlarm(args.pfa),
+            },
+            sigma_a: sigmas.triad('a'),
+            sigma_g: sigmas.triad('g'),
+            g: args.g,
+            min_still: args.min_still,
+            min_move: args.min_move,
+        };
+        if let Some(Preset::Foot) = args.preset {
+            config.detector = Detector::Glrt;
+            if args.samples.is_none() {
+                config.window = WindowLength::Seconds(0.025);
+            }
+            config.threshold = Threshold::Gamma(3e5);
+            config.sigma_a = Some(0.01);
+            config.sigma_g = Some(0.1f64.to_radians());
+        }
+        Ok(Plan {
+            config,
+            init_rest: args.init_rest,
+            bias,
+        })
+    }
+}
+
+/// The rows of the initial rest, and the labeller set up from it.
+fn start<P>(
+    plan: &Plan,
+    r: &mut TableReader,
+    cols: &[usize],
+) -> Result<(Vec<(Sample, ByteRecord)>, Labeller<P>)> {
+    let mut head: Vec<(Sample, ByteRecord)> = Vec::new();
+    while let Some(s) = read_sample(r, cols)? {
+        let done = head.first().is_some_and(|f| s.t - f.0.t >= plan.init_rest);
+        head.push((s, r.record().clone()));
         if done {
             break;
         }
@@ -181,427 +201,215 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             head.len()
         )));
     }
-    let settings = settings(args, &head)?;
+    let samples: Vec<Sample> = head.iter().map(|h| h.0).collect();
+    let rest = Rest::of(&samples).expect("three samples");
+    let bias = plan.bias.unwrap_or(rest.gyro_bias());
+    let labeller = Labeller::new(&plan.config, &rest, bias).map_err(|e| match e {
+        labeller::Error::NotStill {
+            gravity_error,
+            rate_sd,
+            ..
+        } => Error::input(format!(
+            "the first {} s are not still (|a| − g = {gravity_error:.3} m/s², rate σ = {rate_sd:.4} rad/s): record a rest \
+             first, or give --sigma-a/--sigma-g (or --noise) and --init-rest for a shorter rest",
+            plan.init_rest
+        )),
+    })?;
+    Ok((head, labeller))
+}
+
+fn read_sample(r: &mut TableReader, cols: &[usize]) -> Result<Option<Sample>> {
+    if !r.read()? {
+        return Ok(None);
+    }
+    let mut v = [0.0; 7];
+    for (k, &i) in cols.iter().enumerate() {
+        v[k] = r.f64(i)?;
+    }
+    Ok(Some(Sample::from_row(v[0], [v[1], v[2], v[3], v[4], v[5], v[6]])))
+}
+
+/// Runs `imu-detect`.
+pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    let plan = Plan::try_from(args)?;
+    let mut r = TableReader::new(input, &ReadOptions::default())?;
+    let mut wanted = vec![schema::T];
+    wanted.extend(schema::IMU6);
+    let cols = r.require(&wanted)?;
     if let Some(truth) = &args.tune {
-        return tune(args, &settings, head, &mut r, &read, truth, output);
-    }
-    let still_col = r.column(schema::STILL);
-    let stat_col = r.column("stat");
-    let mut header: Vec<String> = r.headers().to_vec();
-    if still_col.is_none() {
-        header.push(schema::STILL.into());
-    }
-    if stat_col.is_none() {
-        header.push("stat".into());
-    }
-    let mut sink = Sink {
-        args,
-        w: TableWriter::new(output, None),
-        still_col,
-        stat_col,
-        segmenter: Segmenter::new(args.g),
-        held: VecDeque::new(),
-        run_len: 0,
-        first_run: true,
-        rate: 1.0,
-        around: VecDeque::new(),
-        recent: VecDeque::new(),
-        half: (settings.w - 1) / 2,
-        gamma: settings.gamma,
-    };
-    let span = head.last().map_or(0.0, |l| l.t) - head[0].t;
-    sink.rate = if span > 0.0 {
-        (head.len() - 1) as f64 / span
-    } else {
-        1.0
-    };
-    if args.events {
-        sink.w.header(&[
-            "start",
-            "end",
-            "duration",
-            "kind",
-            "peak_acc",
-            "rms_acc",
-            "mean_rate",
-            "rotation_deg",
-            "axis_x",
-            "axis_y",
-            "axis_z",
-        ])?;
-    } else {
-        sink.w.header(&header)?;
-    }
-    let mut window = Window::new(
-        settings.detector,
-        settings.w,
-        settings.sigma_a,
-        settings.sigma_g,
-        args.g,
-        settings.up,
-    );
-    let half = (settings.w - 1) / 2;
-    let mut pending: VecDeque<Sample> = VecDeque::new();
-    let mut last_t: Option<f64> = None;
-    let mut first_stat: Option<f64> = None;
-    let mut queue = head.into_iter();
-    loop {
-        let s = match queue.next() {
-            Some(s) => Some(s),
-            None => read(&mut r)?,
+        let plan = Plan {
+            config: Config {
+                min_still: 0.0,
+                min_move: 0.0,
+                ..plan.config
+            },
+            ..plan
         };
-        let Some(mut s) = s else { break };
-        s.gyro -= settings.bias;
-        let dt = last_t.map_or(0.0, |p| s.t - p);
-        last_t = Some(s.t);
-        let stat = window.push(s.acc, s.gyro, dt);
-        pending.push_back(s);
-        if let Some(stat) = stat {
-            if first_stat.is_none() {
-                first_stat = Some(stat);
-                // The first rows before a full window take its statistic.
-                let early = pending.len().saturating_sub(half + 1);
-                for p in pending.iter_mut().take(early) {
-                    p.stat = stat;
-                    p.still = stat < settings.gamma;
-                }
-                let ready = pending.len().saturating_sub(half + 1);
-                for _ in 0..ready {
-                    let p = pending.pop_front().expect("counted");
-                    sink.push(p)?;
-                }
-            }
-            // The window's centre row.
-            if pending.len() > half {
-                let mut c = pending.pop_front().expect("non-empty");
-                c.stat = stat;
-                c.still = stat < settings.gamma;
-                if c.still && settings.detector == Detector::Aided {
-                    window.relevel(window.mean_acc());
-                }
-                sink.push(c)?;
-            }
-        }
+        return tune(&plan, &mut r, &cols, truth, output);
     }
-    let last = window.statistic();
-    for mut p in pending {
-        p.stat = last;
-        p.still = last < settings.gamma;
-        sink.push(p)?;
+    let (head, mut labeller) = start(&plan, &mut r, &cols)?;
+    let mut sink = Sink::new(args, &r, output)?;
+    for (s, record) in head {
+        labeller.push(s, record);
+        sink.drain(&mut labeller)?;
     }
+    while let Some(s) = read_sample(&mut r, &cols)? {
+        labeller.push(s, r.record().clone());
+        sink.drain(&mut labeller)?;
+    }
+    labeller.finish();
+    sink.drain(&mut labeller)?;
     sink.finish()
 }
 
-fn settings(args: &Args, head: &[Sample]) -> Result<Settings> {
-    let n = head.len() as f64;
-    let mean = |f: &dyn Fn(&Sample) -> Vector3<f64>| head.iter().map(f).sum::<Vector3<f64>>() / n;
-    let ma = mean(&|s| s.acc);
-    let mg = mean(&|s| s.gyro);
-    let var = |f: &dyn Fn(&Sample) -> Vector3<f64>, m: Vector3<f64>| {
-        head.iter()
-            .map(|s| (f(s) - m).component_mul(&(f(s) - m)))
-            .sum::<Vector3<f64>>()
-            / (n - 1.0)
-    };
-    let va = var(&|s| s.acc, ma);
-    let vg = var(&|s| s.gyro, mg);
-    let bias = match &args.calib {
-        Some(p) => Vector3::from(super::read_calib(p)?.gyro.o),
-        None => mg,
-    };
-    let sigmas = args.noise.load()?;
-    let preset = args
-        .preset
-        .map(|Preset::Foot| (0.025, 0.01, 0.1f64.to_radians(), 3e5));
-    let sigma_a = preset
-        .map(|p| p.1)
-        .or_else(|| sigmas.triad('a'))
-        .unwrap_or((va.sum() / 3.0).sqrt());
-    let sigma_g = preset
-        .map(|p| p.2)
-        .or_else(|| sigmas.triad('g'))
-        .unwrap_or((vg.sum() / 3.0).sqrt());
-    let uses_own_rest = sigmas.is_empty() && preset.is_none();
-    let acc_dev = (ma.norm() - args.g).abs();
-    if uses_own_rest
-        && (acc_dev > 0.05 * args.g
-            || (vg.sum() / 3.0).sqrt() > 0.05
-            || (va.sum() / 3.0).sqrt() > 0.5)
-    {
-        return Err(Error::input(format!(
-            "the first {} s are not still (|a| − g = {acc_dev:.3} m/s², rate σ = {:.4} rad/s): record a rest \
-             first, or give --sigma-a/--sigma-g (or --noise) and --init-rest for a shorter rest",
-            args.init_rest,
-            (vg.sum() / 3.0).sqrt()
-        )));
-    }
-    let span = head.last().map_or(0.0, |l| l.t) - head[0].t;
-    let rate = if span > 0.0 { (n - 1.0) / span } else { 1.0 };
-    let window = preset.map_or(args.window, |p| p.0);
-    let w = args
-        .samples
-        .unwrap_or(((window * rate).round() as usize).max(1))
-        .max(1);
-    let detector = if preset.is_some() {
-        Detector::Glrt
-    } else {
-        args.detector
-    };
-    if !(args.pfa > 0.0 && args.pfa < 1.0) {
-        return Err(Error::usage("--pfa must be between 0 and 1"));
-    }
-    let gamma = preset
-        .map(|p| p.3)
-        .or(args.threshold)
-        .unwrap_or_else(|| detector.threshold_for_pfa(w, args.pfa));
-    Ok(Settings {
-        detector,
-        w,
-        gamma,
-        sigma_a: sigma_a.max(1e-9),
-        sigma_g: sigma_g.max(1e-12),
-        bias,
-        up: ma,
-    })
-}
-
-/// The output end: hysteresis, then rows or events.
-struct Sink<'a, W: Write> {
-    args: &'a Args,
+/// The output end: labelled rows, or the events they make.
+struct Sink<W: Write> {
     w: TableWriter<W>,
     still_col: Option<usize>,
     stat_col: Option<usize>,
-    segmenter: Segmenter,
-    /// Rows of the current run, held until it is long enough to keep its label.
-    held: VecDeque<Sample>,
-    run_len: usize,
-    first_run: bool,
-    rate: f64,
-    /// Samples waiting for the statistics of their neighbours.
-    around: VecDeque<Sample>,
-    /// Statistics of the last W/2 samples decided.
-    recent: VecDeque<f64>,
-    half: usize,
-    gamma: f64,
+    events: Option<Segmenter>,
 }
 
-impl<W: Write> Sink<'_, W> {
-    fn min_len(&self, still: bool) -> usize {
-        let s = if still {
-            self.args.min_still
+const EVENT_COLUMNS: [&str; 11] = [
+    "start",
+    "end",
+    "duration",
+    "kind",
+    "peak_acc",
+    "rms_acc",
+    "mean_rate",
+    "rotation_deg",
+    "axis_x",
+    "axis_y",
+    "axis_z",
+];
+
+impl<W: Write> Sink<W> {
+    fn new(args: &Args, r: &TableReader, output: W) -> Result<Sink<W>> {
+        let mut w = TableWriter::new(output, None);
+        let still_col = r.column(schema::STILL);
+        let stat_col = r.column("stat");
+        if args.events {
+            w.header(&EVENT_COLUMNS)?;
         } else {
-            self.args.min_move
-        };
-        (s * self.rate).round() as usize
-    }
-
-    /// A sample is still when any window that contains it is: the smallest statistic of
-    /// the windows centred within W/2 of it is below γ. A centred window alone would
-    /// call W/2 still samples moving at each end of every rest.
-    fn push(&mut self, s: Sample) -> Result<()> {
-        self.around.push_back(s);
-        if self.around.len() > self.half {
-            self.decide_front()?;
-        }
-        Ok(())
-    }
-
-    fn decide_front(&mut self) -> Result<()> {
-        let ahead = (self.half + 1).min(self.around.len());
-        let min = self
-            .recent
-            .iter()
-            .copied()
-            .chain(self.around.iter().take(ahead).map(|s| s.stat))
-            .fold(f64::INFINITY, f64::min);
-        let mut s = self.around.pop_front().expect("non-empty");
-        self.recent.push_back(s.stat);
-        if self.recent.len() > self.half {
-            self.recent.pop_front();
-        }
-        s.still = min < self.gamma;
-        self.hysteresis(s)
-    }
-
-    fn hysteresis(&mut self, s: Sample) -> Result<()> {
-        let run_still = self.held.back().map(|h| h.still);
-        if run_still.is_some_and(|r| r != s.still) {
-            // The held run ends here: too short (and not the first), it takes the other label.
-            let r = run_still.expect("checked");
-            if self.held.len() < self.min_len(r) && !self.first_run {
-                for h in self.held.iter_mut() {
-                    h.still = !r;
-                }
+            let mut header: Vec<String> = r.headers().to_vec();
+            if still_col.is_none() {
+                header.push(schema::STILL.into());
             }
-            self.first_run = false;
-            self.flush_held()?;
-            self.run_len = 0;
+            if stat_col.is_none() {
+                header.push("stat".into());
+            }
+            w.header(&header)?;
         }
-        self.run_len += 1;
-        let confirmed = self.run_len >= self.min_len(s.still);
-        self.held.push_back(s);
-        if confirmed {
-            self.flush_held()?;
+        Ok(Sink {
+            w,
+            still_col,
+            stat_col,
+            events: args.events.then(|| Segmenter::new(args.g)),
+        })
+    }
+
+    fn drain(&mut self, labeller: &mut Labeller<ByteRecord>) -> Result<()> {
+        while let Some(l) = labeller.pop() {
+            self.emit(&l)?;
         }
         Ok(())
     }
 
-    fn flush_held(&mut self) -> Result<()> {
-        while let Some(s) = self.held.pop_front() {
-            self.emit(s)?;
-        }
-        Ok(())
-    }
-
-    fn emit(&mut self, s: Sample) -> Result<()> {
-        if self.args.events {
-            if let Some(e) = self.segmenter.push(s.t, s.still, s.acc, s.gyro) {
-                self.write_event(&e)?;
+    fn emit(&mut self, l: &Labelled<ByteRecord>) -> Result<()> {
+        if let Some(seg) = self.events.as_mut() {
+            if let Some(e) = seg.push(l.sample.t, l.still, l.sample.f, l.sample.w) {
+                write_event(&mut self.w, &e)?;
             }
             return Ok(());
         }
-        for (i, f) in s.record.iter().enumerate() {
+        for (i, f) in l.payload.iter().enumerate() {
             if Some(i) == self.still_col {
-                self.w.int(i64::from(s.still));
+                self.w.int(i64::from(l.still));
             } else if Some(i) == self.stat_col {
-                self.w.f64(s.stat);
+                self.w.f64(l.stat);
             } else {
                 self.w.text(f);
             }
         }
         if self.still_col.is_none() {
-            self.w.int(i64::from(s.still));
+            self.w.int(i64::from(l.still));
         }
         if self.stat_col.is_none() {
-            self.w.f64(s.stat);
-        }
-        self.w.end_row()
-    }
-
-    fn write_event(&mut self, e: &Event) -> Result<()> {
-        self.w.f64(e.start);
-        self.w.f64(e.end);
-        self.w.f64(e.end - e.start);
-        self.w.text(e.kind.name().as_bytes());
-        for v in [
-            e.peak_acc,
-            e.rms_acc,
-            e.mean_rate,
-            e.rotation_deg,
-            e.axis[0],
-            e.axis[1],
-            e.axis[2],
-        ] {
-            self.w.f64(v);
+            self.w.f64(l.stat);
         }
         self.w.end_row()
     }
 
     fn finish(&mut self) -> Result<()> {
-        while !self.around.is_empty() {
-            self.decide_front()?;
-        }
-        self.flush_held()?;
-        if self.args.events
-            && let Some(e) = self.segmenter.finish()
-        {
-            self.write_event(&e)?;
+        if let Some(e) = self.events.as_mut().and_then(Segmenter::finish) {
+            write_event(&mut self.w, &e)?;
         }
         self.w.flush()
     }
 }
 
-/// The ROC table: for γ over the range of the statistic, the share of truly still
-/// samples called still and of truly moving samples called still (false rests).
+fn write_event<W: Write>(w: &mut TableWriter<W>, e: &Event) -> Result<()> {
+    w.f64(e.start);
+    w.f64(e.end);
+    w.f64(e.end - e.start);
+    w.text(e.kind.name().as_bytes());
+    for v in [
+        e.peak_acc,
+        e.rms_acc,
+        e.mean_rate,
+        e.rotation_deg,
+        e.axis[0],
+        e.axis[1],
+        e.axis[2],
+    ] {
+        w.f64(v);
+    }
+    w.end_row()
+}
+
+/// The ROC table of the labeller's decision against a truth with one row per sample.
 fn tune(
-    args: &Args,
-    settings: &Settings,
-    head: Vec<Sample>,
+    plan: &Plan,
     r: &mut TableReader,
-    read: &dyn Fn(&mut TableReader) -> Result<Option<Sample>>,
+    cols: &[usize],
     truth_path: &Path,
     out: &mut dyn Write,
 ) -> Result<()> {
-    let mut all = head;
-    while let Some(s) = read(r)? {
-        all.push(s);
+    let (head, mut labeller) = start(plan, r, cols)?;
+    let mut stats = Vec::new();
+    for (s, _) in head {
+        labeller.push(s, ());
+        stats.extend(std::iter::from_fn(|| labeller.pop()).map(|l| l.decision_stat));
     }
-    let mut window = Window::new(
-        settings.detector,
-        settings.w,
-        settings.sigma_a,
-        settings.sigma_g,
-        args.g,
-        settings.up,
-    );
-    let half = (settings.w - 1) / 2;
-    let mut stats = vec![f64::NAN; all.len()];
-    let mut prev = None;
-    for (k, s) in all.iter().enumerate() {
-        let gyro = s.gyro - settings.bias;
-        let dt = prev.map_or(0.0, |p| s.t - p);
-        prev = Some(s.t);
-        if let Some(v) = window.push(s.acc, gyro, dt) {
-            stats[k - half.min(k)] = v;
-            if settings.detector == Detector::Aided && v < settings.gamma {
-                window.relevel(window.mean_acc());
-            }
-        }
+    while let Some(s) = read_sample(r, cols)? {
+        labeller.push(s, ());
+        stats.extend(std::iter::from_fn(|| labeller.pop()).map(|l| l.decision_stat));
     }
-    // Edges take the nearest statistic.
-    let first = stats.iter().position(|v| !v.is_nan()).unwrap_or(0);
-    let last = stats.iter().rposition(|v| !v.is_nan()).unwrap_or(0);
-    for k in 0..stats.len() {
-        if stats[k].is_nan() {
-            stats[k] = stats[if k < first { first } else { last }];
-        }
-    }
-    // The same decision as the labelled output: the smallest T of the windows within W/2.
-    let stats: Vec<f64> = (0..stats.len())
-        .map(|k| {
-            let (a, b) = (k.saturating_sub(half), (k + half + 1).min(stats.len()));
-            stats[a..b].iter().copied().fold(f64::INFINITY, f64::min)
-        })
-        .collect();
+    labeller.finish();
+    stats.extend(std::iter::from_fn(|| labeller.pop()).map(|l| l.decision_stat));
     let truth_text = super::read_text(truth_path)?;
     let mut tr = TableReader::new(truth_text.as_bytes(), &ReadOptions::default())?;
     let ti = tr.require(&[schema::T, schema::STILL])?;
     let mut truth = Vec::new();
     while tr.read()? {
-        truth.push((tr.f64(ti[0])?, tr.f64(ti[1])? >= 0.5));
+        tr.f64(ti[0])?;
+        truth.push(tr.f64(ti[1])? >= 0.5);
     }
-    if truth.len() != all.len() {
+    if truth.len() != stats.len() {
         return Err(Error::input(format!(
             "{}: {} rows, the input has {}: the truth must have one row per sample",
             truth_path.display(),
             truth.len(),
-            all.len()
+            stats.len()
         )));
     }
     let mut w = TableWriter::new(out, None);
     w.header(&["threshold", "still_detected", "false_still", "agreement"])?;
-    let (lo, hi) = stats.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &v| {
-        (a.min(v.max(1e-12)), b.max(v))
-    });
-    let steps = 40;
-    for i in 0..=steps {
-        let gamma = lo * (hi / lo).powf(i as f64 / steps as f64);
-        let (mut ts, mut tm, mut ds, mut fm, mut agree) = (0usize, 0usize, 0usize, 0usize, 0usize);
-        for (s, (_, still)) in stats.iter().zip(&truth) {
-            let called = *s < gamma;
-            if *still {
-                ts += 1;
-                ds += usize::from(called);
-            } else {
-                tm += 1;
-                fm += usize::from(called);
-            }
-            agree += usize::from(called == *still);
+    for p in roc(&stats, &truth, 40) {
+        for v in [p.threshold, p.still_detected, p.false_still, p.agreement] {
+            w.f64(v);
         }
-        w.f64(gamma);
-        w.f64(ds as f64 / ts.max(1) as f64);
-        w.f64(fm as f64 / tm.max(1) as f64);
-        w.f64(agree as f64 / stats.len() as f64);
         w.end_row()?;
     }
     Ok(())

@@ -1,19 +1,22 @@
 //! `imu-integrate`: strapdown trajectory from a 6-axis recording, optionally aided by
 //! zero-velocity updates and smoothed.
 
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{Read, Write};
 
 use clap::Parser;
-use nalgebra::{UnitQuaternion, Vector3};
+use csv::ByteRecord;
+use nalgebra::UnitQuaternion;
 
 use super::{IoArgs, NoiseArgs, Tool};
+use crate::detect::labeller::{self, Labeller};
 use crate::error::{Error, Result};
-use crate::nav::eskf::{Filter, Mat15, Nominal, ProcessNoise, idx};
-use crate::nav::smooth::{position_velocity_sd, smooth};
-use crate::nav::strapdown::{Method, State, Strapdown, level};
-use crate::nav::zupt::{Aiding, Sample, Tracker};
+use crate::nav::navigator::{self, Aided, Navigator};
+use crate::nav::rest::Rest;
+use crate::nav::smooth::smooth;
+use crate::nav::strapdown::{Method, State};
+use crate::nav::zupt::Sample;
 use crate::schema;
-use crate::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
+use crate::sensor::Sample as Reading;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-integrate";
@@ -136,83 +139,79 @@ const OUT: [&str; 10] = ["px", "py", "pz", "vx", "vy", "vz", "qw", "qx", "qy", "
 const SD: [&str; 6] = ["px_sd", "py_sd", "pz_sd", "vx_sd", "vy_sd", "vz_sd"];
 const EULER: [&str; 3] = ["roll", "pitch", "yaw"];
 
+/// The checked configuration, from the flags alone.
+struct Plan {
+    nav: navigator::Config,
+    /// How rests are labelled when the input has no `still` column.
+    labels: labeller::Config,
+    init_rest: f64,
+    q0: Option<UnitQuaternion<f64>>,
+    smooth: bool,
+    sd: bool,
+    euler: bool,
+    precision: Option<usize>,
+}
+
+impl TryFrom<&Args> for Plan {
+    type Error = Error;
+
+    fn try_from(args: &Args) -> Result<Plan> {
+        check(args)?;
+        let sigmas = args.noise.load()?;
+        let aided = args.zupt.then(|| Aided {
+            sigma_a: sigmas.triad('a'),
+            sigma_g: sigmas.triad('g'),
+            accel_bias_sd: args.accel_bias_sd,
+            accel_bias_rw: args.accel_bias_rw,
+            gyro_bias_rw: args.gyro_bias_rw,
+            zupt_sd: args.zupt_sd,
+            zaru: args.zaru,
+            level_sd: args.level.then_some(args.level_sd),
+        });
+        Ok(Plan {
+            nav: navigator::Config {
+                method: args.method,
+                planar: args.planar,
+                g: args.g,
+                aided,
+            },
+            labels: labeller::Config {
+                sigma_a: sigmas.triad('a'),
+                sigma_g: sigmas.triad('g'),
+                g: args.g,
+                ..labeller::Config::default()
+            },
+            init_rest: args.init_rest,
+            q0: args
+                .init_rpy
+                .as_deref()
+                .map(|t| super::parse::vec3(t, "--init-rpy", "roll,pitch,yaw in degrees"))
+                .transpose()?
+                .map(|v| UnitQuaternion::from_euler_angles(
+                    v[0].to_radians(),
+                    v[1].to_radians(),
+                    v[2].to_radians(),
+                )),
+            smooth: args.smooth,
+            sd: args.sd,
+            euler: args.euler,
+            precision: args.precision,
+        })
+    }
+}
+
 /// Runs `imu-integrate`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-    check(args)?;
-    let mut input = BufReader::with_capacity(1 << 16, input);
-    if !args.zupt {
-        return stream(
-            args,
-            TableReader::new(input, &ReadOptions::default())?,
-            output,
-        );
+    let plan = Plan::try_from(args)?;
+    if plan.smooth {
+        let mut data = Vec::new();
+        input
+            .read_to_end(&mut data)
+            .map_err(|e| Error::io("reading input", e))?;
+        return smoothed(&plan, &data, output);
     }
-    // The filter streams when the input says where the rests are; the built-in
-    // detector and the smoother need the whole record.
-    let labelled = peek_column(&mut input, schema::STILL)?;
-    if labelled == Some(true) && !args.smooth {
-        return stream(
-            args,
-            TableReader::new(input, &ReadOptions::default())?,
-            output,
-        );
-    }
-    let mut data = Vec::new();
-    input
-        .read_to_end(&mut data)
-        .map_err(|e| Error::io("reading input", e))?;
-    let labelled = match labelled {
-        Some(l) => l,
-        None => TableReader::new(&data[..], &ReadOptions::default())?
-            .column(schema::STILL)
-            .is_some(),
-    };
-    if !labelled {
-        data = label_rests(args, &data)?;
-    }
-    if args.smooth {
-        smoothed(args, &data, output)
-    } else {
-        stream(
-            args,
-            TableReader::new(&data[..], &ReadOptions::default())?,
-            output,
-        )
-    }
+    stream(&plan, TableReader::new(input, &ReadOptions::default())?, output)
 }
-
-/// Whether the header (the first line not starting with `#`) names `column`, if the
-/// buffered start of the input holds the whole header line.
-fn peek_column(input: &mut BufReader<&mut dyn Read>, column: &str) -> Result<Option<bool>> {
-    let chunk = input
-        .fill_buf()
-        .map_err(|e| Error::io("reading input", e))?;
-    let mut rest = chunk;
-    while let Some(end) = rest.iter().position(|&b| b == b'\n') {
-        let line = &rest[..end];
-        rest = &rest[end + 1..];
-        if line.first() == Some(&b'#') {
-            continue;
-        }
-        let r = TableReader::new(line, &ReadOptions::default())?;
-        return Ok(Some(r.column(column).is_some()));
-    }
-    Ok(None)
-}
-
-/// Labels the rests of `data` with imu-detect's defaults (same σ options).
-fn label_rests(args: &Args, data: &[u8]) -> Result<Vec<u8>> {
-    let mut detect = super::detect::Args::parse_from([<super::detect::Args as Tool>::NAME]);
-    detect.noise = args.noise.clone();
-    detect.init_rest = args.init_rest;
-    detect.g = args.g;
-    let mut out = Vec::with_capacity(data.len() + data.len() / 4);
-    super::detect::run(&detect, &mut &data[..], &mut out)?;
-    Ok(out)
-}
-
-/// A parsed row: t, ax, ay, az, gx, gy, gz, still (1/0; 0 when absent).
-type Row = [f64; 8];
 
 /// The numeric columns of a table, located once.
 struct Columns {
@@ -230,186 +229,61 @@ impl Columns {
         })
     }
 
-    fn read(&self, r: &TableReader) -> Result<Row> {
-        let mut v = [0.0; 8];
+    /// The sample of the current row; not still when the table has no `still` column.
+    fn read(&self, r: &TableReader) -> Result<Sample> {
+        let mut v = [0.0; 7];
         for (k, &i) in self.idx.iter().enumerate() {
             v[k] = r.f64(i)?;
         }
-        if let Some(i) = self.still {
-            v[7] = r.f64(i)?;
-        }
-        Ok(v)
+        let still = match self.still {
+            Some(i) => r.f64(i)? > 0.5,
+            None => false,
+        };
+        let s = Reading::from_row(v[0], [v[1], v[2], v[3], v[4], v[5], v[6]]);
+        Ok(Sample {
+            t: s.t,
+            f: s.f,
+            w: s.w,
+            still,
+        })
     }
 }
 
-fn sample(v: &Row) -> Sample {
-    Sample {
-        t: v[0],
-        f: Vector3::new(v[1], v[2], v[3]),
-        w: Vector3::new(v[4], v[5], v[6]),
-        still: v[7] > 0.5,
+fn reading(s: &Sample) -> Reading {
+    Reading {
+        t: s.t,
+        f: s.f,
+        w: s.w,
     }
 }
 
-/// What the initial rest gives.
-struct Rest {
-    q0: UnitQuaternion<f64>,
-    /// Accelerometer offset along gravity, m/s².
-    bias_a: Vector3<f64>,
-    /// Gyro bias, rad/s.
-    bias_g: Vector3<f64>,
-    /// Samples in the rest.
-    n: usize,
-    /// Sampling rate from the rest's mean interval, Hz.
-    rate: f64,
-    /// Mean σ per sample of the accelerometer and gyro axes.
-    sd_a: f64,
-    sd_g: f64,
-}
-
-fn mean_sd(rows: &[Row], first: usize) -> (Vector3<f64>, f64) {
-    let n = rows.len() as f64;
-    let v = |r: &Row| Vector3::new(r[first], r[first + 1], r[first + 2]);
-    let mean = rows.iter().map(v).sum::<Vector3<f64>>() / n;
-    let ss: f64 = rows.iter().map(|r| (v(r) - mean).norm_squared()).sum();
-    (mean, (ss / (3.0 * (n - 1.0).max(1.0))).sqrt())
-}
-
-fn initial_rest(args: &Args, rows: &[Row]) -> Result<Rest> {
-    if rows.len() < 2 {
-        return Err(Error::input(format!(
+/// The initial rest: the samples up to the first at or past `--init-rest`.
+fn initial_rest(samples: &[Sample]) -> Result<Rest> {
+    let readings: Vec<Reading> = samples.iter().map(reading).collect();
+    Rest::of(&readings).ok_or_else(|| {
+        Error::input(format!(
             "{} rows: too few to integrate",
-            rows.len()
-        )));
-    }
-    let (f_mean, sd_a) = mean_sd(rows, 1);
-    let (bias_g, sd_g) = mean_sd(rows, 4);
-    let q0 = match &args.init_rpy {
-        Some(text) => parse_rpy(text)?,
-        None => {
-            let (roll, pitch) = level(&f_mean);
-            UnitQuaternion::from_euler_angles(roll, pitch, 0.0)
-        }
-    };
-    let span = rows[rows.len() - 1][0] - rows[0][0];
-    Ok(Rest {
-        q0,
-        bias_a: f_mean - f_mean.normalize() * args.g,
-        bias_g,
-        n: rows.len(),
-        rate: if span > 0.0 {
-            (rows.len() - 1) as f64 / span
-        } else {
-            200.0
-        },
-        sd_a,
-        sd_g,
+            samples.len()
+        ))
     })
 }
 
-fn parse_rpy(text: &str) -> Result<UnitQuaternion<f64>> {
-    let v: Vec<f64> = text
-        .split(',')
-        .map(|s| s.trim().parse::<f64>())
-        .collect::<std::result::Result<_, _>>()
-        .map_err(|_| {
-            Error::usage(format!(
-                "--init-rpy takes roll,pitch,yaw in degrees, not {text:?}"
-            ))
-        })?;
-    let [a, b, c] = v[..] else {
-        return Err(Error::usage(format!(
-            "--init-rpy takes three angles, not {text:?}"
-        )));
-    };
-    Ok(UnitQuaternion::from_euler_angles(
-        a.to_radians(),
-        b.to_radians(),
-        c.to_radians(),
-    ))
+fn is_past_rest(plan: &Plan, first: Option<&Sample>, s: &Sample) -> bool {
+    first.is_some_and(|f| s.t - f.t >= plan.init_rest)
 }
 
-/// The aided filter that starts at the initial rest.
-fn tracker(args: &Args, rest: &Rest) -> Result<Tracker> {
-    let sigmas = args.noise.load()?;
-    // σ per sample: given, the report's, the rest's scatter, or the MPU-9250's.
-    let rate_sqrt = rest.rate.sqrt();
-    let from_rest = |sd: f64| (rest.n >= 20 && sd > 0.0).then_some(sd);
-    let sd_a = sigmas
-        .triad('a')
-        .or(from_rest(rest.sd_a))
-        .unwrap_or(MPU9250_ACCEL_DENSITY * rate_sqrt);
-    let sd_g = sigmas
-        .triad('g')
-        .or(from_rest(rest.sd_g))
-        .unwrap_or(MPU9250_GYRO_DENSITY * rate_sqrt);
-    let noise = ProcessNoise {
-        accel: sd_a / rate_sqrt,
-        gyro: sd_g / rate_sqrt,
-        accel_bias: args.accel_bias_rw,
-        gyro_bias: args.gyro_bias_rw,
-    };
-    let x = Nominal {
-        nav: State::at_rest(rest.q0),
-        ba: rest.bias_a,
-        bg: rest.bias_g,
-    };
-    let aiding = Aiding {
-        zupt_sd: args.zupt_sd,
-        zaru_sd: args.zaru.then_some(sd_g),
-        level_sd: args.level.then_some(args.level_sd),
-    };
-    let cov = initial_covariance(args, rest, sd_a, sd_g);
-    Ok(Tracker::new(Filter::new(x, cov, noise, args.g), aiding))
-}
-
-/// P₀ after levelling. A horizontal accelerometer bias u (navigation frame, σ from
-/// `--accel-bias-sd`) tilts the levelled attitude so that the two cancel at rest:
-/// δθ = (−u_y, u_x, 0)/g and δbₐ = Rᵀ(u_x, u_y, 0), fully correlated. The rest's mean
-/// adds its own noise (σ²/n) to tilt, accelerometer and gyro bias.
-fn initial_covariance(args: &Args, rest: &Rest, sd_a: f64, sd_g: f64) -> Mat15 {
-    let g = args.g;
-    let r = rest.q0.to_rotation_matrix().into_inner();
-    let mut cov = Mat15::zeros();
-    for (ux, uy) in [(1.0, 0.0), (0.0, 1.0)] {
-        let mut j = crate::nav::eskf::Vec15::zeros();
-        j[idx::TH] = -uy / g;
-        j[idx::TH + 1] = ux / g;
-        let ba = r.transpose() * Vector3::new(ux, uy, 0.0);
-        j.fixed_rows_mut::<3>(idx::BA).copy_from(&ba);
-        cov += j * j.transpose() * (args.accel_bias_sd * args.accel_bias_sd);
+fn not_still(plan: &Plan, e: labeller::Error) -> Error {
+    match e {
+        labeller::Error::NotStill {
+            gravity_error,
+            rate_sd,
+            ..
+        } => Error::input(format!(
+            "the first {} s are not still (|a| − g = {gravity_error:.3} m/s², rate σ = {rate_sd:.4} rad/s): record a rest \
+             first, or give --sigma-a/--sigma-g (or --noise) and --init-rest for a shorter rest",
+            plan.init_rest
+        )),
     }
-    let n = rest.n as f64;
-    let mean_var_a = sd_a * sd_a / n;
-    for k in 0..3 {
-        cov[(idx::P + k, idx::P + k)] += 1e-12;
-        cov[(idx::V + k, idx::V + k)] += 1e-8;
-        cov[(idx::BA + k, idx::BA + k)] += mean_var_a;
-        cov[(idx::BG + k, idx::BG + k)] += sd_g * sd_g / n + 1e-14;
-    }
-    cov[(idx::TH, idx::TH)] += mean_var_a / (g * g);
-    cov[(idx::TH + 1, idx::TH + 1)] += mean_var_a / (g * g);
-    cov[(idx::TH + 2, idx::TH + 2)] += 1e-12;
-    cov
-}
-
-/// What integrates the samples, one at a time: the plain strapdown or the aided
-/// filter; gives the state and, for the filter, σ of position and velocity.
-type Navigator = Box<dyn FnMut(&Sample) -> (State, Option<[f64; 6]>)>;
-
-fn navigator(args: &Args, rest: &Rest) -> Result<Navigator> {
-    if args.zupt {
-        let mut t = tracker(args, rest)?;
-        return Ok(Box::new(move |s| {
-            t.step(s);
-            (t.state().nav, Some(position_velocity_sd(t.covariance())))
-        }));
-    }
-    let mut nav = Strapdown::new(args.method, args.g, rest.q0, args.planar);
-    let (bias_a, bias_g) = (rest.bias_a, rest.bias_g);
-    Ok(Box::new(move |s| {
-        (*nav.step(s.t, s.f - bias_a, s.w - bias_g), None)
-    }))
 }
 
 /// Where the output's columns go: input columns replaced in place or appended.
@@ -424,12 +298,18 @@ struct Layout {
 }
 
 impl Layout {
-    fn new(args: &Args, headers: &[String]) -> Layout {
-        let mut names: Vec<&'static str> = OUT.to_vec();
-        if args.sd {
+    /// With `labels`, the input's columns are followed by the labeller's `still` (and
+    /// `stat` where the input has none), as imu-detect writes them.
+    fn new(plan: &Plan, headers: &[String], labels: bool) -> Layout {
+        let mut names: Vec<&'static str> = Vec::new();
+        if labels {
+            names.extend([schema::STILL, "stat"]);
+        }
+        names.extend(OUT);
+        if plan.sd {
             names.extend(SD);
         }
-        if args.euler {
+        if plan.euler {
             names.extend(EULER);
         }
         let replace = headers
@@ -451,12 +331,18 @@ impl Layout {
         }
     }
 
-    fn set(&mut self, s: &State, sd: Option<[f64; 6]>) {
+    fn set(&mut self, label: Option<(bool, f64)>, s: &State, sd: Option<[f64; 6]>) {
         let v = &mut self.values;
-        v[..10].copy_from_slice(&[
+        let mut k = 0;
+        if let Some((still, stat)) = label {
+            v[0] = f64::from(u8::from(still));
+            v[1] = stat;
+            k = 2;
+        }
+        v[k..k + 10].copy_from_slice(&[
             s.p.x, s.p.y, s.p.z, s.v.x, s.v.y, s.v.z, s.q.w, s.q.i, s.q.j, s.q.k,
         ]);
-        let mut k = 10;
+        k += 10;
         if self.names.len() > k && self.names[k] == SD[0] {
             v[k..k + 6].copy_from_slice(&sd.unwrap_or([f64::NAN; 6]));
             k += 6;
@@ -467,110 +353,148 @@ impl Layout {
         }
     }
 
-    fn write<W: Write>(&self, w: &mut TableWriter<W>, record: &csv::ByteRecord) -> Result<()> {
+    fn write<W: Write>(&self, w: &mut TableWriter<W>, record: &ByteRecord) -> Result<()> {
         for (i, field) in record.iter().enumerate() {
             match self.replace.get(i).copied().flatten() {
-                Some(k) => w.f64(self.values[k]),
+                Some(k) => self.value(w, k),
                 None => w.text(field),
             }
         }
         for &k in &self.appended {
-            w.f64(self.values[k]);
+            self.value(w, k);
         }
         w.end_row()
     }
+
+    fn value<W: Write>(&self, w: &mut TableWriter<W>, k: usize) {
+        if self.names[k] == schema::STILL {
+            w.int(self.values[k] as i64);
+        } else {
+            w.f64(self.values[k]);
+        }
+    }
 }
 
-/// Integrates row by row after buffering the initial rest.
-fn stream(args: &Args, mut r: TableReader, output: &mut dyn Write) -> Result<()> {
+/// Integrates row by row after buffering the initial rest; without a `still` column
+/// under `--zupt`, the built-in labeller marks the rests on the way (a delay of its window).
+fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> {
     let cols = Columns::locate(&r)?;
-    let mut held: Vec<(csv::ByteRecord, Row)> = Vec::new();
+    let mut held: Vec<(ByteRecord, Sample)> = Vec::new();
     while r.read()? {
-        let row = cols.read(&r)?;
-        let done = held
-            .first()
-            .is_some_and(|f| row[0] - f.1[0] >= args.init_rest);
-        held.push((r.record().clone(), row));
+        let s = cols.read(&r)?;
+        let done = is_past_rest(plan, held.first().map(|h| &h.1), &s);
+        held.push((r.record().clone(), s));
         if done {
             break;
         }
     }
-    let rows: Vec<Row> = held.iter().map(|h| h.1).collect();
-    let rest = initial_rest(args, &rows)?;
-    let mut nav = navigator(args, &rest)?;
-    let mut layout = Layout::new(args, r.headers());
-    let mut w = TableWriter::new(output, args.precision);
+    let samples: Vec<Sample> = held.iter().map(|h| h.1).collect();
+    let rest = initial_rest(&samples)?;
+    let mut nav = Navigator::new(&plan.nav, &rest, plan.q0.unwrap_or(rest.level()));
+    let label = plan.nav.aided.is_some() && cols.still.is_none();
+    let mut layout = Layout::new(plan, r.headers(), label);
+    let mut w = TableWriter::new(output, plan.precision);
     w.header(&layout.header)?;
-    for (record, row) in &held {
-        let (s, sd) = nav(&sample(row));
-        layout.set(&s, sd);
-        layout.write(&mut w, record)?;
+    if !label {
+        for (record, s) in &held {
+            let (state, sd) = nav.step(s);
+            layout.set(None, &state, sd);
+            layout.write(&mut w, record)?;
+        }
+        while r.read()? {
+            let (state, sd) = nav.step(&cols.read(&r)?);
+            layout.set(None, &state, sd);
+            layout.write(&mut w, r.record())?;
+        }
+        return w.flush();
+    }
+    let mut labeller: Labeller<ByteRecord> =
+        Labeller::new(&plan.labels, &rest, rest.gyro_bias()).map_err(|e| not_still(plan, e))?;
+    let mut emit = |labeller: &mut Labeller<ByteRecord>| -> Result<()> {
+        while let Some(l) = labeller.pop() {
+            // The labeller returns the rate without the bias: the navigator wants it raw.
+            let s = Sample {
+                t: l.sample.t,
+                f: l.sample.f,
+                w: l.sample.w + rest.gyro_bias(),
+                still: l.still,
+            };
+            let (state, sd) = nav.step(&s);
+            layout.set(Some((l.still, l.stat)), &state, sd);
+            layout.write(&mut w, &l.payload)?;
+        }
+        Ok(())
+    };
+    for (record, s) in held {
+        labeller.push(reading(&s), record);
+        emit(&mut labeller)?;
     }
     while r.read()? {
-        let (s, sd) = nav(&sample(&cols.read(&r)?));
-        layout.set(&s, sd);
-        layout.write(&mut w, r.record())?;
+        labeller.push(reading(&cols.read(&r)?), r.record().clone());
+        emit(&mut labeller)?;
     }
+    labeller.finish();
+    emit(&mut labeller)?;
+    drop(emit);
     w.flush()
 }
 
 /// Filters and smooths the whole record, then writes it.
-fn smoothed(args: &Args, data: &[u8], output: &mut dyn Write) -> Result<()> {
+fn smoothed(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
     let mut r = TableReader::new(data, &ReadOptions::default())?;
     let cols = Columns::locate(&r)?;
-    let mut rows: Vec<Row> = Vec::new();
     let mut samples: Vec<Sample> = Vec::new();
-    let mut resting = true;
+    let mut rest_len = None;
     while r.read()? {
-        let row = cols.read(&r)?;
-        if resting {
-            // As in `stream`: the rest ends with the first row at or past --init-rest.
-            resting = !rows
-                .first()
-                .is_some_and(|f: &Row| row[0] - f[0] >= args.init_rest);
-            rows.push(row);
+        let s = cols.read(&r)?;
+        // As in `stream`: the rest ends with the first row at or past --init-rest.
+        if rest_len.is_none() && is_past_rest(plan, samples.first(), &s) {
+            rest_len = Some(samples.len() + 1);
         }
-        samples.push(sample(&row));
+        samples.push(s);
     }
-    let rest = initial_rest(args, &rows)?;
-    let out = smooth(tracker(args, &rest)?, &samples, args.sd);
+    let rest = initial_rest(&samples[..rest_len.unwrap_or(samples.len())])?;
+    let label = cols.still.is_none();
+    let mut labels = Vec::new();
+    if label {
+        let mut labeller: Labeller<()> =
+            Labeller::new(&plan.labels, &rest, rest.gyro_bias()).map_err(|e| not_still(plan, e))?;
+        for s in &samples {
+            labeller.push(reading(s), ());
+            labels.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
+        }
+        labeller.finish();
+        labels.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
+        for (s, (still, _)) in samples.iter_mut().zip(&labels) {
+            s.still = *still;
+        }
+    }
+    let aided = plan.nav.aided.as_ref().expect("--smooth requires --zupt");
+    let q0 = plan.q0.unwrap_or(rest.level());
+    let out = smooth(navigator::tracker(aided, plan.nav.g, &rest, q0), &samples, plan.sd);
     let mut r = TableReader::new(data, &ReadOptions::default())?;
-    let mut layout = Layout::new(args, r.headers());
-    let mut w = TableWriter::new(output, args.precision);
+    let mut layout = Layout::new(plan, r.headers(), label);
+    let mut w = TableWriter::new(output, plan.precision);
     w.header(&layout.header)?;
-    for s in &out {
+    for (k, s) in out.iter().enumerate() {
         if !r.read()? {
             break;
         }
-        layout.set(&s.x.nav, s.sd);
+        layout.set(labels.get(k).copied(), &s.x.nav, s.sd);
         layout.write(&mut w, r.record())?;
     }
     w.flush()
 }
 
 fn check(args: &Args) -> Result<()> {
-    let positive = [
-        (args.zupt_sd, "--zupt-sd"),
-        (args.level_sd, "--level-sd"),
-        (args.accel_bias_sd, "--accel-bias-sd"),
-        (args.g, "--g"),
-    ];
-    for (v, what) in positive {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(Error::usage(format!("{what} must be positive, not {v}")));
-        }
-    }
-    for (v, what) in [
-        (args.accel_bias_rw, "--accel-bias-rw"),
-        (args.gyro_bias_rw, "--gyro-bias-rw"),
-        (args.init_rest, "--init-rest"),
-    ] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(Error::usage(format!(
-                "{what} must be zero or positive, not {v}"
-            )));
-        }
-    }
+    use super::parse::{non_negative, positive};
+    positive(args.zupt_sd, "--zupt-sd")?;
+    positive(args.level_sd, "--level-sd")?;
+    positive(args.accel_bias_sd, "--accel-bias-sd")?;
+    positive(args.g, "--g")?;
+    non_negative(args.accel_bias_rw, "--accel-bias-rw")?;
+    non_negative(args.gyro_bias_rw, "--gyro-bias-rw")?;
+    non_negative(args.init_rest, "--init-rest")?;
     if args.zupt && (args.planar || args.method != Method::Quadratic) {
         return Err(Error::usage(
             "--zupt runs the third-order scheme in 3-D: it takes neither --2d nor --method",

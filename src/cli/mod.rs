@@ -14,6 +14,7 @@ pub mod fuse;
 pub mod integrate;
 pub mod man;
 pub mod noise;
+pub mod parse;
 pub mod progress;
 pub mod repl;
 pub mod sim;

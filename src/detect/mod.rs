@@ -1,5 +1,10 @@
 //! Detection of motion events: stillness (zero-velocity) detectors with thresholds from
-//! a false-alarm rate, hysteresis, and event segmentation with measured parameters.
+//! a false-alarm rate, the streaming labeller with hysteresis, detector tuning against
+//! a truth, and event segmentation with measured parameters.
 
 pub mod events;
+pub mod labeller;
+pub mod roc;
 pub mod stats;
+
+pub use labeller::{Config, Labelled, Labeller};

@@ -2,6 +2,8 @@
 //! zero-velocity updates, and its smoother.
 
 pub mod eskf;
+pub mod navigator;
+pub mod rest;
 pub mod smooth;
 pub mod strapdown;
 pub mod zupt;

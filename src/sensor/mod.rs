@@ -1,6 +1,7 @@
 //! What a sensor is, independent of what is done with it: the MPU-9250's ranges and
 //! sensitivities (thesis 3.1), the error parameters of each triad and the built-in
-//! presets with their datasheet figures, and the geometry of an IMU array.
+//! presets with their datasheet figures, the geometry of an IMU array, and one sample
+//! as the engines take it.
 //!
 //! A leaf of the library: `capture`, `sim`, `network` and the tools' defaults all use
 //! it, and it uses none of them.
@@ -8,6 +9,7 @@
 pub mod geometry;
 pub mod params;
 pub mod ranges;
+pub mod sample;
 
 pub use geometry::{Geometry, Mount};
 pub use params::{
@@ -15,3 +17,4 @@ pub use params::{
     TriadParams,
 };
 pub use ranges::{AccelRange, GyroRange};
+pub use sample::{Sample, sample_rate};

@@ -1,0 +1,119 @@
+//! A rest: a stretch of samples where the sensor is still, and what it gives — the
+//! gravity direction that levels the sensor, the gyro bias, the accelerometer's offset
+//! along gravity (the thesis's offset removal, 3.3, made general) and the noise floor.
+//!
+//! ```
+//! use imukit::nav::rest::Rest;
+//! use imukit::sensor::Sample;
+//! use nalgebra::Vector3;
+//!
+//! // Half a second still and tilted, with a gyro bias of 0.01 rad/s about z.
+//! let samples: Vec<Sample> = (0..100)
+//!     .map(|k| Sample {
+//!         t: k as f64 * 0.005,
+//!         f: Vector3::new(0.0, 1.0, 9.75) + Vector3::repeat(1e-3 * (k % 3) as f64),
+//!         w: Vector3::new(0.0, 0.0, 0.01),
+//!     })
+//!     .collect();
+//! let rest = Rest::of(&samples).unwrap();
+//! assert!((rest.gyro_bias().z - 0.01).abs() < 1e-12);
+//! assert!((rest.rate().unwrap() - 200.0).abs() < 1e-9);
+//! // Levelled, the mean specific force points straight up.
+//! let up = rest.level() * rest.mean_f;
+//! assert!(up.x.abs() < 1e-9 && up.y.abs() < 1e-9 && up.z > 0.0);
+//! ```
+
+use nalgebra::{UnitQuaternion, Vector3};
+
+use super::strapdown::level;
+use crate::sensor::Sample;
+
+/// The statistics of a still stretch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rest {
+    /// Time of its first sample, s.
+    pub start: f64,
+    /// Time of its last sample, s.
+    pub end: f64,
+    /// Number of samples.
+    pub samples: usize,
+    /// Mean specific force, sensor frame, m/s².
+    pub mean_f: Vector3<f64>,
+    /// Mean angular rate (the gyro bias at rest), rad/s.
+    pub mean_w: Vector3<f64>,
+    /// Per-axis sample variance of the specific force, (m/s²)².
+    pub var_f: Vector3<f64>,
+    /// Per-axis sample variance of the angular rate, (rad/s)².
+    pub var_w: Vector3<f64>,
+}
+
+impl Rest {
+    /// The statistics of `samples`; `None` for fewer than two.
+    pub fn of(samples: &[Sample]) -> Option<Rest> {
+        if samples.len() < 2 {
+            return None;
+        }
+        let n = samples.len() as f64;
+        let mean_f = samples.iter().map(|s| s.f).sum::<Vector3<f64>>() / n;
+        let mean_w = samples.iter().map(|s| s.w).sum::<Vector3<f64>>() / n;
+        let var = |x: &dyn Fn(&Sample) -> Vector3<f64>, m: Vector3<f64>| {
+            samples
+                .iter()
+                .map(|s| (x(s) - m).component_mul(&(x(s) - m)))
+                .sum::<Vector3<f64>>()
+                / (n - 1.0)
+        };
+        Some(Rest {
+            start: samples[0].t,
+            end: samples[samples.len() - 1].t,
+            samples: samples.len(),
+            mean_f,
+            mean_w,
+            var_f: var(&|s| s.f, mean_f),
+            var_w: var(&|s| s.w, mean_w),
+        })
+    }
+
+    /// Its length, s.
+    pub fn duration(&self) -> f64 {
+        self.end - self.start
+    }
+
+    /// The sampling rate over the rest, Hz; `None` when its samples span no time.
+    pub fn rate(&self) -> Option<f64> {
+        let span = self.duration();
+        (span > 0.0).then(|| (self.samples - 1) as f64 / span)
+    }
+
+    /// Accelerometer white-noise σ per sample, the mean over the axes, m/s².
+    pub fn sd_a(&self) -> f64 {
+        (self.var_f.sum() / 3.0).sqrt()
+    }
+
+    /// Gyroscope white-noise σ per sample, the mean over the axes, rad/s.
+    pub fn sd_g(&self) -> f64 {
+        (self.var_w.sum() / 3.0).sqrt()
+    }
+
+    /// The gyro bias: the mean rate at rest, rad/s.
+    pub fn gyro_bias(&self) -> Vector3<f64> {
+        self.mean_w
+    }
+
+    /// The accelerometer's offset along gravity, m/s²: f̄ − g·f̄/‖f̄‖ (the part of the
+    /// offset that a rest can see; the part across gravity tilts the levelling instead).
+    pub fn accel_offset(&self, g: f64) -> Vector3<f64> {
+        self.mean_f - self.mean_f.normalize() * g
+    }
+
+    /// |‖f̄‖ − g|, m/s²: how far the rest's specific force is from gravity.
+    pub fn gravity_error(&self, g: f64) -> f64 {
+        (self.mean_f.norm() - g).abs()
+    }
+
+    /// The attitude that levels the sensor: roll and pitch from f̄, yaw 0.
+    pub fn level(&self) -> UnitQuaternion<f64> {
+        let (roll, pitch) = level(&self.mean_f);
+        UnitQuaternion::from_euler_angles(roll, pitch, 0.0)
+    }
+}
