@@ -99,4 +99,31 @@ impl CalibFile {
         };
         crate::schema::IMU6.map(|c| format!("{c}{suffix}"))
     }
+
+    /// Where each triad's three columns are among `names` (column names, a `_raw`
+    /// suffix ignored): the accelerometer's and the gyroscope's, when all three are there.
+    pub fn triads_in(&self, names: &[&str]) -> [Option<[usize; 3]>; 2] {
+        let cols = self.input_columns();
+        let strip = |n: &str| n.trim_end_matches(crate::schema::RAW_SUFFIX).to_string();
+        let find = |triad: &[String]| -> Option<[usize; 3]> {
+            let mut at = [0; 3];
+            for (k, c) in triad.iter().enumerate() {
+                at[k] = names.iter().position(|n| strip(n) == strip(c))?;
+            }
+            Some(at)
+        };
+        [find(&cols[..3]), find(&cols[3..])]
+    }
+
+    /// Applies x = S(v − O) to the triads at `at` (from [`triads_in`](Self::triads_in)) in `values`.
+    pub fn correct_values(&self, at: &[Option<[usize; 3]>; 2], values: &mut [f64]) {
+        for (triad, pos) in [&self.accel, &self.gyro].into_iter().zip(at) {
+            if let Some(p) = pos {
+                let v = triad.correct(Vector3::new(values[p[0]], values[p[1]], values[p[2]]));
+                for (k, &i) in p.iter().enumerate() {
+                    values[i] = v[k];
+                }
+            }
+        }
+    }
 }

@@ -181,12 +181,15 @@ impl TryFrom<&Args> for Plan {
     }
 }
 
+/// The rows of the initial rest with their records.
+type Head = Vec<(Sample, ByteRecord)>;
+
 /// The rows of the initial rest, and the labeller set up from it.
 fn start<P>(
     plan: &Plan,
     r: &mut TableReader,
     cols: &[usize],
-) -> Result<(Vec<(Sample, ByteRecord)>, Labeller<P>)> {
+) -> Result<(Head, Labeller<P>)> {
     let mut head: Vec<(Sample, ByteRecord)> = Vec::new();
     while let Some(s) = read_sample(r, cols)? {
         let done = head.first().is_some_and(|f| s.t - f.0.t >= plan.init_rest);

@@ -1,19 +1,19 @@
 //! `imu-est`: the thesis's ML estimators and the ones that respect history.
 
-use std::collections::VecDeque;
+use std::collections::BTreeMap;
 use std::io::{Read, Write};
 use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
 use csv::ByteRecord;
-use nalgebra::Vector3;
-use serde_json::json;
 
 use super::{IoArgs, NoiseArgs, Tool};
 use crate::calib::file::CalibFile;
 use crate::error::{Error, NameList, Result};
-use crate::est::kalman::{self, Filter, SignalModel, Step};
-use crate::est::poly::Design;
+use crate::est::block::{BlockEstimator, Column, LinearModel};
+use crate::est::crlb::{CrlbReport, column_bound};
+use crate::est::filtering::{KalmanEstimator, Setup, smooth_column};
+use crate::est::kalman::SignalModel;
 use crate::schema;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
@@ -132,6 +132,20 @@ impl Tool for Args {
     }
 }
 
+impl Model {
+    /// The linear model, for the estimators that are one.
+    fn linear(self, degree: usize) -> Option<LinearModel> {
+        Some(match self {
+            Model::Point => LinearModel::Point,
+            Model::Const => LinearModel::Const,
+            Model::Line => LinearModel::Line,
+            Model::Quad => LinearModel::Quad,
+            Model::Sg => LinearModel::Sg(degree),
+            Model::Kalman | Model::Rts => return None,
+        })
+    }
+}
+
 /// One estimated column: where it is, what it is called on output, its block size and σ.
 #[derive(Debug, Clone)]
 struct Target {
@@ -141,27 +155,15 @@ struct Target {
     sigma: Option<f64>,
 }
 
-/// A buffered input row.
-struct Row {
-    record: ByteRecord,
-    t: f64,
-    values: Vec<f64>,
-    est: Vec<f64>,
-    sd: Vec<f64>,
-    done: Vec<bool>,
-}
-
-fn degree_of(model: Model, sg_degree: usize) -> usize {
-    match model {
-        Model::Const => 0,
-        Model::Line => 1,
-        Model::Quad => 2,
-        _ => sg_degree,
-    }
-}
-
 /// Runs `imu-est`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    if args.model == Model::Sg && args.degree > LinearModel::MAX_DEGREE {
+        return Err(Error::usage(format!(
+            "--degree {} is above the highest supported, {}",
+            args.degree,
+            LinearModel::MAX_DEGREE
+        )));
+    }
     let calib = match &args.calib {
         Some(p) => Some(super::read_calib(p)?),
         None => None,
@@ -189,38 +191,29 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         )));
     }
     let idx = r.require(&names.iter().map(String::as_str).collect::<Vec<_>>())?;
-    let degree = degree_of(args.model, args.degree);
+    let linear = args.model.linear(args.degree);
     let mut targets = Vec::new();
     for (name, &i) in names.iter().zip(&idx) {
-        if args.model == Model::Sg && args.degree >= crate::est::poly::MAX_COEFFS {
-            return Err(Error::usage(format!(
-                "--degree {} is above the highest supported, {}",
-                args.degree,
-                crate::est::poly::MAX_COEFFS - 1
-            )));
-        }
         let is_gyro = name.starts_with('g');
         let n = if is_gyro { args.n_gyro } else { args.n_accel }.unwrap_or(args.n);
-        if matches!(
-            args.model,
-            Model::Const | Model::Line | Model::Quad | Model::Sg
-        ) && n < degree + 1
+        if let Some(m) = linear.filter(|m| *m != LinearModel::Point)
+            && n < m.min_samples()
         {
             return Err(Error::usage(format!(
-                "{name}: n = {n} is too small for a degree-{degree} fit (need at least {})",
-                degree + 1
+                "{name}: n = {n} is too small for a degree-{} fit (need at least {})",
+                m.degree(),
+                m.min_samples()
             )));
         }
-        let sigma = sigmas.column(name);
         targets.push(Target {
             input: i,
             output_name: name.trim_end_matches(schema::RAW_SUFFIX).to_string(),
             n: n.max(1),
-            sigma,
+            sigma: sigmas.column(name),
         });
     }
     if args.crlb {
-        return write_crlb(args, &mut r, t_col, &targets, degree, output);
+        return write_crlb(args, &mut r, t_col, &targets, output);
     }
     let mut header: Vec<String> = r.headers().to_vec();
     for tg in &targets {
@@ -231,320 +224,163 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     }
     let mut w = TableWriter::new(output, args.precision);
     w.header(&header)?;
-    let mut engine = Engine {
-        args,
+    let out_names: Vec<&str> = targets.iter().map(|t| t.output_name.as_str()).collect();
+    let mut rows = Rows {
         targets: &targets,
-        calib: calib.as_ref(),
-        degree,
-        rows: VecDeque::new(),
-        base: 0,
-        read: 0,
-        next: 0,
-        block_start: vec![0; targets.len()],
+        calib: calib.as_ref().map(|c| (c, c.triads_in(&out_names))),
+        t_col,
         last_t: None,
-        designs: Vec::new(),
-        slots: {
-            let mut s = vec![None; r.headers().len()];
-            for (k, tg) in targets.iter().enumerate() {
-                s[tg.input] = Some(k);
-            }
-            s
-        },
+        values: vec![0.0; targets.len()],
     };
-    engine.run(&mut r, t_col, &mut w)
-}
-
-struct Engine<'a> {
-    args: &'a Args,
-    targets: &'a [Target],
-    calib: Option<&'a CalibFile>,
-    degree: usize,
-    rows: VecDeque<Row>,
-    /// Absolute index of rows[0].
-    base: usize,
-    /// Rows read so far.
-    read: usize,
-    /// Next row to write.
-    next: usize,
-    /// Per target, the first row of its open block.
-    block_start: Vec<usize>,
-    last_t: Option<f64>,
-    /// Designs of recent windows, shared by the columns that use the same rows.
-    designs: Vec<(usize, usize, Design)>,
-    /// For each input column, the estimated column it is, if any.
-    slots: Vec<Option<usize>>,
-}
-
-impl Engine<'_> {
-    fn run<W: Write>(
-        &mut self,
-        r: &mut TableReader,
-        t_col: usize,
-        w: &mut TableWriter<W>,
-    ) -> Result<()> {
-        match self.args.model {
-            Model::Kalman | Model::Rts => return self.run_kalman(r, t_col, w),
-            _ => {}
+    let slots = {
+        let mut s = vec![None; r.headers().len()];
+        for (k, tg) in targets.iter().enumerate() {
+            s[tg.input] = Some(k);
         }
-        while let Some(row) = self.read_row(r, t_col)? {
-            self.rows.push_back(row);
-            self.read += 1;
-            self.process(false);
-            self.emit(w, false)?;
-        }
-        self.process(true);
-        self.emit(w, true)
-    }
-
-    /// Reads, checks and calibrates one row.
-    fn read_row(&mut self, r: &mut TableReader, t_col: usize) -> Result<Option<Row>> {
-        if !r.read()? {
-            return Ok(None);
-        }
-        let t = r.f64(t_col)?;
-        if let Some(prev) = self.last_t
-            && t <= prev
-        {
-            return Err(r.field_error(
-                t_col,
-                &format!("does not increase from the previous time {prev} s"),
-            ));
-        }
-        self.last_t = Some(t);
-        let mut values = Vec::with_capacity(self.targets.len());
-        for tg in self.targets {
-            values.push(r.f64(tg.input)?);
-        }
-        if let Some(c) = self.calib {
-            self.calibrate(c, &mut values);
-        }
-        let k = self.targets.len();
-        Ok(Some(Row {
-            record: r.record().clone(),
-            t,
-            values,
-            est: vec![0.0; k],
-            sd: vec![f64::NAN; k],
-            done: vec![false; k],
-        }))
-    }
-
-    /// The point estimator: θ̂ = S(x − O) per sensor triad (H = S⁻¹ is square, so
-    /// (HᵀC⁻¹H)⁻¹HᵀC⁻¹ = H⁻¹ whatever C is).
-    fn calibrate(&self, c: &CalibFile, values: &mut [f64]) {
-        let cols = c.input_columns();
-        for (triad, names) in [(&c.accel, &cols[..3]), (&c.gyro, &cols[3..])] {
-            let pos: Option<Vec<usize>> = names
-                .iter()
-                .map(|n| {
-                    self.targets
-                        .iter()
-                        .position(|t| t.output_name == n.trim_end_matches(schema::RAW_SUFFIX))
-                })
-                .collect();
-            if let Some(p) = pos {
-                let v = triad.correct(Vector3::new(values[p[0]], values[p[1]], values[p[2]]));
-                for (k, &i) in p.iter().enumerate() {
-                    values[i] = v[k];
-                }
-            }
-        }
-    }
-
-    fn row(&mut self, abs: usize) -> &mut Row {
-        &mut self.rows[abs - self.base]
-    }
-
-    /// Computes every estimate that the rows read so far (all of them at `eof`) allow.
-    fn process(&mut self, eof: bool) {
-        let model = self.args.model;
-        for (k, tg) in self.targets.iter().enumerate() {
-            match model {
-                Model::Point => {
-                    for i in self.next.max(self.base)..self.read {
-                        let row = self.row(i);
-                        if !row.done[k] {
-                            row.est[k] = row.values[k];
-                            row.sd[k] = tg.sigma.unwrap_or(f64::NAN);
-                            row.done[k] = true;
-                        }
-                    }
-                }
-                Model::Const | Model::Line | Model::Quad => {
-                    while self.read - self.block_start[k] >= tg.n
-                        || (eof && self.block_start[k] < self.read)
-                    {
-                        let a = self.block_start[k];
-                        let b = (a + tg.n).min(self.read);
-                        self.fit_range(k, a, b, a..b);
-                        self.block_start[k] = b;
-                    }
-                }
-                Model::Sg => {
-                    let left = (tg.n - 1) / 2;
-                    let right = tg.n - 1 - left;
-                    for i in self.next..self.read {
-                        if self.row(i).done[k] {
-                            continue;
-                        }
-                        // The window needs n rows: at the start more than i + right.
-                        if (i + right + 1).max(tg.n) > self.read && !eof {
-                            break;
-                        }
-                        // A window of n rows centred on i, shifted inward at the ends.
-                        let start = i.saturating_sub(left).min(self.read.saturating_sub(tg.n));
-                        let end = (start + tg.n).min(self.read);
-                        self.fit_range(k, start, end, i..i + 1);
-                    }
-                }
-                Model::Kalman | Model::Rts => unreachable!("handled by run_kalman"),
-            }
-        }
-    }
-
-    /// Fits target `k` over rows `[a, b)` and writes the fit at the rows of `at`.
-    fn fit_range(&mut self, k: usize, a: usize, b: usize, at: std::ops::Range<usize>) {
-        let d = match self
-            .designs
-            .iter()
-            .position(|(da, db, _)| *da == a && *db == b)
-        {
-            Some(d) => d,
-            None => {
-                let times: Vec<f64> = (a..b).map(|i| self.rows[i - self.base].t).collect();
-                if self.designs.len() >= 8 {
-                    self.designs.remove(0);
-                }
-                self.designs.push((a, b, Design::new(&times, self.degree)));
-                self.designs.len() - 1
-            }
-        };
-        let design = &self.designs[d].2;
-        let coeffs = design.fit((a..b).map(|i| self.rows[i - self.base].values[k]));
-        let sigma = self.targets[k].sigma;
-        for i in at {
-            let row = &mut self.rows[i - self.base];
-            row.est[k] = design.eval(&coeffs, row.t);
-            row.sd[k] = sigma.map_or(f64::NAN, |s| design.value_variance(row.t, s).sqrt());
-            row.done[k] = true;
-        }
-    }
-
-    fn write_row<W: Write>(&self, w: &mut TableWriter<W>, row: &Row) -> Result<()> {
-        for (i, s) in self.slots.iter().enumerate() {
+        s
+    };
+    let mut write = |record: ByteRecord, est: &[f64], sd: &[f64]| -> Result<()> {
+        for (i, s) in slots.iter().enumerate() {
             match s {
-                Some(k) => w.f64(row.est[*k]),
-                None => w.text(row.record.get(i).unwrap_or(b"")),
+                Some(k) => w.f64(est[*k]),
+                None => w.text(record.get(i).unwrap_or(b"")),
             }
         }
-        if self.args.sd {
-            for v in &row.sd {
+        if args.sd {
+            for v in sd {
                 w.f64(*v);
             }
         }
         w.end_row()
+    };
+    match linear {
+        Some(model) => {
+            let columns: Vec<Column> = targets
+                .iter()
+                .map(|t| Column {
+                    n: t.n,
+                    sigma: t.sigma,
+                })
+                .collect();
+            let mut est = BlockEstimator::new(model, &columns);
+            while let Some(t) = rows.next(&mut r)? {
+                est.push(t, &rows.values, r.record().clone());
+                drain_block(&mut est, &mut write)?;
+            }
+            est.finish();
+            drain_block(&mut est, &mut write)?;
+        }
+        None => {
+            let setup = Setup {
+                signal: args.signal,
+                q: args.q,
+                fit_window: args.fit_window,
+            };
+            let sigmas: Vec<Option<f64>> = targets.iter().map(|t| t.sigma).collect();
+            if args.model == Model::Rts {
+                smooth_all(&setup, &sigmas, &mut rows, &mut r, &mut write)?;
+            } else {
+                let mut kf = KalmanEstimator::new(setup, &sigmas);
+                while let Some(t) = rows.next(&mut r)? {
+                    kf.push(t, &rows.values, r.record().clone());
+                    drain_kalman(&mut kf, &mut write)?;
+                }
+                kf.finish();
+                drain_kalman(&mut kf, &mut write)?;
+            }
+        }
     }
+    Ok(())
+}
 
-    /// Writes the finished rows in order and drops those no window needs any more.
-    fn emit<W: Write>(&mut self, w: &mut TableWriter<W>, eof: bool) -> Result<()> {
-        let keep = if self.args.model == Model::Sg {
-            self.targets.iter().map(|t| t.n).max().unwrap_or(1)
-        } else {
-            0
-        };
-        while self.next < self.read {
-            let row = &self.rows[self.next - self.base];
-            if !row.done.iter().all(|d| *d) {
-                break;
-            }
-            self.write_row(w, row)?;
-            self.next += 1;
-            while self.base + keep < self.next {
-                self.rows.pop_front();
-                self.base += 1;
-            }
+type Write3<'a> = dyn FnMut(ByteRecord, &[f64], &[f64]) -> Result<()> + 'a;
+
+fn drain_block(est: &mut BlockEstimator<ByteRecord>, write: &mut Write3) -> Result<()> {
+    let mut result = Ok(());
+    est.drain(|p, e, s| {
+        if result.is_ok() {
+            result = write(p, e, s);
         }
-        if eof {
-            debug_assert_eq!(self.next, self.read);
+    });
+    result
+}
+
+fn drain_kalman(kf: &mut KalmanEstimator<ByteRecord>, write: &mut Write3) -> Result<()> {
+    let mut result = Ok(());
+    kf.drain(|p, e, s| {
+        if result.is_ok() {
+            result = write(p, e, s);
         }
-        Ok(())
+    });
+    result
+}
+
+/// The RTS smoother over the whole record (held in memory).
+fn smooth_all(
+    setup: &Setup,
+    sigmas: &[Option<f64>],
+    rows: &mut Rows,
+    r: &mut TableReader,
+    write: &mut Write3,
+) -> Result<()> {
+    let mut t = Vec::new();
+    let mut z: Vec<Vec<f64>> = vec![Vec::new(); sigmas.len()];
+    let mut records = Vec::new();
+    while let Some(ti) = rows.next(r)? {
+        t.push(ti);
+        for (k, v) in rows.values.iter().enumerate() {
+            z[k].push(*v);
+        }
+        records.push(r.record().clone());
     }
+    let smoothed: Vec<Vec<(f64, f64)>> = sigmas
+        .iter()
+        .zip(&z)
+        .map(|(s, zk)| smooth_column(setup, *s, &t, zk))
+        .collect();
+    let mut est = vec![0.0; sigmas.len()];
+    let mut sd = vec![0.0; sigmas.len()];
+    for (i, record) in records.into_iter().enumerate() {
+        for k in 0..sigmas.len() {
+            (est[k], sd[k]) = smoothed[k][i];
+        }
+        write(record, &est, &sd)?;
+    }
+    Ok(())
+}
 
-    /// Kalman (streaming after a fit window) and RTS (whole series).
-    fn run_kalman<W: Write>(
-        &mut self,
-        r: &mut TableReader,
-        t_col: usize,
-        w: &mut TableWriter<W>,
-    ) -> Result<()> {
-        let whole = self.args.model == Model::Rts;
-        // Buffer the fit window (or everything for RTS).
-        while let Some(row) = self.read_row(r, t_col)? {
-            let t0 = self.rows.front().map_or(row.t, |f| f.t);
-            let past = row.t - t0 > self.args.fit_window;
-            self.rows.push_back(row);
-            self.read += 1;
-            if past && !whole {
-                break;
-            }
+/// Reads the rows: time checked to increase, the targets' values, calibrated.
+struct Rows<'a> {
+    targets: &'a [Target],
+    calib: Option<(&'a CalibFile, [Option<[usize; 3]>; 2])>,
+    t_col: usize,
+    last_t: Option<f64>,
+    values: Vec<f64>,
+}
+
+impl Rows<'_> {
+    /// Reads the next row into `values`; returns its time.
+    fn next(&mut self, r: &mut TableReader) -> Result<Option<f64>> {
+        if !r.read()? {
+            return Ok(None);
         }
-        if self.rows.is_empty() {
-            return Ok(());
+        let t = r.f64(self.t_col)?;
+        if let Some(prev) = self.last_t
+            && t <= prev
+        {
+            return Err(r.field_error(
+                self.t_col,
+                &format!("does not increase from the previous time {prev} s"),
+            ));
         }
-        let times: Vec<f64> = self.rows.iter().map(|r| r.t).collect();
-        let mut filters = Vec::new();
-        let mut params = Vec::new();
+        self.last_t = Some(t);
         for (k, tg) in self.targets.iter().enumerate() {
-            let z: Vec<f64> = self.rows.iter().map(|r| r.values[k]).collect();
-            let var = tg
-                .sigma
-                .map_or_else(|| kalman::noise_variance_from_data(&z), |s| s * s)
-                .max(1e-30);
-            let q = self
-                .args
-                .q
-                .unwrap_or_else(|| kalman::fit_q(self.args.signal, &times, &z, var));
-            filters.push(Filter::new(self.args.signal, q, var));
-            params.push(q);
+            self.values[k] = r.f64(tg.input)?;
         }
-        if whole {
-            let mut steps: Vec<Vec<Step>> =
-                vec![Vec::with_capacity(self.rows.len()); self.targets.len()];
-            for row in &self.rows {
-                for (k, f) in filters.iter_mut().enumerate() {
-                    steps[k].push(f.update(row.t, row.values[k]).1);
-                }
-            }
-            for (k, s) in steps.iter().enumerate() {
-                for (row, e) in
-                    self.rows
-                        .iter_mut()
-                        .zip(kalman::smooth(self.args.signal, params[k], s))
-                {
-                    row.est[k] = e.value;
-                    row.sd[k] = e.variance.sqrt();
-                }
-            }
-            for row in &self.rows {
-                self.write_row(w, row)?;
-            }
-            return Ok(());
+        if let Some((c, at)) = &self.calib {
+            c.correct_values(at, &mut self.values);
         }
-        let mut pending: Vec<Row> = self.rows.drain(..).collect();
-        loop {
-            for mut row in pending.drain(..) {
-                for (k, f) in filters.iter_mut().enumerate() {
-                    let e = f.update(row.t, row.values[k]).0;
-                    row.est[k] = e.value;
-                    row.sd[k] = e.variance.sqrt();
-                }
-                self.write_row(w, &row)?;
-            }
-            match self.read_row(r, t_col)? {
-                Some(row) => pending.push(row),
-                None => return Ok(()),
-            }
-        }
+        Ok(Some(t))
     }
 }
 
@@ -553,17 +389,13 @@ fn write_crlb(
     r: &mut TableReader,
     t_col: usize,
     targets: &[Target],
-    degree: usize,
     output: &mut dyn Write,
 ) -> Result<()> {
-    if !matches!(
-        args.model,
-        Model::Point | Model::Const | Model::Line | Model::Quad | Model::Sg
-    ) {
+    let Some(model) = args.model.linear(args.degree) else {
         return Err(Error::usage(
             "--crlb covers the linear models: point, const, line, quad and sg",
         ));
-    }
+    };
     let n_max = targets.iter().map(|t| t.n).max().unwrap_or(1);
     let mut times = Vec::new();
     while times.len() < n_max && r.read()? {
@@ -574,7 +406,7 @@ fn write_crlb(
             "--crlb needs the sample times of at least one row",
         ));
     }
-    let mut columns = serde_json::Map::new();
+    let mut columns = BTreeMap::new();
     for tg in targets {
         let Some(sigma) = tg.sigma else {
             return Err(Error::usage(format!(
@@ -582,57 +414,11 @@ fn write_crlb(
                 tg.output_name
             )));
         };
-        let n = if args.model == Model::Point {
-            1
-        } else {
-            tg.n.min(times.len())
-        };
-        let d = Design::new(
-            &times[..n],
-            if args.model == Model::Point {
-                0
-            } else {
-                degree
-            },
-        );
-        let var: Vec<f64> = times[..n]
-            .iter()
-            .map(|&t| d.value_variance(t, sigma))
-            .collect();
-        let cov = d.coefficient_covariance(sigma);
-        let mean_var = var.iter().sum::<f64>() / var.len() as f64;
-        let names: Vec<&str> = [
-            "value at block start",
-            "per s",
-            "per s^2",
-            "per s^3",
-            "per s^4",
-            "per s^5",
-        ]
-        .into_iter()
-        .take(d.degree() + 1)
-        .collect();
         columns.insert(
             tg.output_name.clone(),
-            json!({
-                "n": n,
-                "degree": d.degree(),
-                "sigma": sigma,
-                "times": &times[..n],
-                "value_variance": var,
-                "value_sd": var.iter().map(|v| v.sqrt()).collect::<Vec<f64>>(),
-                "coefficient_covariance": (0..cov.nrows()).map(|i| (0..cov.ncols()).map(|j| cov[(i, j)]).collect::<Vec<f64>>()).collect::<Vec<_>>(),
-                "coefficient_names": names,
-                "variance_reduction": mean_var / (sigma * sigma),
-            }),
+            column_bound(model, &times, tg.n, sigma),
         );
     }
-    let doc = json!({
-        "format": "imukit.crlb.v1",
-        "model": format!("{:?}", args.model).to_lowercase(),
-        "note": "CRLB of the fitted value at each position of a block: sigma^2 h(t)^T (H^T H)^-1 h(t); the ML estimator attains it in the linear Gaussian model",
-        "columns": columns,
-    });
-    serde_json::to_writer_pretty(&mut *output, &doc)?;
-    writeln!(output).map_err(|e| Error::io("writing output", e))
+    let name = format!("{:?}", args.model).to_lowercase();
+    crate::document::write(&CrlbReport::new(&name, columns), output)
 }

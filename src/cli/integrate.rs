@@ -410,13 +410,14 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
     }
     let mut labeller: Labeller<ByteRecord> =
         Labeller::new(&plan.labels, &rest, rest.gyro_bias()).map_err(|e| not_still(plan, e))?;
+    let bias = rest.gyro_bias();
     let mut emit = |labeller: &mut Labeller<ByteRecord>| -> Result<()> {
         while let Some(l) = labeller.pop() {
             // The labeller returns the rate without the bias: the navigator wants it raw.
             let s = Sample {
                 t: l.sample.t,
                 f: l.sample.f,
-                w: l.sample.w + rest.gyro_bias(),
+                w: l.sample.w + bias,
                 still: l.still,
             };
             let (state, sd) = nav.step(&s);
@@ -435,7 +436,6 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
     }
     labeller.finish();
     emit(&mut labeller)?;
-    drop(emit);
     w.flush()
 }
 

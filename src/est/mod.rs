@@ -2,5 +2,8 @@
 //! and block-wise polynomial), Savitzky–Golay windows, Kalman filtering and RTS
 //! smoothing, with their Cramér–Rao bounds.
 
+pub mod block;
+pub mod crlb;
+pub mod filtering;
 pub mod kalman;
 pub mod poly;

@@ -101,7 +101,7 @@ pub enum Navigator {
     /// The plain strapdown, with the rest's biases removed from each sample.
     Free {
         /// The integrator.
-        strapdown: Strapdown,
+        strapdown: Box<Strapdown>,
         /// Accelerometer offset removed, m/s².
         bias_a: Vector3<f64>,
         /// Gyro bias removed, rad/s.
@@ -117,7 +117,7 @@ impl Navigator {
         match &config.aided {
             Some(a) => Navigator::Aided(Box::new(tracker(a, config.g, rest, q0))),
             None => Navigator::Free {
-                strapdown: Strapdown::new(config.method, config.g, q0, config.planar),
+                strapdown: Box::new(Strapdown::new(config.method, config.g, q0, config.planar)),
                 bias_a: rest.accel_offset(config.g),
                 bias_g: rest.gyro_bias(),
             },

@@ -1,0 +1,256 @@
+//! The thesis's linear-model estimators, streaming: point-wise (3.3.1), block-wise
+//! constant, linear and quadratic over n samples (3.3.2–3.3.4), and the centred
+//! Savitzky–Golay window, each column with its own n.
+//!
+//! Blocks start at the first row; the fitted polynomial is evaluated at each row's own
+//! time; the short last block is fitted with what it has (its degree reduced below
+//! degree + 1 samples). Rows come out in order as soon as every column has its estimate:
+//! at the end of their block, or half a window later for Savitzky–Golay.
+//!
+//! ```
+//! use imukit::est::block::{BlockEstimator, Column, LinearModel};
+//!
+//! // A quadratic over blocks of 5 recovers a quadratic signal exactly.
+//! let mut est = BlockEstimator::new(LinearModel::Quad, &[Column { n: 5, sigma: Some(0.1) }]);
+//! let mut out = Vec::new();
+//! for k in 0..12 {
+//!     let t = k as f64 * 0.01;
+//!     est.push(t, &[1.0 + 2.0 * t - 3.0 * t * t], k);
+//!     est.drain(|row, value, _sd| out.push((row, value[0])));
+//! }
+//! est.finish();
+//! est.drain(|row, value, _sd| out.push((row, value[0])));
+//! assert_eq!(out.len(), 12);
+//! for (k, v) in out {
+//!     let t = k as f64 * 0.01;
+//!     assert!((v - (1.0 + 2.0 * t - 3.0 * t * t)).abs() < 1e-9);
+//! }
+//! ```
+
+use std::collections::VecDeque;
+
+use super::poly::{Design, MAX_COEFFS};
+
+/// The linear models.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LinearModel {
+    /// Per sample: the value itself (after calibration, θ̂ = S(x − O), thesis 3.3.1).
+    Point,
+    /// Constant over blocks of n samples (thesis 3.3.2).
+    Const,
+    /// Line At + B over blocks of n samples (thesis 3.3.3).
+    Line,
+    /// Quadratic At² + Bt + C over blocks of n samples (thesis 3.3.4).
+    Quad,
+    /// Savitzky–Golay: a centred sliding fit of this degree over n samples.
+    Sg(usize),
+}
+
+impl LinearModel {
+    /// The polynomial degree fitted (0 for the point estimator).
+    pub fn degree(self) -> usize {
+        match self {
+            LinearModel::Point | LinearModel::Const => 0,
+            LinearModel::Line => 1,
+            LinearModel::Quad => 2,
+            LinearModel::Sg(d) => d,
+        }
+    }
+
+    /// The smallest n the model can fit (degree + 1; 1 for the point estimator).
+    pub fn min_samples(self) -> usize {
+        match self {
+            LinearModel::Point => 1,
+            m => m.degree() + 1,
+        }
+    }
+
+    /// The highest Savitzky–Golay degree supported.
+    pub const MAX_DEGREE: usize = MAX_COEFFS - 1;
+}
+
+/// One estimated column: its block or window size and its white-noise σ (units),
+/// which gives the estimate's standard deviation (the CRLB of the fitted value).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Column {
+    /// Samples per block or window.
+    pub n: usize,
+    /// Measurement σ per sample, when known.
+    pub sigma: Option<f64>,
+}
+
+struct Slot<P> {
+    t: f64,
+    values: Vec<f64>,
+    est: Vec<f64>,
+    sd: Vec<f64>,
+    done: Vec<bool>,
+    payload: Option<P>,
+}
+
+/// The streaming estimator of several columns under one linear model.
+pub struct BlockEstimator<P> {
+    model: LinearModel,
+    columns: Vec<Column>,
+    rows: VecDeque<Slot<P>>,
+    /// Absolute index of rows[0].
+    base: usize,
+    /// Rows pushed so far.
+    read: usize,
+    /// Next row to hand out.
+    next: usize,
+    /// Per column, the first row of its open block.
+    block_start: Vec<usize>,
+    /// Designs of recent windows, shared by the columns that use the same rows.
+    designs: Vec<(usize, usize, Design)>,
+    eof: bool,
+}
+
+impl<P> BlockEstimator<P> {
+    /// An estimator of `columns` (n at least the model's [`min_samples`](LinearModel::min_samples);
+    /// smaller n are raised to it).
+    pub fn new(model: LinearModel, columns: &[Column]) -> BlockEstimator<P> {
+        let columns: Vec<Column> = columns
+            .iter()
+            .map(|c| Column {
+                n: c.n.max(model.min_samples()),
+                sigma: c.sigma,
+            })
+            .collect();
+        BlockEstimator {
+            model,
+            block_start: vec![0; columns.len()],
+            columns,
+            rows: VecDeque::new(),
+            base: 0,
+            read: 0,
+            next: 0,
+            designs: Vec::new(),
+            eof: false,
+        }
+    }
+
+    /// Takes the next row: its time (s, increasing), one value per column, and the
+    /// caller's payload.
+    pub fn push(&mut self, t: f64, values: &[f64], payload: P) {
+        let k = self.columns.len();
+        self.rows.push_back(Slot {
+            t,
+            values: values.to_vec(),
+            est: vec![0.0; k],
+            sd: vec![f64::NAN; k],
+            done: vec![false; k],
+            payload: Some(payload),
+        });
+        self.read += 1;
+        self.process();
+    }
+
+    /// Ends the input: the last blocks and windows are fitted with what they have.
+    pub fn finish(&mut self) {
+        self.eof = true;
+        self.process();
+    }
+
+    /// Hands out every finished row in order: its payload, the estimates and their
+    /// standard deviations (NaN without σ), one per column.
+    pub fn drain(&mut self, mut f: impl FnMut(P, &[f64], &[f64])) {
+        let keep = match self.model {
+            LinearModel::Sg(_) => self.columns.iter().map(|c| c.n).max().unwrap_or(1),
+            _ => 0,
+        };
+        while self.next < self.read {
+            let row = &mut self.rows[self.next - self.base];
+            if !row.done.iter().all(|d| *d) {
+                break;
+            }
+            let payload = row.payload.take().expect("each row is handed out once");
+            f(payload, &row.est, &row.sd);
+            self.next += 1;
+            while self.base + keep < self.next {
+                self.rows.pop_front();
+                self.base += 1;
+            }
+        }
+    }
+
+    fn row(&mut self, abs: usize) -> &mut Slot<P> {
+        &mut self.rows[abs - self.base]
+    }
+
+    /// Computes every estimate that the rows pushed so far (all of them at the end) allow.
+    fn process(&mut self) {
+        let eof = self.eof;
+        for k in 0..self.columns.len() {
+            let col = self.columns[k];
+            match self.model {
+                LinearModel::Point => {
+                    for i in self.next.max(self.base)..self.read {
+                        let row = self.row(i);
+                        if !row.done[k] {
+                            row.est[k] = row.values[k];
+                            row.sd[k] = col.sigma.unwrap_or(f64::NAN);
+                            row.done[k] = true;
+                        }
+                    }
+                }
+                LinearModel::Const | LinearModel::Line | LinearModel::Quad => {
+                    while self.read - self.block_start[k] >= col.n
+                        || (eof && self.block_start[k] < self.read)
+                    {
+                        let a = self.block_start[k];
+                        let b = (a + col.n).min(self.read);
+                        self.fit_range(k, a, b, a..b);
+                        self.block_start[k] = b;
+                    }
+                }
+                LinearModel::Sg(_) => {
+                    let left = (col.n - 1) / 2;
+                    let right = col.n - 1 - left;
+                    for i in self.next..self.read {
+                        if self.row(i).done[k] {
+                            continue;
+                        }
+                        // The window needs n rows: at the start more than i + right.
+                        if (i + right + 1).max(col.n) > self.read && !eof {
+                            break;
+                        }
+                        // A window of n rows centred on i, shifted inward at the ends.
+                        let start = i.saturating_sub(left).min(self.read.saturating_sub(col.n));
+                        let end = (start + col.n).min(self.read);
+                        self.fit_range(k, start, end, i..i + 1);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Fits column `k` over rows `[a, b)` and writes the fit at the rows of `at`.
+    fn fit_range(&mut self, k: usize, a: usize, b: usize, at: std::ops::Range<usize>) {
+        let d = match self
+            .designs
+            .iter()
+            .position(|(da, db, _)| *da == a && *db == b)
+        {
+            Some(d) => d,
+            None => {
+                let times: Vec<f64> = (a..b).map(|i| self.rows[i - self.base].t).collect();
+                if self.designs.len() >= 8 {
+                    self.designs.remove(0);
+                }
+                self.designs
+                    .push((a, b, Design::new(&times, self.model.degree())));
+                self.designs.len() - 1
+            }
+        };
+        let design = &self.designs[d].2;
+        let coeffs = design.fit((a..b).map(|i| self.rows[i - self.base].values[k]));
+        let sigma = self.columns[k].sigma;
+        for i in at {
+            let row = &mut self.rows[i - self.base];
+            row.est[k] = design.eval(&coeffs, row.t);
+            row.sd[k] = sigma.map_or(f64::NAN, |s| design.value_variance(row.t, s).sqrt());
+            row.done[k] = true;
+        }
+    }
+}

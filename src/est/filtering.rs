@@ -1,0 +1,143 @@
+//! The history-respecting estimators over several columns at once: a Kalman filter per
+//! column that streams after a fit window, and the RTS smoother over a whole record.
+//! The measurement variance of a column is its σ² when known, else estimated from the
+//! data's second differences; the process noise q is given or fitted by maximum
+//! likelihood on the innovations (over the fit window, or the whole record).
+//!
+//! ```
+//! use imukit::est::filtering::{KalmanEstimator, Setup};
+//! use imukit::est::kalman::SignalModel;
+//!
+//! let setup = Setup { signal: SignalModel::Rw, q: Some(1e-4), fit_window: 1.0 };
+//! let mut kf = KalmanEstimator::new(setup, &[Some(0.1)]);
+//! let mut last = 0.0;
+//! for k in 0..500 {
+//!     kf.push(k as f64 * 0.01, &[2.0 + if k % 2 == 0 { 0.1 } else { -0.1 }], ());
+//!     kf.drain(|_, value, _sd| last = value[0]);
+//! }
+//! kf.finish();
+//! kf.drain(|_, value, _sd| last = value[0]);
+//! assert!((last - 2.0).abs() < 0.05);
+//! ```
+
+use std::collections::VecDeque;
+
+use super::kalman::{self, Filter, SignalModel, Step};
+
+/// How the filters are set up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Setup {
+    /// The signal's state-space model.
+    pub signal: SignalModel,
+    /// Process noise (rw: units²/s; cv: units²/s³); `None`: fitted.
+    pub q: Option<f64>,
+    /// Seconds at the start over which the streaming filter fits σ and q.
+    pub fit_window: f64,
+}
+
+/// The measurement variance and process noise of one column fitted on `z` at times `t`.
+pub fn fit_column(setup: &Setup, sigma: Option<f64>, t: &[f64], z: &[f64]) -> (f64, f64) {
+    let var = sigma
+        .map_or_else(|| kalman::noise_variance_from_data(z), |s| s * s)
+        .max(1e-30);
+    let q = setup
+        .q
+        .unwrap_or_else(|| kalman::fit_q(setup.signal, t, z, var));
+    (var, q)
+}
+
+struct Held<P> {
+    t: f64,
+    values: Vec<f64>,
+    payload: P,
+}
+
+/// The Kalman filter per column, streaming once its fit window is read.
+pub struct KalmanEstimator<P> {
+    setup: Setup,
+    sigmas: Vec<Option<f64>>,
+    filters: Option<Vec<Filter>>,
+    held: VecDeque<Held<P>>,
+    est: Vec<f64>,
+    sd: Vec<f64>,
+}
+
+impl<P> KalmanEstimator<P> {
+    /// A filter per column, with its σ per sample when known.
+    pub fn new(setup: Setup, sigmas: &[Option<f64>]) -> KalmanEstimator<P> {
+        KalmanEstimator {
+            setup,
+            sigmas: sigmas.to_vec(),
+            filters: None,
+            held: VecDeque::new(),
+            est: vec![0.0; sigmas.len()],
+            sd: vec![0.0; sigmas.len()],
+        }
+    }
+
+    /// Takes the next row (time in s, one value per column).
+    pub fn push(&mut self, t: f64, values: &[f64], payload: P) {
+        let past = self
+            .held
+            .front()
+            .is_some_and(|f| t - f.t > self.setup.fit_window);
+        self.held.push_back(Held {
+            t,
+            values: values.to_vec(),
+            payload,
+        });
+        if self.filters.is_none() && past {
+            self.fit();
+        }
+    }
+
+    /// Ends the input (a record shorter than the fit window is fitted whole).
+    pub fn finish(&mut self) {
+        if self.filters.is_none() && !self.held.is_empty() {
+            self.fit();
+        }
+    }
+
+    fn fit(&mut self) {
+        let t: Vec<f64> = self.held.iter().map(|h| h.t).collect();
+        let filters = (0..self.sigmas.len())
+            .map(|k| {
+                let z: Vec<f64> = self.held.iter().map(|h| h.values[k]).collect();
+                let (var, q) = fit_column(&self.setup, self.sigmas[k], &t, &z);
+                Filter::new(self.setup.signal, q, var)
+            })
+            .collect();
+        self.filters = Some(filters);
+    }
+
+    /// Hands out each filtered row: payload, estimates and their σ.
+    pub fn drain(&mut self, mut f: impl FnMut(P, &[f64], &[f64])) {
+        let Some(filters) = self.filters.as_mut() else {
+            return;
+        };
+        while let Some(h) = self.held.pop_front() {
+            for (k, filter) in filters.iter_mut().enumerate() {
+                let e = filter.update(h.t, h.values[k]).0;
+                self.est[k] = e.value;
+                self.sd[k] = e.variance.sqrt();
+            }
+            f(h.payload, &self.est, &self.sd);
+        }
+    }
+}
+
+/// The RTS-smoothed estimates of one column over a whole record: per sample, the
+/// value and its standard deviation.
+pub fn smooth_column(setup: &Setup, sigma: Option<f64>, t: &[f64], z: &[f64]) -> Vec<(f64, f64)> {
+    let (var, q) = fit_column(setup, sigma, t, z);
+    let mut filter = Filter::new(setup.signal, q, var);
+    let steps: Vec<Step> = t
+        .iter()
+        .zip(z)
+        .map(|(&ti, &zi)| filter.update(ti, zi).1)
+        .collect();
+    kalman::smooth(setup.signal, q, &steps)
+        .into_iter()
+        .map(|e| (e.value, e.variance.sqrt()))
+        .collect()
+}
