@@ -9,6 +9,7 @@ use serde_json::{Value, json};
 use super::{GeometryArgs, Tool};
 use crate::error::{Error, Result};
 use crate::network::budget::{NoiseModel, Term, budget, smallest_n};
+use crate::noise::report::ColumnReport;
 use crate::network::fuse::{Noise, crlb};
 use crate::network::montecarlo::{self, Config};
 use crate::schema;
@@ -172,30 +173,22 @@ fn noise_model(args: &Args) -> Result<NoiseModel> {
         .as_deref()
         .map(super::read_noise_report)
         .transpose()?;
-    // Mean over a triad of the report's field (a JSON pointer), if present.
-    let from_report = |prefix: char, field: &str| -> Option<f64> {
-        let r = report.as_ref()?;
-        let v: Vec<f64> = ["x", "y", "z"]
-            .iter()
-            .filter_map(|a| {
-                r["columns"][format!("{prefix}{a}")]
-                    .pointer(field)?
-                    .as_f64()
-            })
-            .collect();
-        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+    let from_report = |prefix: char, f: &dyn Fn(&ColumnReport) -> Option<f64>| {
+        report.as_ref()?.triad_mean(prefix, "", f)
     };
+    let white = |c: &ColumnReport| c.white_density_psd;
+    let walk = |c: &ColumnReport| c.allan.rate_random_walk.map(|k| k.value);
     let na = check_density(args.na, "--na")?
-        .or_else(|| from_report('a', "/white_density_psd"))
+        .or_else(|| from_report('a', &white))
         .unwrap_or(MPU9250_ACCEL_DENSITY);
     let ng = check_density(args.ng, "--ng")?
-        .or_else(|| from_report('g', "/white_density_psd"))
+        .or_else(|| from_report('g', &white))
         .unwrap_or(MPU9250_GYRO_DENSITY);
     let ka = check_density(args.ka, "--ka")?
-        .or_else(|| from_report('a', "/allan/rate_random_walk/value"))
+        .or_else(|| from_report('a', &walk))
         .unwrap_or(0.0);
     let kg = check_density(args.kg, "--kg")?
-        .or_else(|| from_report('g', "/allan/rate_random_walk/value"))
+        .or_else(|| from_report('g', &walk))
         .unwrap_or(0.0);
     let ba = check_density(Some(args.ba), "--ba")?.unwrap_or(0.0);
     let bg = check_density(Some(args.bg), "--bg")?.unwrap_or(0.0);

@@ -168,31 +168,20 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
 
 /// σ per sensor: given, from the report's columns ax.k…, or the datasheet's at `rate`.
 fn sensor_noise(sigmas: &super::Sigmas, ids: &[usize], rate: f64) -> Noise {
-    let mean = |prefix: &str, k: usize| -> Option<f64> {
-        let v: Vec<f64> = ["x", "y", "z"]
-            .iter()
-            .filter_map(|a| sigmas.column(&schema::indexed(&format!("{prefix}{a}"), k)))
-            .collect();
-        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
-    };
     let root = rate.sqrt();
+    let per = |prefix: char, density: f64| -> Vec<f64> {
+        ids.iter()
+            .map(|&k| {
+                sigmas
+                    .sensor_triad(prefix, Some(k))
+                    .or(sigmas.triad(prefix))
+                    .unwrap_or(density * root)
+            })
+            .collect()
+    };
     Noise {
-        accel: ids
-            .iter()
-            .map(|&k| {
-                mean("a", k)
-                    .or(sigmas.triad('a'))
-                    .unwrap_or(MPU9250_ACCEL_DENSITY * root)
-            })
-            .collect(),
-        gyro: ids
-            .iter()
-            .map(|&k| {
-                mean("g", k)
-                    .or(sigmas.triad('g'))
-                    .unwrap_or(MPU9250_GYRO_DENSITY * root)
-            })
-            .collect(),
+        accel: per('a', MPU9250_ACCEL_DENSITY),
+        gyro: per('g', MPU9250_GYRO_DENSITY),
     }
 }
 

@@ -126,16 +126,8 @@ pub fn read_calib(path: &Path) -> Result<crate::calib::file::CalibFile> {
 }
 
 /// Reads and checks a noise report (imukit.noise.v1).
-pub fn read_noise_report(path: &Path) -> Result<serde_json::Value> {
-    let v: serde_json::Value = serde_json::from_str(&read_text(path)?)
-        .map_err(|e| Error::input(format!("{}: not JSON: {e}", path.display())))?;
-    if v["format"] != "imukit.noise.v1" {
-        return Err(Error::input(format!(
-            "{}: not an imukit.noise.v1 report",
-            path.display()
-        )));
-    }
-    Ok(v)
+pub fn read_noise_report(path: &Path) -> Result<crate::noise::NoiseReport> {
+    crate::document::parse(&read_text(path)?, &path.display().to_string())
 }
 
 /// The white-noise σ options the estimators and detectors share.
@@ -157,7 +149,7 @@ pub struct NoiseArgs {
 pub struct Sigmas {
     accel: Option<f64>,
     gyro: Option<f64>,
-    report: Option<serde_json::Value>,
+    report: Option<crate::noise::NoiseReport>,
 }
 
 impl NoiseArgs {
@@ -190,22 +182,21 @@ impl Sigmas {
             Some('g') => self.gyro,
             _ => None,
         };
-        given.or_else(|| {
-            let report = self.report.as_ref()?;
-            let col = &report["columns"][name.trim_end_matches(crate::schema::RAW_SUFFIX)];
-            let rate = report["timing"]["rate"].as_f64()?;
-            col["white_density_psd"]
-                .as_f64()
-                .map(|d| d * rate.sqrt())
-                .or_else(|| col["std"].as_f64())
-        })
+        given.or_else(|| self.report.as_ref()?.white_sigma(name))
     }
 
     /// The mean σ of a triad (`a` for ax, ay, az; `g` for gx, gy, gz), if known.
     pub fn triad(&self, prefix: char) -> Option<f64> {
+        self.sensor_triad(prefix, None)
+    }
+
+    /// The mean σ of a triad of sensor `k` of an array (`ax.k` …), or of the single
+    /// sensor with `None`.
+    pub fn sensor_triad(&self, prefix: char, k: Option<usize>) -> Option<f64> {
+        let suffix = k.map_or(String::new(), |k| format!(".{k}"));
         let v: Vec<f64> = ["x", "y", "z"]
             .iter()
-            .filter_map(|a| self.column(&format!("{prefix}{a}")))
+            .filter_map(|a| self.column(&format!("{prefix}{a}{suffix}")))
             .collect();
         (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
     }

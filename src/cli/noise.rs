@@ -3,17 +3,19 @@
 use std::io::{Read, Write};
 use std::path::Path;
 
+use std::collections::BTreeMap;
+
 use clap::{Args as ClapArgs, Parser, Subcommand};
-use serde::Serialize;
 
 use super::{IoArgs, Tool};
 use crate::error::{Error, Result};
+use crate::noise::NoiseReport;
 use crate::noise::acf::autocorrelation;
-use crate::noise::allan::{self, AllanFit, AllanPoint};
-use crate::noise::moments::Moments;
+use crate::noise::allan::{self, AllanFit};
+use crate::noise::hist::{Bin, histogram};
+use crate::noise::kalibr::KalibrModel;
 use crate::noise::psd::welch;
-use crate::noise::report::{self, ColumnReport, Options, Timing};
-use crate::noise::special::normal_cdf;
+use crate::noise::report::{self, Options, Timing};
 use crate::table::TableWriter;
 use crate::table::columns::{Series, load};
 
@@ -184,19 +186,6 @@ fn load_series(common: &Common, input: &mut dyn Read) -> Result<(Series, Timing)
     Ok((series, timing))
 }
 
-/// The `imukit.noise.v1` report.
-#[derive(Debug, Serialize)]
-pub struct NoiseReport {
-    /// Always `imukit.noise.v1`.
-    pub format: &'static str,
-    /// Significance level of the verdicts.
-    pub alpha: f64,
-    /// Sampling.
-    pub timing: Timing,
-    /// Per column.
-    pub columns: serde_json::Map<String, serde_json::Value>,
-}
-
 /// Runs `imu-noise`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
     let (mut series, timing) = load_series(args.common(), input)?;
@@ -239,96 +228,22 @@ fn report_mode(
     };
     let mut scratch = Vec::new();
     let bar = super::progress::bar((s.data.len() * timing.n) as u64, NAME);
-    let reports: Vec<ColumnReport> = s
-        .data
-        .iter()
-        .map(|x| {
-            let r = report::analyze(x, timing.rate, &opts, &mut scratch);
-            bar.inc(timing.n as u64);
-            r
-        })
-        .collect();
+    let mut columns = BTreeMap::new();
+    for (name, x) in s.names.iter().zip(&s.data) {
+        columns.insert(
+            name.clone(),
+            report::analyze(x, timing.rate, &opts, &mut scratch),
+        );
+        bar.inc(timing.n as u64);
+    }
     bar.finish_and_clear();
-    let io = |e| Error::io("writing output", e);
+    let doc = NoiseReport::new(*timing, columns);
     if args.kalibr {
-        return write_kalibr(s, &reports, timing, output);
+        return output
+            .write_all(KalibrModel::of(&doc).to_string().as_bytes())
+            .map_err(|e| Error::io("writing output", e));
     }
-    let mut columns = serde_json::Map::new();
-    for (name, r) in s.names.iter().zip(&reports) {
-        columns.insert(name.clone(), serde_json::to_value(r)?);
-    }
-    let doc = NoiseReport {
-        format: "imukit.noise.v1",
-        alpha: report::ALPHA,
-        timing: *timing,
-        columns,
-    };
-    serde_json::to_writer_pretty(&mut *output, &doc)?;
-    writeln!(output).map_err(io)
-}
-
-fn mean_of<'a>(values: impl Iterator<Item = Option<f64>> + 'a) -> Option<f64> {
-    let v: Vec<f64> = values.collect::<Option<Vec<f64>>>()?;
-    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
-}
-
-fn write_kalibr(
-    s: &Series,
-    reports: &[ColumnReport],
-    timing: &Timing,
-    output: &mut dyn Write,
-) -> Result<()> {
-    let pick = |prefix: char, f: &dyn Fn(&ColumnReport) -> Option<f64>| {
-        mean_of(
-            s.names
-                .iter()
-                .zip(reports)
-                .filter(|(n, _)| n.starts_with(prefix) && n.len() == 2)
-                .map(|(_, r)| f(r)),
-        )
-    };
-    let density = |r: &ColumnReport| {
-        r.allan
-            .random_walk_white
-            .map(|c| c.value)
-            .or(r.white_density_psd)
-    };
-    let walk = |r: &ColumnReport| r.allan.rate_random_walk.map(|c| c.value);
-    let fmt = |v: Option<f64>| v.map_or("null".to_string(), |x| format!("{x:e}"));
-    let text = format!(
-        "# Kalibr IMU noise model from imu-noise ({n} samples, {d} s).\n\
-         # Densities are continuous-time: sigma per sample = density * sqrt(update_rate).\n\
-         # null: the term is not visible in this recording (too short for its slope).\n\
-         accelerometer_noise_density: {an}  # m/s^2/sqrt(Hz)\n\
-         accelerometer_random_walk: {ak}  # m/s^3/sqrt(Hz)\n\
-         gyroscope_noise_density: {gn}  # rad/s/sqrt(Hz)\n\
-         gyroscope_random_walk: {gk}  # rad/s^2/sqrt(Hz)\n\
-         rostopic: /imu0\n\
-         update_rate: {rate}  # Hz\n",
-        n = timing.n,
-        d = timing.duration,
-        an = fmt(pick('a', &density)),
-        ak = fmt(pick('a', &walk)),
-        gn = fmt(pick('g', &density)),
-        gk = fmt(pick('g', &walk)),
-        rate = timing.rate,
-    );
-    output
-        .write_all(text.as_bytes())
-        .map_err(|e| Error::io("writing output", e))
-}
-
-/// The model curve σ(τ) of the fitted terms (IEEE Std 952, eq. C.1 without drift).
-fn model_adev(f: &AllanFit, tau: f64) -> f64 {
-    let q = f.quantization.map_or(0.0, |c| c.value);
-    let n = f.random_walk_white.map_or(0.0, |c| c.value);
-    let b = f.bias_instability.map_or(0.0, |c| c.value);
-    let k = f.rate_random_walk.map_or(0.0, |c| c.value);
-    (3.0 * q * q / (tau * tau)
-        + n * n / tau
-        + 2.0 * std::f64::consts::LN_2 / std::f64::consts::PI * b * b
-        + k * k * tau / 3.0)
-        .sqrt()
+    crate::document::write(&doc, output)
 }
 
 fn allan_mode(
@@ -347,23 +262,8 @@ fn allan_mode(
             .collect(),
         None => allan::cluster_sizes(n, per_decade.max(1)),
     };
-    // Columns are independent: two threads (this machine class has two cores); each
-    // column is turned into its own cumulative sum, so no buffer is added.
     let bar = super::progress::bar((s.data.len() * ms.len() * n) as u64, NAME);
-    let curve_of = |x: &mut Vec<f64>| {
-        allan::cumulative_in_place(x);
-        let curve = allan::overlapping_adev(x, timing.rate, &ms);
-        bar.inc((ms.len() * n) as u64);
-        curve
-    };
-    let half = s.data.len().div_ceil(2);
-    let (first, second) = s.data.split_at_mut(half);
-    let curves: Vec<Vec<AllanPoint>> = std::thread::scope(|scope| {
-        let other = scope.spawn(|| second.iter_mut().map(curve_of).collect::<Vec<_>>());
-        let mut curves: Vec<_> = first.iter_mut().map(curve_of).collect();
-        curves.extend(other.join().expect("the Allan thread does not panic"));
-        curves
-    });
+    let curves = allan::curves(&mut s.data, timing.rate, &ms, &|k| bar.inc(k));
     bar.finish_and_clear();
     let omitted = ms.iter().filter(|&&m| m == 0 || 2 * m > n).count();
     if omitted > 0 {
@@ -402,7 +302,7 @@ fn allan_mode(
             w.f64(p.lo);
             w.f64(p.hi);
             if fit {
-                w.f64(model_adev(f, p.tau));
+                w.f64(f.model_adev(p.tau));
             }
         }
         w.end_row()?;
@@ -416,51 +316,25 @@ fn hist_mode(s: &Series, bins: usize, output: &mut dyn Write) -> Result<()> {
     }
     let mut w = TableWriter::new(output, None);
     let mut header = Vec::new();
-    let mut tables = Vec::new();
-    for (name, x) in s.names.iter().zip(&s.data) {
+    for name in &s.names {
         header.extend([
             format!("x_{name}"),
             format!("count_{name}"),
             format!("gauss_{name}"),
         ]);
-        let m = Moments::of(x);
-        let (lo, hi) = if m.max > m.min {
-            (m.min, m.max)
-        } else {
-            (m.min - 0.5, m.max + 0.5)
-        };
-        let width = (hi - lo) / bins as f64;
-        let mut counts = vec![0u64; bins];
-        for v in x {
-            let b = (((v - lo) / width) as usize).min(bins - 1);
-            counts[b] += 1;
-        }
-        let rows: Vec<[f64; 3]> = (0..bins)
-            .map(|b| {
-                let (a, c) = (lo + b as f64 * width, lo + (b + 1) as f64 * width);
-                let expected = if m.std > 0.0 {
-                    m.n as f64
-                        * (normal_cdf((c - m.mean) / m.std) - normal_cdf((a - m.mean) / m.std))
-                } else {
-                    0.0
-                };
-                [0.5 * (a + c), counts[b] as f64, expected]
-            })
-            .collect();
-        tables.push(rows);
     }
+    let tables: Vec<Vec<Bin>> = s.data.iter().map(|x| histogram(x, bins)).collect();
     w.header(&header)?;
     for b in 0..bins {
         for t in &tables {
-            w.f64(t[b][0]);
-            w.int(t[b][1] as i64);
-            w.f64(t[b][2]);
+            w.f64(t[b].centre);
+            w.int(t[b].count as i64);
+            w.f64(t[b].expected);
         }
         w.end_row()?;
     }
     Ok(())
 }
-
 fn acf_mode(s: &Series, lags: usize, output: &mut dyn Write) -> Result<()> {
     let n = s.t.len();
     let acfs: Vec<Vec<f64>> = s.data.iter().map(|x| autocorrelation(x, lags)).collect();

@@ -1,12 +1,12 @@
 //! Overlapping Allan deviation from a cumulative sum, its confidence bounds, and the
 //! fit of the IEEE Std 952 noise terms.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::special::chi2_quantile;
 
 /// One point of an Allan deviation curve.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AllanPoint {
     /// Averaging time τ = m/rate, s.
     pub tau: f64,
@@ -152,7 +152,7 @@ fn second_difference_energy(a: &[f64], b: &[f64], c: &[f64]) -> f64 {
 }
 
 /// A noise coefficient read off the Allan curve, with its standard deviation.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Coefficient {
     /// Value.
     pub value: f64,
@@ -163,7 +163,7 @@ pub struct Coefficient {
 }
 
 /// The IEEE Std 952 terms fitted to an Allan curve.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 pub struct AllanFit {
     /// Quantisation noise Q (slope −1, σ = √3·Q/τ), units·s.
     pub quantization: Option<Coefficient>,
@@ -173,6 +173,48 @@ pub struct AllanFit {
     pub bias_instability: Option<Coefficient>,
     /// Rate random walk K (slope +½, σ(3 s)), units/s/√Hz.
     pub rate_random_walk: Option<Coefficient>,
+}
+
+impl AllanFit {
+    /// The model curve σ(τ) of the fitted terms (IEEE Std 952, eq. C.1 without drift);
+    /// a term not fitted counts as zero.
+    pub fn model_adev(&self, tau: f64) -> f64 {
+        let q = self.quantization.map_or(0.0, |c| c.value);
+        let n = self.random_walk_white.map_or(0.0, |c| c.value);
+        let b = self.bias_instability.map_or(0.0, |c| c.value);
+        let k = self.rate_random_walk.map_or(0.0, |c| c.value);
+        (3.0 * q * q / (tau * tau)
+            + n * n / tau
+            + 2.0 * std::f64::consts::LN_2 / std::f64::consts::PI * b * b
+            + k * k * tau / 3.0)
+            .sqrt()
+    }
+}
+
+/// The Allan curves of several columns at the cluster sizes `ms`, the columns split
+/// between two threads; each column is turned into its own cumulative sum in place
+/// (no second buffer). `progress` is told of each column's samples × τ done.
+pub fn curves(
+    columns: &mut [Vec<f64>],
+    rate: f64,
+    ms: &[usize],
+    progress: &(dyn Fn(u64) + Sync),
+) -> Vec<Vec<AllanPoint>> {
+    let curve_of = |x: &mut Vec<f64>| {
+        let n = x.len();
+        cumulative_in_place(x);
+        let curve = overlapping_adev(x, rate, ms);
+        progress((ms.len() * n) as u64);
+        curve
+    };
+    let half = columns.len().div_ceil(2);
+    let (first, second) = columns.split_at_mut(half);
+    std::thread::scope(|scope| {
+        let other = scope.spawn(|| second.iter_mut().map(curve_of).collect::<Vec<_>>());
+        let mut curves: Vec<_> = first.iter_mut().map(curve_of).collect();
+        curves.extend(other.join().expect("the Allan thread does not panic"));
+        curves
+    })
 }
 
 fn slopes(points: &[AllanPoint]) -> Vec<f64> {

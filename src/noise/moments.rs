@@ -1,9 +1,9 @@
 //! Sample moments of one column: mean (thesis eq. 3.2), spread, shape.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Summary statistics of a series, from one pass with compensated sums.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Moments {
     /// Number of values.
     pub n: usize,

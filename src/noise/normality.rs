@@ -1,12 +1,12 @@
 //! Normality tests: Jarque–Bera and Anderson–Darling (mean and variance estimated).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::moments::Moments;
 use super::special::{chi2_sf, normal_cdf};
 
 /// A test statistic and its p-value.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TestResult {
     /// The statistic.
     pub statistic: f64,

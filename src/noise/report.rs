@@ -1,6 +1,9 @@
-//! The per-column noise report (`imukit.noise.v1`).
+//! The noise report (`imukit.noise.v1`): sampling, and per column the moments, the
+//! normality and whiteness tests, the white-noise density and the Allan fit.
 
-use serde::Serialize;
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
 
 use super::acf::{autocorrelation, ljung_box, share_outside_band};
 use super::allan::{self, AllanFit, AllanPoint};
@@ -8,11 +11,83 @@ use super::moments::Moments;
 use super::normality::{TestResult, anderson_darling, jarque_bera};
 use super::psd::{welch, white_density};
 
+/// The `imukit.noise.v1` document.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NoiseReport {
+    /// Always `imukit.noise.v1`.
+    pub format: String,
+    /// Significance level of the verdicts.
+    pub alpha: f64,
+    /// Sampling.
+    pub timing: Timing,
+    /// Per column, by name.
+    #[serde(serialize_with = "columns_sorted")]
+    pub columns: BTreeMap<String, ColumnReport>,
+}
+
+impl crate::document::Document for NoiseReport {
+    const FORMAT: &'static str = "imukit.noise.v1";
+}
+
+/// Each column's fields in alphabetical order, the order the report has always had.
+fn columns_sorted<S: serde::Serializer>(
+    columns: &BTreeMap<String, ColumnReport>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    let sorted: Result<BTreeMap<&String, serde_json::Value>, _> = columns
+        .iter()
+        .map(|(k, c)| serde_json::to_value(c).map(|v| (k, v)))
+        .collect();
+    sorted.map_err(serde::ser::Error::custom)?.serialize(s)
+}
+
+impl NoiseReport {
+    /// The report of the named columns.
+    pub fn new(timing: Timing, columns: BTreeMap<String, ColumnReport>) -> NoiseReport {
+        NoiseReport {
+            format: <NoiseReport as crate::document::Document>::FORMAT.to_string(),
+            alpha: ALPHA,
+            timing,
+            columns,
+        }
+    }
+
+    /// The column of this name (a `_raw` suffix ignored).
+    pub fn column(&self, name: &str) -> Option<&ColumnReport> {
+        self.columns
+            .get(name.trim_end_matches(crate::schema::RAW_SUFFIX))
+    }
+
+    /// White-noise σ per sample of a column: its PSD white density × √rate, or its
+    /// standard deviation when it has no density (units).
+    pub fn white_sigma(&self, name: &str) -> Option<f64> {
+        let c = self.column(name)?;
+        c.white_density_psd
+            .map(|d| d * self.timing.rate.sqrt())
+            .or(Some(c.moments.std))
+    }
+
+    /// The mean over a triad (`ax ay az` for prefix `a`; `ax.3 …` with `suffix` `.3`)
+    /// of what `f` gives for each of its columns present.
+    pub fn triad_mean(
+        &self,
+        prefix: char,
+        suffix: &str,
+        f: impl Fn(&ColumnReport) -> Option<f64>,
+    ) -> Option<f64> {
+        let v: Vec<f64> = ["x", "y", "z"]
+            .iter()
+            .filter_map(|a| self.column(&format!("{prefix}{a}{suffix}")).and_then(&f))
+            .collect();
+        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+    }
+}
+
 /// Significance level of the plain verdict.
 pub const ALPHA: f64 = 0.01;
 
 /// Sample-interval statistics of a recording.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Timing {
     /// Samples.
     pub n: usize,
@@ -66,7 +141,7 @@ impl Timing {
 }
 
 /// Ljung–Box at a stated number of lags.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LjungBox {
     /// Lags h.
     pub lags: usize,
@@ -76,7 +151,7 @@ pub struct LjungBox {
 }
 
 /// Everything `imu-noise` says about one column.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ColumnReport {
     /// Moments.
     #[serde(flatten)]
