@@ -84,3 +84,19 @@ pub fn write<T: Serialize + ?Sized>(doc: &T, output: &mut dyn Write) -> Result<(
     serde_json::to_writer_pretty(&mut *output, doc)?;
     writeln!(output).map_err(|e| Error::io("writing output", e))
 }
+
+/// For a field `Option<Option<T>>` that is absent (`None`), `null` (`Some(None)`) or a
+/// value: serde reads `null` as the outer `None` without this.
+pub fn double_option<'de, D, T>(de: D) -> std::result::Result<Option<Option<T>>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: serde::Deserialize<'de>,
+{
+    serde::Deserialize::deserialize(de).map(Some)
+}
+
+/// Writes `doc` as indented JSON with every object's keys in alphabetical order (the
+/// order of the reports that have always been written so).
+pub fn write_sorted<T: Serialize + ?Sized>(doc: &T, output: &mut dyn Write) -> Result<()> {
+    write(&serde_json::to_value(doc)?, output)
+}

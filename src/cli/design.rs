@@ -4,14 +4,14 @@ use std::io::{Read, Write};
 
 use clap::{Parser, ValueEnum};
 use nalgebra::Vector3;
-use serde_json::{Value, json};
 
+use super::parse::positive;
 use super::{GeometryArgs, Tool};
 use crate::error::{Error, Result};
-use crate::network::budget::{NoiseModel, Term, budget, smallest_n};
-use crate::noise::report::ColumnReport;
-use crate::network::fuse::{Noise, crlb};
+use crate::network::budget::{NoiseModel, Term};
+use crate::network::design::{Design, McSummary, Quantity, crlb_summary};
 use crate::network::montecarlo::{self, Config};
+use crate::noise::report::ColumnReport;
 use crate::schema;
 use crate::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
 use crate::table::TableWriter;
@@ -149,21 +149,8 @@ impl Tool for Args {
     }
 }
 
-fn check_positive(v: f64, what: &str) -> Result<f64> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(Error::usage(format!("{what} must be positive, not {v}")))
-    }
-}
-
 fn check_density(v: Option<f64>, what: &str) -> Result<Option<f64>> {
-    match v {
-        Some(x) if !(x.is_finite() && x >= 0.0) => Err(Error::usage(format!(
-            "{what} must be zero or positive, not {x}"
-        ))),
-        v => Ok(v),
-    }
+    v.map(|x| super::parse::non_negative(x, what)).transpose()
 }
 
 /// The noise model from the options and the report.
@@ -178,338 +165,119 @@ fn noise_model(args: &Args) -> Result<NoiseModel> {
     };
     let white = |c: &ColumnReport| c.white_density_psd;
     let walk = |c: &ColumnReport| c.allan.rate_random_walk.map(|k| k.value);
-    let na = check_density(args.na, "--na")?
-        .or_else(|| from_report('a', &white))
-        .unwrap_or(MPU9250_ACCEL_DENSITY);
-    let ng = check_density(args.ng, "--ng")?
-        .or_else(|| from_report('g', &white))
-        .unwrap_or(MPU9250_GYRO_DENSITY);
-    let ka = check_density(args.ka, "--ka")?
-        .or_else(|| from_report('a', &walk))
-        .unwrap_or(0.0);
-    let kg = check_density(args.kg, "--kg")?
-        .or_else(|| from_report('g', &walk))
-        .unwrap_or(0.0);
-    let ba = check_density(Some(args.ba), "--ba")?.unwrap_or(0.0);
-    let bg = check_density(Some(args.bg), "--bg")?.unwrap_or(0.0);
     Ok(NoiseModel {
-        na,
-        ng,
-        ka,
-        kg,
-        ba,
-        bg,
+        na: check_density(args.na, "--na")?
+            .or_else(|| from_report('a', &white))
+            .unwrap_or(MPU9250_ACCEL_DENSITY),
+        ng: check_density(args.ng, "--ng")?
+            .or_else(|| from_report('g', &white))
+            .unwrap_or(MPU9250_GYRO_DENSITY),
+        ka: check_density(args.ka, "--ka")?
+            .or_else(|| from_report('a', &walk))
+            .unwrap_or(0.0),
+        kg: check_density(args.kg, "--kg")?
+            .or_else(|| from_report('g', &walk))
+            .unwrap_or(0.0),
+        ba: super::parse::non_negative(args.ba, "--ba")?,
+        bg: super::parse::non_negative(args.bg, "--bg")?,
         shared_bias: args.shared_bias,
     })
 }
 
-/// The target: (σ, quantity name, unit) and the σ of each term for one sensor.
-struct Goal {
-    target: Option<f64>,
-    quantity: &'static str,
-    unit: &'static str,
-    /// Display factor from the SI σ (1 for m, degrees per radian).
-    scale: f64,
-}
-
-fn goal(args: &Args) -> Result<Goal> {
-    match (args.target_pos, args.target_att) {
-        (Some(_), Some(_)) => Err(Error::usage("give --target-pos or --target-att, not both")),
-        (None, Some(deg)) => Ok(Goal {
-            target: Some(check_positive(deg, "--target-att")?.to_radians()),
-            quantity: "tilt",
-            unit: "°",
-            scale: 1f64.to_degrees(),
-        }),
-        (p, None) => Ok(Goal {
-            target: p.map(|v| check_positive(v, "--target-pos")).transpose()?,
-            quantity: "horizontal position",
-            unit: "m",
-            scale: 1.0,
-        }),
-    }
-}
-
-fn term_sd(goal: &Goal, model: &NoiseModel, g: f64, t: f64) -> impl Fn(Term) -> f64 {
-    let attitude = goal.quantity == "tilt";
-    let model = *model;
-    move |term: Term| {
-        if attitude {
-            term.attitude_sd(&model, t)
-        } else {
-            term.position_sd(&model, g, t)
-        }
-    }
-}
-
-fn parse_omega(text: &str) -> Result<Vector3<f64>> {
-    let v: Vec<f64> = text
-        .split(',')
-        .map(|s| s.trim().parse::<f64>())
-        .collect::<std::result::Result<_, _>>()
-        .ok()
-        .filter(|v: &Vec<f64>| v.iter().all(|x| x.is_finite()))
-        .ok_or_else(|| Error::usage(format!("--omega takes W or x,y,z in rad/s, not {text:?}")))?;
-    match v[..] {
-        [w] => Ok(Vector3::new(0.0, 0.0, w)),
-        [x, y, z] => Ok(Vector3::new(x, y, z)),
-        _ => Err(Error::usage(format!(
-            "--omega takes W or x,y,z in rad/s, not {text:?}"
-        ))),
-    }
-}
-
-/// The longest horizon whose non-averaging terms stay under the target (bisection).
-fn longest_horizon(goal: &Goal, model: &NoiseModel, g: f64, n: usize, target: f64) -> f64 {
-    let total = |t: f64| {
-        let (_, _, array) = budget(model, n, term_sd(goal, model, g, t));
-        array
-    };
-    let (mut lo, mut hi) = (0.0, 1e6);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if total(mid) <= target {
-            lo = mid
-        } else {
-            hi = mid
-        }
-    }
-    lo
-}
-
-/// Runs `imu-design`.
-pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
-    check_positive(args.horizon, "--horizon")?;
-    check_positive(args.rate, "--rate")?;
-    check_positive(args.g, "--g")?;
+/// The checked question, from the flags alone.
+fn design(args: &Args) -> Result<Design> {
+    positive(args.horizon, "--horizon")?;
+    positive(args.rate, "--rate")?;
+    positive(args.g, "--g")?;
     if let Some(s) = args.zupt_every {
-        check_positive(s, "--zupt-every")?;
+        positive(s, "--zupt-every")?;
     }
     if args.n == Some(0) {
         return Err(Error::usage("-n must be at least 1"));
     }
     let model = noise_model(args)?;
-    let goal = goal(args)?;
-    let horizon = args
-        .zupt_every
-        .map_or(args.horizon, |s| s.min(args.horizon));
-    if let Some(kind) = args.sweep {
-        return sweep(args, &model, &goal, horizon, kind, output);
-    }
-    let sd = term_sd(&goal, &model, args.g, horizon);
-    let needed = goal.target.map(|t| smallest_n(&model, t, &sd));
-    let n = args.n.or(needed.flatten()).unwrap_or(1);
-    let (lines, one, array) = budget(&model, n, &sd);
-    let dominant = lines
-        .iter()
-        .max_by(|a, b| a.array.total_cmp(&b.array))
-        .map(|l| l.term)
-        .expect("six terms");
-    let mut report = json!({
-        "format": "imukit.design.v1",
-        "quantity": goal.quantity,
-        "unit": goal.unit,
-        "horizon_s": horizon,
-        "n": n,
-        "noise": model,
-        "terms": lines.iter().map(|l| json!({
-            "term": l.term,
-            "one": l.one * goal.scale,
-            "array": l.array * goal.scale,
-        })).collect::<Vec<_>>(),
-        "total_one": one * goal.scale,
-        "total_array": array * goal.scale,
-        "dominant": dominant,
-    });
-    if let (Some(target), Some(needed)) = (goal.target, needed) {
-        report["target"] = json!(target * goal.scale);
-        report["smallest_n"] = json!(needed);
-        if needed.is_none() {
-            report["advice"] = json!(advice(args, &model, &goal, horizon, target));
+    let (quantity, target) = match (args.target_pos, args.target_att) {
+        (Some(_), Some(_)) => {
+            return Err(Error::usage("give --target-pos or --target-att, not both"));
         }
+        (None, Some(deg)) => (
+            Quantity::Tilt,
+            Some(positive(deg, "--target-att")?.to_radians()),
+        ),
+        (p, None) => (
+            Quantity::Position,
+            p.map(|v| positive(v, "--target-pos")).transpose()?,
+        ),
+    };
+    Ok(Design {
+        model,
+        horizon: args
+            .zupt_every
+            .map_or(args.horizon, |s| s.min(args.horizon)),
+        g: args.g,
+        quantity,
+        target,
+        n: args.n,
+    })
+}
+
+fn parse_omega(text: &str) -> Result<Vector3<f64>> {
+    let takes = "W or x,y,z in rad/s";
+    match super::parse::numbers(text, "--omega", takes)?[..] {
+        [w] => Ok(Vector3::new(0.0, 0.0, w)),
+        [x, y, z] => Ok(Vector3::new(x, y, z)),
+        _ => Err(Error::usage(format!("--omega takes {takes}, not {text:?}"))),
     }
+}
+
+/// Runs `imu-design`.
+pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
+    let design = design(args)?;
+    if let Some(kind) = args.sweep {
+        return sweep(args, &design, kind, output);
+    }
+    let mut report = design.report();
     if let Some((geometry, _)) = args.geometry.load()? {
         let w = parse_omega(&args.omega)?;
-        let root = args.rate.sqrt();
-        let (sa, sg) = (model.na * root, model.ng * root);
-        let b = crlb(&geometry, &Noise::uniform(geometry.len(), sa, sg), &w);
-        let k = geometry.len() as f64;
-        let sd: Vec<f64> = (0..9).map(|i| b[(i, i)].max(0.0).sqrt()).collect();
-        report["crlb"] = json!({
-            "sensors": geometry.len(),
-            "radius_m": geometry.radius(),
-            "omega": [w.x, w.y, w.z],
-            "rate_hz": args.rate,
-            "w_sd": &sd[0..3],
-            "dw_sd": &sd[3..6],
-            "s_sd": &sd[6..9],
-            "w_sd_gyro_average": sg / k.sqrt(),
-            // Information about ω beyond the gyros' (0: only the √N averaging counts).
-            "w_accel_information_gain": (sg / k.sqrt() / sd[0..3].iter().cloned().fold(f64::INFINITY, f64::min)).powi(2) - 1.0,
-            "s_sd_average": sa / k.sqrt(),
-        });
+        report.crlb = Some(crlb_summary(&geometry, &design.model, w, args.rate));
     }
     if let Some(runs) = args.mc {
         if runs < 2 {
             return Err(Error::usage("--mc needs at least 2 runs"));
         }
-        if goal.quantity == "tilt" {
+        if design.quantity == Quantity::Tilt {
             return Err(Error::usage(
                 "--mc checks the position budget (--target-pos)",
             ));
         }
         let cfg = Config {
-            model,
-            n,
-            horizon,
+            model: design.model,
+            n: report.n,
+            horizon: design.horizon,
             rate: args.rate,
             runs,
             seed: args.seed,
             g: args.g,
         };
         let observed = montecarlo::rms(&montecarlo::position_errors(&cfg));
-        report["mc"] = json!({
-            "runs": runs,
-            "n": n,
-            "predicted": array,
-            "observed": observed,
-            "ratio": observed / array,
+        report.mc = Some(McSummary {
+            runs,
+            n: report.n,
+            predicted: report.total_array,
+            observed,
+            ratio: observed / report.total_array,
         });
     }
     if args.json {
-        let mut text = serde_json::to_string_pretty(&report)?;
-        text.push('\n');
-        return output
-            .write_all(text.as_bytes())
-            .map_err(|e| Error::io("writing output", e));
-    }
-    write_text(&report, &goal, output)
-}
-
-/// What would meet an unreachable target.
-fn advice(args: &Args, model: &NoiseModel, goal: &Goal, horizon: f64, target: f64) -> Value {
-    let sd = term_sd(goal, model, args.g, horizon);
-    let shared: f64 = Term::ALL
-        .iter()
-        .filter(|t| !t.averages(model))
-        .map(|&t| sd(t).powi(2))
-        .sum::<f64>()
-        .sqrt();
-    let factor = target / shared;
-    let big = 1_000_000;
-    json!({
-        "shared_terms": shared * goal.scale,
-        "bias_scale_needed": factor,
-        "ba_needed": model.ba * factor,
-        "bg_needed": model.bg * factor,
-        "longest_horizon_s": longest_horizon(goal, model, args.g, big, target),
-    })
-}
-
-fn write_text(report: &Value, goal: &Goal, output: &mut dyn Write) -> Result<()> {
-    let mut s = String::new();
-    let n = report["n"].as_u64().unwrap_or(1);
-    let unit = goal.unit;
-    s.push_str(&format!(
-        "{} error after {} s of free inertial navigation ({unit}, 1σ):\n",
-        goal.quantity, report["horizon_s"]
-    ));
-    s.push_str(&format!(
-        "  {:<40} {:>12} {:>12}\n",
-        "term",
-        "1 sensor",
-        format!("N = {n}")
-    ));
-    for l in report["terms"].as_array().into_iter().flatten() {
-        let name = serde_json::from_value::<Term>(l["term"].clone())
-            .map(Term::name)
-            .unwrap_or("?");
-        s.push_str(&format!(
-            "  {:<40} {:>12.4e} {:>12.4e}\n",
-            name,
-            l["one"].as_f64().unwrap_or(f64::NAN),
-            l["array"].as_f64().unwrap_or(f64::NAN)
-        ));
-    }
-    s.push_str(&format!(
-        "  {:<40} {:>12.4e} {:>12.4e}\n",
-        "total (root sum of squares)",
-        report["total_one"].as_f64().unwrap_or(f64::NAN),
-        report["total_array"].as_f64().unwrap_or(f64::NAN)
-    ));
-    if let Ok(t) = serde_json::from_value::<Term>(report["dominant"].clone()) {
-        s.push_str(&format!("dominant at N = {n}: {}\n", t.name()));
-    }
-    if let Some(target) = report["target"].as_f64() {
-        match report["smallest_n"].as_u64() {
-            Some(k) => s.push_str(&format!("smallest N meeting {target} {unit}: {k}\n")),
-            None => {
-                let a = &report["advice"];
-                s.push_str(&format!(
-                    "no N meets {target} {unit}: the shared biases alone give {:.4e} {unit}.\n\
-                     What would: biases {:.3}× smaller (b_a {:.3e} m/s², b_g {:.3e} rad/s), \
-                     or a horizon of at most {:.3} s (--zupt-every bounds it).\n",
-                    a["shared_terms"].as_f64().unwrap_or(f64::NAN),
-                    1.0 / a["bias_scale_needed"].as_f64().unwrap_or(f64::NAN),
-                    a["ba_needed"].as_f64().unwrap_or(f64::NAN),
-                    a["bg_needed"].as_f64().unwrap_or(f64::NAN),
-                    a["longest_horizon_s"].as_f64().unwrap_or(f64::NAN),
-                ));
-            }
-        }
-    }
-    if let Some(c) = report.get("crlb") {
-        let v = |k: &str| -> String {
-            c[k].as_array()
-                .map(|a| {
-                    a.iter()
-                        .map(|x| format!("{:.4e}", x.as_f64().unwrap_or(f64::NAN)))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                })
-                .unwrap_or_default()
-        };
-        s.push_str(&format!(
-            "Cramér–Rao bound per sample, {} sensors within {:.4} m, ω = ({}) rad/s, {} Hz:\n\
-             \x20 ω   {} rad/s   (gyro average σ_g/√N = {:.4e}; the accelerometers add up to {:.1} % information)\n\
-             \x20 ω̇   {} rad/s²\n\
-             \x20 s   {} m/s²   (average σ_a/√N = {:.4e})\n",
-            c["sensors"],
-            c["radius_m"].as_f64().unwrap_or(f64::NAN),
-            v("omega"),
-            c["rate_hz"],
-            v("w_sd"),
-            c["w_sd_gyro_average"].as_f64().unwrap_or(f64::NAN),
-            100.0 * c["w_accel_information_gain"].as_f64().unwrap_or(f64::NAN),
-            v("dw_sd"),
-            v("s_sd"),
-            c["s_sd_average"].as_f64().unwrap_or(f64::NAN),
-        ));
-    }
-    if let Some(m) = report.get("mc") {
-        s.push_str(&format!(
-            "Monte Carlo, {} runs of N = {}: predicted {:.4e} m, observed {:.4e} m (ratio {:.3})\n",
-            m["runs"],
-            m["n"],
-            m["predicted"].as_f64().unwrap_or(f64::NAN),
-            m["observed"].as_f64().unwrap_or(f64::NAN),
-            m["ratio"].as_f64().unwrap_or(f64::NAN),
-        ));
+        return crate::document::write_sorted(&report, output);
     }
     output
-        .write_all(s.as_bytes())
+        .write_all(report.to_string().as_bytes())
         .map_err(|e| Error::io("writing output", e))
 }
 
 /// The budget as a table over N or the horizon.
-fn sweep(
-    args: &Args,
-    model: &NoiseModel,
-    goal: &Goal,
-    horizon: f64,
-    kind: Sweep,
-    output: &mut dyn Write,
-) -> Result<()> {
+fn sweep(args: &Args, design: &Design, kind: Sweep, output: &mut dyn Write) -> Result<()> {
     let mut w = TableWriter::new(output, None);
     let mut header = vec![
         match kind {
@@ -518,12 +286,7 @@ fn sweep(
         },
         "total".to_string(),
     ];
-    header.extend(Term::ALL.iter().map(|t| {
-        serde_json::to_value(t)
-            .ok()
-            .and_then(|v| v.as_str().map(String::from))
-            .unwrap_or_default()
-    }));
+    header.extend(Term::ALL.iter().map(|t| t.key().to_string()));
     w.header(&header)?;
     let points: Vec<f64> = match kind {
         Sweep::N => {
@@ -534,19 +297,19 @@ fn sweep(
             v
         }
         Sweep::Horizon => (0..=60)
-            .map(|i| 0.1 * (horizon / 0.1).powf(i as f64 / 60.0))
+            .map(|i| 0.1 * (design.horizon / 0.1).powf(i as f64 / 60.0))
             .collect(),
     };
     for x in points {
         let (n, t) = match kind {
-            Sweep::N => (x as usize, horizon),
+            Sweep::N => (x as usize, design.horizon),
             Sweep::Horizon => (args.n.unwrap_or(1), x),
         };
-        let (lines, _, total) = budget(model, n, term_sd(goal, model, args.g, t));
+        let (total, terms) = design.row(n, t);
         w.f64(x);
-        w.f64(total * goal.scale);
-        for l in lines {
-            w.f64(l.array * goal.scale);
+        w.f64(total);
+        for v in terms {
+            w.f64(v);
         }
         w.end_row()?;
     }

@@ -13,7 +13,7 @@
 use serde::{Deserialize, Serialize};
 
 /// The noise model of one sensor (densities and residual biases).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct NoiseModel {
     /// Accelerometer white noise N_a, m/s²/√Hz.
     pub na: f64,
@@ -59,6 +59,18 @@ impl Term {
         Term::AccelRateRandomWalk,
         Term::GyroRateRandomWalk,
     ];
+
+    /// The term's key in reports and table headers (`velocity_random_walk`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Term::VelocityRandomWalk => "velocity_random_walk",
+            Term::AccelBias => "accel_bias",
+            Term::AngleRandomWalk => "angle_random_walk",
+            Term::GyroBias => "gyro_bias",
+            Term::AccelRateRandomWalk => "accel_rate_random_walk",
+            Term::GyroRateRandomWalk => "gyro_rate_random_walk",
+        }
+    }
 
     /// A short name for tables.
     pub fn name(self) -> &'static str {
@@ -175,6 +187,13 @@ mod tests {
         assert!((one - 0.132).abs() < 1e-3, "{one}");
         let n = smallest_n(&m, 0.01, |t| t.position_sd(&m, g, 10.0)).unwrap();
         assert!((170..=180).contains(&n), "{n}");
+    }
+
+    #[test]
+    fn keys_are_the_serialised_names() {
+        for t in Term::ALL {
+            assert_eq!(serde_json::to_value(t).unwrap(), t.key());
+        }
     }
 
     #[test]

@@ -3,5 +3,6 @@
 //! sensors a target precision needs.
 
 pub mod budget;
+pub mod design;
 pub mod fuse;
 pub mod montecarlo;
