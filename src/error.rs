@@ -30,6 +30,30 @@ pub enum Error {
     /// Options that contradict each other or the input; exits like a clap usage error.
     #[error("{0}")]
     Usage(String),
+    /// A time stamp not after the previous one.
+    #[error("{}", format_data(Some(*.line), Some(.column), Some(.value), &format!("does not increase; the previous time is {previous}")))]
+    NotIncreasing {
+        /// 1-based line number.
+        line: u64,
+        /// The time column's name.
+        column: String,
+        /// The stamp as written.
+        value: String,
+        /// The previous stamp, s.
+        previous: f64,
+    },
+    /// No inertial columns (ax … gz) where the tool looks for them by default.
+    #[error("no inertial columns (ax … gz) in the input; it has {}", NameList(.found))]
+    NoInertialColumns {
+        /// The columns the input has.
+        found: Vec<String>,
+    },
+    /// A calibration that cannot be fitted from what was recorded.
+    #[error(transparent)]
+    Calib(#[from] crate::calib::Error),
+    /// A capture that cannot be made as asked.
+    #[error(transparent)]
+    Capture(#[from] crate::capture::table::Error),
     /// Reading or writing failed.
     #[error("{context}: {source}")]
     Io {
@@ -40,7 +64,8 @@ pub enum Error {
     },
 }
 
-fn format_data(
+/// The text of a data error: `line L, column "c": "v" reason`, each part when known.
+pub fn format_data(
     line: Option<u64>,
     column: Option<&str>,
     value: Option<&str>,
@@ -114,6 +139,8 @@ impl Error {
     pub fn exit_code(&self) -> u8 {
         match self {
             Error::Usage(_) => 2,
+            Error::Calib(c) if c.is_usage() => 2,
+            Error::Capture(c) => c.exit_code(),
             _ => 1,
         }
     }

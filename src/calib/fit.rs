@@ -9,6 +9,7 @@ use super::file::{CALIB_FORMAT, CalibFile, TriadCalib};
 use super::gyro::{self, GyroModel, Rotations};
 use super::intervals::{self, Interval};
 use super::lm;
+use super::Error as CalibError;
 use crate::error::{Error, Result};
 
 /// Which solver fits the accelerometer.
@@ -92,12 +93,11 @@ pub struct AccelFit {
 /// `weights` (samples per position) when given.
 pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> Result<AccelFit> {
     if v.len() < MIN_POSITIONS {
-        return Err(Error::input(format!(
-            "{} static positions found, at least {MIN_POSITIONS} are needed: record at least \
-             {MIN_POSITIONS} different orientations (20 in the thesis), each held still for \
-             longer than --min-static, with every axis pointing up and down at least once",
-            v.len()
-        )));
+        return Err(CalibError::TooFewPositions {
+            found: v.len(),
+            needed: MIN_POSITIONS,
+        }
+        .into());
     }
     let problem = Positions {
         v,
@@ -112,9 +112,9 @@ pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> 
         Solver::Lm => (lm.p.clone(), lm.iterations, "levenberg-marquardt"),
         Solver::Nm => {
             if opts.accel_model != AccelModel::Frosio {
-                return Err(Error::usage("--solver nm fits the frosio model only"));
+                return Err(CalibError::SolverNeedsFrosio.into());
             }
-            let p = accel::fit_nelder_mead(&problem, &p0).map_err(Error::input)?;
+            let p = accel::fit_nelder_mead(&problem, &p0).map_err(CalibError::Solver)?;
             (p, 0, "nelder-mead")
         }
     };
@@ -122,11 +122,11 @@ pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> 
     let at = lm::solve(&problem, &p, 0);
     let cond = at.condition_number();
     if cond.is_nan() || cond >= MAX_CONDITION {
-        return Err(Error::input(format!(
-            "the {} orientations do not excite all axes (condition number {cond:.2e}): turn \
-             the sensor so that each axis points up and down, and tilt it between them",
-            v.len()
-        )));
+        return Err(CalibError::Unexcited {
+            positions: v.len(),
+            condition: cond,
+        }
+        .into());
     }
     let sd = at.std_devs().unwrap_or_else(|| vec![f64::NAN; 9]);
     let (s, o) = problem.matrices(&p);
@@ -188,10 +188,7 @@ pub fn fit(
     opts: &FitOptions,
 ) -> Result<Fitted> {
     if t.len() < 10 {
-        return Err(Error::input(format!(
-            "{} samples are too few for a calibration",
-            t.len()
-        )));
+        return Err(CalibError::TooFewSamples(t.len()).into());
     }
     let candidates: Vec<f64> = match opts.threshold {
         Some(k) => vec![k],
@@ -317,9 +314,7 @@ fn fit_gyro(
     match opts.gyro_model {
         GyroModel::Offset => {
             if opts.raw {
-                return Err(Error::usage(
-                    "raw gyroscope counts need a scale: use --gyro-model full, or capture in SI units",
-                ));
+                return Err(CalibError::RawGyroNeedsScale.into());
             }
             let errs = problem.angle_errors(&identity);
             stats.insert("gravity_direction_rms_deg".into(), json!(rms(&errs)));
@@ -332,10 +327,7 @@ fn fit_gyro(
         }
         GyroModel::Full => {
             if rots.len() < 3 {
-                return Err(Error::input(format!(
-                    "{} rotations between static intervals: --gyro-model full needs several, about every axis",
-                    rots.len()
-                )));
+                return Err(CalibError::TooFewRotations(rots.len()).into());
             }
             let scale = if opts.raw {
                 problem.initial_scale()

@@ -177,3 +177,105 @@ mod tests {
         assert_eq!(s.dt_ms, 5.25);
     }
 }
+
+/// Logger lines into canonical samples: counts converted with the nominal sensitivity
+/// of the ranges (or kept with `raw`), time accumulated from each later sample's dt
+/// (the first sample's dt is the time before logging began), and the timing kept.
+#[derive(Debug, Clone)]
+pub struct Decoder {
+    accel_scale: f64,
+    gyro_scale: f64,
+    raw: bool,
+    clock: super::timebase::IntervalClock,
+    timing: super::timing::Timing,
+    line: u64,
+    rejected: u64,
+}
+
+/// What one line was.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Decoded {
+    /// Blank: skipped, not counted.
+    Blank,
+    /// Garbled: the reason.
+    Rejected(Reject),
+    /// A sample: time (s), the six values (SI, or counts with `raw`) and its time step.
+    Sample {
+        /// Time since the first sample, s.
+        t: f64,
+        /// ax ay az gx gy gz.
+        values: [f64; 6],
+        /// What the interval before it was.
+        step: super::timing::Step,
+    },
+}
+
+impl Decoder {
+    /// A decoder for the given ranges and gravity (m/s²).
+    pub fn new(
+        accel: crate::sensor::AccelRange,
+        gyro: crate::sensor::GyroRange,
+        g: f64,
+        raw: bool,
+    ) -> Decoder {
+        Decoder {
+            accel_scale: accel.si_per_count(g),
+            gyro_scale: gyro.si_per_count(),
+            raw,
+            clock: Default::default(),
+            timing: Default::default(),
+            line: 0,
+            rejected: 0,
+        }
+    }
+
+    /// Decodes the next line.
+    pub fn decode(&mut self, text: &[u8]) -> Decoded {
+        self.line += 1;
+        if is_blank(text) {
+            return Decoded::Blank;
+        }
+        let sample = match parse_line(text) {
+            Ok(s) => s,
+            Err(reason) => {
+                self.rejected += 1;
+                return Decoded::Rejected(reason);
+            }
+        };
+        if self.timing.samples() > 0 {
+            self.clock.add(sample.dt_ns, sample.dt_ms * 1e-3);
+        }
+        let t = self.clock.seconds();
+        let step = self.timing.push(t);
+        let values = std::array::from_fn(|i| {
+            let v = f64::from(sample.counts[i]);
+            match (self.raw, i < 3) {
+                (true, _) => v,
+                (false, true) => v * self.accel_scale,
+                (false, false) => v * self.gyro_scale,
+            }
+        });
+        Decoded::Sample { t, values, step }
+    }
+
+    /// Counts a line that could not be read whole (the end of a stream inside it).
+    pub fn incomplete(&mut self) {
+        self.line += 1;
+        self.rejected += 1;
+    }
+
+    /// Lines seen so far (1-based number of the last one).
+    pub fn line(&self) -> u64 {
+        self.line
+    }
+
+    /// Lines rejected so far.
+    pub fn rejected(&self) -> u64 {
+        self.rejected
+    }
+
+    /// The timing of the samples so far.
+    pub fn timing(&mut self) -> &mut super::timing::Timing {
+        &mut self.timing
+    }
+}

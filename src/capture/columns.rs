@@ -2,7 +2,6 @@
 
 use std::f64::consts::PI;
 
-use crate::error::{Error, Result};
 use crate::schema;
 
 /// One output column: where it comes from and how it is scaled (`out = in × scale`).
@@ -75,19 +74,25 @@ impl Layout {
     }
 }
 
-/// A scale given on the command line: a number, or a unit name converted to SI.
+/// The factor to SI of a scale: a non-zero number, or a unit name — `g` (the given
+/// gravity), `mg`, `m/s2`, `deg/s` (or `dps`), `rad/s`, `mrad/s`, `s`, `ms`, `us`, `ns`,
+/// `uT`, `nT`, `gauss`.
 ///
-/// Units: `g` (the given gravity), `mg`, `m/s2`, `deg/s` (or `dps`), `rad/s`,
-/// `mrad/s`, `s`, `ms`, `us`, `ns`, `uT`, `nT`, `gauss`.
-pub fn parse_scale(text: &str, g: f64) -> Result<f64> {
+/// ```
+/// use imukit::capture::columns::unit_factor;
+/// assert_eq!(unit_factor("ms", 9.81), Some(1e-3));
+/// assert_eq!(unit_factor("g", 9.81), Some(9.81));
+/// assert_eq!(unit_factor("furlong", 9.81), None);
+/// ```
+pub fn unit_factor(text: &str, g: f64) -> Option<f64> {
     let t = text.trim();
     if let Ok(v) = t.parse::<f64>()
         && v.is_finite()
         && v != 0.0
     {
-        return Ok(v);
+        return Some(v);
     }
-    Ok(match t {
+    Some(match t {
         "g" => g,
         "mg" => g / 1000.0,
         "m/s2" | "m/s^2" | "rad/s" | "s" | "uT" | "1" => 1.0,
@@ -98,27 +103,12 @@ pub fn parse_scale(text: &str, g: f64) -> Result<f64> {
         "ns" => 1e-9,
         "nT" => 1e-3,
         "gauss" | "G" => 100.0,
-        _ => {
-            return Err(Error::usage(format!(
-                "--scale: {t:?} is neither a non-zero number nor a known unit \
-                 (g, mg, m/s2, deg/s, rad/s, mrad/s, s, ms, us, ns, uT, nT, gauss)"
-            )));
-        }
+        _ => return None,
     })
 }
 
-/// Splits `a=b,c=d` into pairs, with the option's name in errors.
-pub fn parse_pairs(text: &str, option: &str) -> Result<Vec<(String, String)>> {
-    text.split(',')
-        .filter(|p| !p.trim().is_empty())
-        .map(|p| {
-            let (k, v) = p.split_once('=').ok_or_else(|| {
-                Error::usage(format!("{option}: {p:?} is not of the form NAME=VALUE"))
-            })?;
-            Ok((k.trim().to_string(), v.trim().to_string()))
-        })
-        .collect()
-}
+/// The unit names [`unit_factor`] knows.
+pub const UNITS: &str = "g, mg, m/s2, deg/s, rad/s, mrad/s, s, ms, us, ns, uT, nT, gauss";
 
 /// Puts mapped columns in canonical order (t, accelerometer, gyroscope, magnetometer),
 /// others after them in the order given, and marks raw columns with `_raw`.
@@ -146,15 +136,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn scales_and_pairs() {
-        assert_eq!(parse_scale("g", 9.81).unwrap(), 9.81);
-        assert_eq!(parse_scale("2.5", 9.81).unwrap(), 2.5);
-        assert!((parse_scale("deg/s", 9.81).unwrap() - PI / 180.0).abs() < 1e-18);
-        assert!(parse_scale("furlong", 9.81).is_err());
-        assert!(parse_scale("0", 9.81).is_err());
-        let p = parse_pairs("ax=AccX, t=Time", "--map").unwrap();
-        assert_eq!(p[1], ("t".to_string(), "Time".to_string()));
-        assert!(parse_pairs("ax", "--map").is_err());
+    fn scales() {
+        assert_eq!(unit_factor("g", 9.81), Some(9.81));
+        assert_eq!(unit_factor("2.5", 9.81), Some(2.5));
+        assert!((unit_factor("deg/s", 9.81).unwrap() - PI / 180.0).abs() < 1e-18);
+        assert!(unit_factor("furlong", 9.81).is_none());
+        assert!(unit_factor("0", 9.81).is_none());
     }
 
     #[test]

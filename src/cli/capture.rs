@@ -7,16 +7,16 @@ use std::time::{Duration, Instant};
 use clap::{Parser, ValueEnum};
 
 use super::{IoArgs, Tool, WARN_LIMIT, warn};
-use crate::capture::arduino::{self, Reject};
-use crate::capture::columns::{self, Layout, Mapped};
-use crate::capture::serial::{self, End};
-use crate::capture::timebase::{IntervalClock, RelativeTime};
-use crate::capture::timing::{Step, Timing};
+use crate::capture::arduino::{self, Decoded, Decoder, Reject};
+use crate::capture::columns::{Layout, UNITS, unit_factor};
 use crate::capture::interrupt;
-use crate::sensor::{AccelRange, GyroRange};
+use crate::capture::serial::{self, End};
+use crate::capture::table::{Converter, Mapping, MappingSpec, RowOutcome};
+use crate::capture::timing::Step;
 use crate::error::{Error, Result};
 use crate::schema;
-use crate::table::{Delimiter, ReadOptions, TableReader, TableWriter, parse_f64};
+use crate::sensor::{AccelRange, GyroRange};
+use crate::table::{Delimiter, ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-capture";
 
@@ -166,7 +166,7 @@ impl Tool for Args {
 
 /// Runs `imu-capture` on `input` (ignored with `--port`), writing the canonical table to `output`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-    validate(args)?;
+    let spec = validate(args)?;
     if let Some(port) = &args.port {
         return capture_live(args, port, output);
     }
@@ -177,17 +177,18 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     };
     match format {
         Format::Arduino7 => capture_arduino(args, &mut input, output),
-        _ => capture_table(args, format, &mut input, output),
+        _ => capture_table(args, spec, format, &mut input, output),
     }
 }
 
-fn validate(args: &Args) -> Result<()> {
-    if !(args.g.is_finite() && args.g > 0.0) {
-        return Err(Error::usage(format!(
+/// Checks the flags and turns the CSV options into a mapping spec.
+fn validate(args: &Args) -> Result<MappingSpec> {
+    super::parse::positive(args.g, "--g").map_err(|_| {
+        Error::usage(format!(
             "--g must be a positive number of m/s², not {}",
             args.g
-        )));
-    }
+        ))
+    })?;
     if args.port.is_some() && !matches!(args.format, Format::Auto | Format::Arduino7) {
         return Err(Error::usage(
             "--port reads the Arduino format only (--format arduino7)",
@@ -210,7 +211,31 @@ fn validate(args: &Args) -> Result<()> {
             "--duration must be a positive number of seconds",
         ));
     }
-    Ok(())
+    let map = args
+        .map
+        .as_deref()
+        .map(|m| super::parse::pairs(m, "--map"))
+        .transpose()?;
+    let mut scales = Vec::new();
+    if let Some(scale) = &args.scale {
+        for (name, unit) in super::parse::pairs(scale, "--scale")? {
+            let factor = unit_factor(&unit, args.g).ok_or_else(|| {
+                Error::usage(format!(
+                    "--scale: {:?} is neither a non-zero number nor a known unit ({UNITS})",
+                    unit.trim()
+                ))
+            })?;
+            scales.push((name, factor));
+        }
+    }
+    Ok(MappingSpec {
+        layout: None,
+        map,
+        scales,
+        raw: args.raw,
+        named_columns: args.columns.is_some(),
+        g: args.g,
+    })
 }
 
 /// Looks at the first meaningful line without consuming it.
@@ -261,16 +286,10 @@ fn peek_first_line(input: &mut BufReader<&mut dyn Read>) -> Result<Vec<u8>> {
     Ok(Vec::new())
 }
 
-/// Converts Arduino lines into rows, shared by the file and the live path.
+/// Arduino lines written as rows, shared by the file and the live path.
 struct ArduinoRows<'w> {
     writer: TableWriter<&'w mut dyn Write>,
-    accel_scale: f64,
-    gyro_scale: f64,
-    raw: bool,
-    clock: IntervalClock,
-    timing: Timing,
-    rejected: u64,
-    line: u64,
+    decoder: Decoder,
     strict: bool,
     quiet: bool,
     flush_each_row: bool,
@@ -295,13 +314,7 @@ impl<'w> ArduinoRows<'w> {
         }
         Ok(ArduinoRows {
             writer,
-            accel_scale: args.accel_range.si_per_count(args.g),
-            gyro_scale: args.gyro_range.si_per_count(),
-            raw: args.raw,
-            clock: IntervalClock::default(),
-            timing: Timing::default(),
-            rejected: 0,
-            line: 0,
+            decoder: Decoder::new(args.accel_range, args.gyro_range, args.g, args.raw),
             strict: args.strict,
             quiet: args.quiet,
             flush_each_row,
@@ -311,58 +324,49 @@ impl<'w> ArduinoRows<'w> {
 
     /// Handles one line; `Ok(false)` once the sample limit is reached.
     fn push(&mut self, text: &[u8]) -> Result<bool> {
-        self.line += 1;
-        if arduino::is_blank(text) {
-            return Ok(true);
-        }
-        let sample = match arduino::parse_line(text) {
-            Ok(s) => s,
-            Err(reason) => {
+        let (t, values, step) = match self.decoder.decode(text) {
+            Decoded::Blank => return Ok(true),
+            Decoded::Rejected(reason) => {
                 self.reject(reason)?;
                 return Ok(true);
             }
+            Decoded::Sample { t, values, step } => (t, values, step),
         };
-        if self.timing.samples() > 0 {
-            self.clock.add(sample.dt_ns, sample.dt_ms * 1e-3);
-        }
-        let t = self.clock.seconds();
-        if let Step::Gap(dt) = self.timing.push(t)
+        if let Step::Gap(dt) = step
             && !self.quiet
-            && self.timing.gaps() <= WARN_LIMIT
+            && self.decoder.timing().gaps() <= WARN_LIMIT
         {
             warn(
                 NAME,
                 &format!(
                     "line {}: gap of {:.1} ms before t = {:.3} s",
-                    self.line,
+                    self.decoder.line(),
                     dt * 1e3,
                     t
                 ),
             );
         }
         self.writer.f64(t);
-        for (i, &c) in sample.counts.iter().enumerate() {
-            let v = f64::from(c);
-            self.writer.f64(match (self.raw, i < 3) {
-                (true, _) => v,
-                (false, true) => v * self.accel_scale,
-                (false, false) => v * self.gyro_scale,
-            });
+        for v in values {
+            self.writer.f64(v);
         }
         self.writer.end_row()?;
         if self.flush_each_row {
             self.writer.flush()?;
         }
-        Ok(self.limit.is_none_or(|n| self.timing.samples() < n))
+        let samples = self.decoder.timing().samples();
+        Ok(self.limit.is_none_or(|n| samples < n))
     }
 
     fn reject(&mut self, reason: Reject) -> Result<()> {
         if self.strict {
-            return Err(Error::at_line(self.line, reason.to_string()));
+            return Err(Error::at_line(self.decoder.line(), reason.to_string()));
         }
-        self.rejected += 1;
-        if !self.quiet && self.rejected <= WARN_LIMIT {
-            warn(NAME, &format!("line {} skipped: {reason}", self.line));
+        if !self.quiet && self.decoder.rejected() <= WARN_LIMIT {
+            warn(
+                NAME,
+                &format!("line {} skipped: {reason}", self.decoder.line()),
+            );
         }
         Ok(())
     }
@@ -371,8 +375,8 @@ impl<'w> ArduinoRows<'w> {
         if self.quiet {
             return;
         }
-        let mut s = self.timing.summary();
-        s.push_str(&format!(", {} lines rejected", self.rejected));
+        let mut s = self.decoder.timing().summary();
+        s.push_str(&format!(", {} lines rejected", self.decoder.rejected()));
         if let Some(end) = end {
             s.push_str(&format!("; ended: {end}"));
         }
@@ -393,10 +397,10 @@ fn capture_arduino(args: &Args, input: &mut dyn BufRead, output: &mut dyn Write)
         }
     }
     rows.summary(None);
-    if rows.timing.samples() == 0 {
+    if rows.decoder.timing().samples() == 0 {
         return Err(Error::input(format!(
             "no valid samples in {} lines of input",
-            rows.line
+            rows.decoder.line()
         )));
     }
     Ok(())
@@ -414,25 +418,11 @@ fn capture_live(args: &Args, port: &str, output: &mut dyn Write) -> Result<()> {
             rows.push(l)
         })?;
     if partial > 0 {
-        rows.line += 1;
+        rows.decoder.incomplete();
         rows.reject(Reject::Incomplete(partial))?;
     }
     rows.summary(Some(&end));
     Ok(())
-}
-
-/// Where an output column's values come from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Source {
-    Main(usize),
-    Join(usize),
-}
-
-struct Column {
-    name: String,
-    source: Source,
-    scale: f64,
-    numeric: bool,
 }
 
 fn read_options(args: &Args, names: Option<&str>, keep_comments: bool) -> ReadOptions {
@@ -449,66 +439,22 @@ fn read_options(args: &Args, names: Option<&str>, keep_comments: bool) -> ReadOp
     }
 }
 
-/// The mapped columns for a foreign layout or `--map`; `None` means pass everything through.
-fn mapping(args: &Args, format: Format, reader: &TableReader) -> Result<Option<Vec<Mapped>>> {
-    let layout = match format {
-        Format::Xio => Some(Layout::Xio),
-        Format::Euroc => Some(Layout::Euroc),
-        _ => Layout::detect(reader.headers()),
-    };
-    if let Some(map) = &args.map {
-        let cols = columns::parse_pairs(map, "--map")?
-            .into_iter()
-            .map(|(name, source)| Mapped {
-                name,
-                source,
-                scale: 1.0,
-            })
-            .collect();
-        return Ok(Some(cols));
-    }
-    if let Some(layout) = layout {
-        let all = layout.columns(args.g);
-        // The magnetometer is optional; everything else must be there.
-        let required: Vec<&str> = all
-            .iter()
-            .filter(|m| !m.name.starts_with('m'))
-            .map(|m| m.source.as_str())
-            .collect();
-        reader.require(&required)?;
-        return Ok(Some(
-            all.into_iter()
-                .filter(|m| reader.column(&m.source).is_some())
-                .collect(),
-        ));
-    }
-    if format == Format::Csv && args.columns.is_some() {
-        return Ok(None);
-    }
-    if reader.column(schema::T).is_none()
-        && !schema::IMU6.iter().any(|c| reader.column(c).is_some())
-    {
-        return Err(Error::input(format!(
-            "the input has none of the canonical columns (t, ax … gz): map them with \
-             --map t=…,ax=…; it has {}",
-            crate::error::NameList(reader.headers())
-        )));
-    }
-    Ok(None)
-}
-
 fn capture_table(
     args: &Args,
+    mut spec: MappingSpec,
     format: Format,
     input: &mut dyn Read,
     output: &mut dyn Write,
 ) -> Result<()> {
+    spec.layout = match format {
+        Format::Xio => Some(Layout::Xio),
+        Format::Euroc => Some(Layout::Euroc),
+        _ => None,
+    };
     let mut main = TableReader::new(
         input,
         &read_options(args, args.columns.as_deref(), format == Format::Euroc),
     )?;
-    let mapped = mapping(args, format, &main)?;
-    let foreign = mapped.is_some() || args.columns.is_some();
     let mut join = match &args.join {
         Some(path) => {
             let file = super::open(path)?;
@@ -519,130 +465,19 @@ fn capture_table(
         }
         None => None,
     };
-
-    let mut wanted: Vec<Mapped> = match mapped {
-        Some(m) => m,
-        None => main
-            .headers()
-            .iter()
-            .map(|h| Mapped {
-                name: h.clone(),
-                source: h.clone(),
-                scale: 1.0,
-            })
-            .collect(),
-    };
-    if let Some(j) = &join {
-        for h in j.headers() {
-            if h != schema::T && !wanted.iter().any(|w| &w.name == h) {
-                wanted.push(Mapped {
-                    name: h.clone(),
-                    source: h.clone(),
-                    scale: 1.0,
-                });
-            }
-        }
-    }
-    if let Some(scale) = &args.scale {
-        for (name, unit) in columns::parse_pairs(scale, "--scale")? {
-            let col = wanted.iter_mut().find(|w| w.name == name).ok_or_else(|| {
-                Error::usage(format!("--scale: there is no output column {name:?}"))
-            })?;
-            col.scale = columns::parse_scale(&unit, args.g)?;
-        }
-    }
-    let wanted = if foreign || args.raw || args.join.is_some() {
-        columns::canonical_order(wanted, args.raw)
-    } else {
-        wanted
-    };
-
-    let mut cols = Vec::with_capacity(wanted.len());
-    for w in wanted {
-        let source = match main.column(&w.source) {
-            Some(i) => Source::Main(i),
-            None => match join.as_ref().and_then(|j| j.column(&w.source)) {
-                Some(i) => Source::Join(i),
-                None => {
-                    main.require(&[w.source.as_str()])?;
-                    unreachable!("require fails for a missing column")
-                }
-            },
-        };
-        let numeric = foreign
-            || columns::CANONICAL_ORDER.contains(&w.name.trim_end_matches(schema::RAW_SUFFIX));
-        cols.push(Column {
-            name: w.name,
-            source,
-            scale: w.scale,
-            numeric,
-        });
-    }
-    let t_col = cols.iter().position(|c| c.name == schema::T);
-    let join_t = match &join {
-        Some(j) => Some(j.require(&[schema::T])?[0]),
-        None => None,
-    };
-    if join.is_some() && t_col.is_none() {
-        return Err(Error::usage(
-            "--join matches rows on time: the main input needs a t column",
-        ));
-    }
-
+    let mapping = Mapping::new(&spec, &main, join.as_ref())?;
     let mut writer = TableWriter::new(output, args.precision);
-    let names: Vec<&str> = cols.iter().map(|c| c.name.as_str()).collect();
-    writer.header(&names)?;
-    let mut timing = Timing::default();
-    let mut clock = RelativeTime::default();
-    let mut values = vec![0.0; cols.len()];
-    let mut dropped = 0u64;
+    writer.header(&mapping.names())?;
+    let mut conv = Converter::new(mapping).dedup(args.dedup);
     while main.read()? {
-        if let (Some(j), Some(jt), Some(tc)) = (join.as_mut(), join_t, t_col) {
-            if !j.read()? {
-                return Err(Error::at_line(
-                    main.line(),
-                    "the --join file has no row for this line",
-                ));
-            }
-            let Source::Main(mt) = cols[tc].source else {
-                unreachable!("t comes from the main input")
-            };
-            let (a, b) = (parse_f64(main.field(mt)), parse_f64(j.field(jt)));
-            if let (Some(a), Some(b)) = (a, b)
-                && (a - b).abs() > 1e-9 * a.abs().max(1.0)
-            {
-                return Err(Error::data(
-                    main.line(),
-                    schema::T,
-                    &String::from_utf8_lossy(main.field(mt)),
-                    format!(
-                        "does not match the --join file's time {b} at its line {}",
-                        j.line()
-                    ),
-                ));
-            }
-        }
-        for (k, c) in cols.iter().enumerate() {
-            let (reader, idx) = match c.source {
-                Source::Main(i) => (&main, i),
-                Source::Join(i) => (join.as_ref().expect("join source"), i),
-            };
-            if Some(k) == t_col && foreign {
-                values[k] = clock
-                    .convert(reader.field(idx), c.scale)
-                    .ok_or_else(|| reader.field_error(idx, "is not a time stamp"))?;
-            } else if c.numeric {
-                values[k] = reader.f64(idx)? * c.scale;
-            }
-        }
-        if let Some(tc) = t_col {
-            let t = values[tc];
-            match timing.push(t) {
-                Step::Duplicate if args.dedup => {
-                    timing.unpush();
-                    dropped += 1;
-                    continue;
-                }
+        let step = match conv.convert(&main, join.as_mut())? {
+            RowOutcome::Dropped => continue,
+            RowOutcome::Row(step) => step,
+        };
+        if let Some(tc) = conv.mapping().t {
+            let t = conv.values()[tc];
+            let timing = conv.timing();
+            match step {
                 Step::Backwards if !args.quiet && timing.backwards() <= WARN_LIMIT => {
                     warn(
                         NAME,
@@ -662,23 +497,21 @@ fn capture_table(
                 _ => {}
             }
         }
-        for (k, c) in cols.iter().enumerate() {
+        for (k, c) in conv.mapping().columns.iter().enumerate() {
             if c.numeric {
-                writer.f64(values[k]);
+                writer.f64(conv.values()[k]);
             } else {
-                let field = match c.source {
-                    Source::Main(i) => main.field(i),
-                    Source::Join(i) => join.as_ref().expect("join source").field(i),
-                };
-                writer.text(field);
+                writer.text(conv.field(k, &main, join.as_ref()));
             }
         }
         writer.end_row()?;
-        if args.samples.is_some_and(|n| timing.samples() >= n) {
+        if args.samples.is_some_and(|n| conv.timing().samples() >= n) {
             break;
         }
     }
     if !args.quiet {
+        let dropped = conv.dropped();
+        let timing = conv.timing();
         let mut s = timing.summary();
         if timing.duplicates() > 0 {
             if args.dedup {

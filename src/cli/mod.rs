@@ -71,8 +71,85 @@ pub fn main<T: Tool>() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.is_broken_pipe() => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("{}: {e}", T::NAME);
+            eprintln!("{}: {}", T::NAME, describe(&e));
             ExitCode::from(e.exit_code())
+        }
+    }
+}
+
+/// The one line a user sees for `e`: the library's message, with what to do said in
+/// terms of the tools' flags where the library can only say it in general.
+pub fn describe(e: &Error) -> String {
+    use crate::calib::Error as Calib;
+    match e {
+        Error::NotIncreasing {
+            line,
+            column,
+            value,
+            previous,
+        } => crate::error::format_data(
+            Some(*line),
+            Some(column),
+            Some(value),
+            &format!(
+                "does not increase (sort the input, or drop duplicates with imu-capture --dedup); \
+                 the previous time is {previous}"
+            ),
+        ),
+        Error::NoInertialColumns { found } => format!(
+            "no inertial columns (ax … gz) in the input: name them with --columns; it has {}",
+            crate::error::NameList(found)
+        ),
+        Error::Calib(Calib::TooFewPositions { found, needed }) => format!(
+            "{found} static positions found, at least {needed} are needed: record at least \
+             {needed} different orientations (20 in the thesis), each held still for \
+             longer than --min-static, with every axis pointing up and down at least once"
+        ),
+        Error::Calib(Calib::SolverNeedsFrosio) => {
+            "--solver nm fits the frosio model only".to_string()
+        }
+        Error::Calib(Calib::RawGyroNeedsScale) => {
+            "raw gyroscope counts need a scale: use --gyro-model full, or capture in SI units"
+                .to_string()
+        }
+        Error::Calib(Calib::TooFewRotations(n)) => format!(
+            "{n} rotations between static intervals: --gyro-model full needs several, about every axis"
+        ),
+        Error::Capture(c) => capture_message(c),
+        other => other.to_string(),
+    }
+}
+
+fn capture_message(e: &crate::capture::table::Error) -> String {
+    use crate::capture::table::Error as Capture;
+    match e {
+        Capture::UnknownScaleColumn(name) => {
+            format!("--scale: there is no output column {name:?}")
+        }
+        Capture::NoCanonicalColumns(found) => format!(
+            "the input has none of the canonical columns (t, ax … gz): map them with \
+             --map t=…,ax=…; it has {}",
+            crate::error::NameList(found)
+        ),
+        Capture::JoinEnded(line) => crate::error::format_data(
+            Some(*line),
+            None,
+            None,
+            "the --join file has no row for this line",
+        ),
+        Capture::JoinTimeMismatch {
+            line,
+            value,
+            other,
+            other_line,
+        } => crate::error::format_data(
+            Some(*line),
+            Some(crate::schema::T),
+            Some(value),
+            &format!("does not match the --join file's time {other} at its line {other_line}"),
+        ),
+        Capture::JoinNeedsTime => {
+            "--join matches rows on time: the main input needs a t column".to_string()
         }
     }
 }

@@ -37,3 +37,32 @@ pub fn non_negative(v: f64, flag: &str) -> Result<f64> {
         Err(Error::usage(format!("{flag} must be zero or positive, not {v}")))
     }
 }
+
+/// Splits `a=b,c=d` into pairs, with the option's name in errors.
+pub fn pairs(text: &str, option: &str) -> Result<Vec<(String, String)>> {
+    text.split(',')
+        .filter(|p| !p.trim().is_empty())
+        .map(|p| {
+            let (k, v) = p.split_once('=').ok_or_else(|| {
+                Error::usage(format!("{option}: {p:?} is not of the form NAME=VALUE"))
+            })?;
+            Ok((k.trim().to_string(), v.trim().to_string()))
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pairs_and_vectors() {
+        let p = pairs("ax=AccX, t=Time", "--map").unwrap();
+        assert_eq!(p[1], ("t".to_string(), "Time".to_string()));
+        assert!(pairs("ax", "--map").is_err());
+        assert_eq!(vec3("1, -2,3e-1", "--x", "x,y,z").unwrap(), [1.0, -2.0, 0.3]);
+        let e = vec3("1,2", "--x", "x,y,z").unwrap_err().to_string();
+        assert_eq!(e, "--x takes x,y,z, not \"1,2\"");
+        assert!(numbers("1,nan", "--x", "n").is_err());
+    }
+}

@@ -33,12 +33,12 @@ pub fn load(input: impl Read, names: Option<&[String]>) -> Result<Series> {
     if let Some(k) = (1..t.len()).find(|&k| t[k] <= t[k - 1]) {
         // The line counts data rows after the header; blank lines in between would
         // shift it (canonical tables have none).
-        return Err(Error::data(
-            header_line + 1 + k as u64,
-            schema::T,
-            &t[k].to_string(),
-            format!("{}{}", NOT_INCREASING, t[k - 1]),
-        ));
+        return Err(Error::NotIncreasing {
+            line: header_line + 1 + k as u64,
+            column: schema::T.to_string(),
+            value: t[k].to_string(),
+            previous: t[k - 1],
+        });
     }
     finish(t, names[1..].to_vec(), columns)
 }
@@ -109,18 +109,15 @@ pub fn load_selected(
     Ok((names, columns, header_line))
 }
 
-const NOT_INCREASING: &str = "does not increase (sort the input, or drop duplicates with imu-capture --dedup); the previous time is ";
-
 fn choose(headers: &[String], names: Option<&[String]>) -> Result<Vec<String>> {
     match names {
         Some(n) => Ok(n.to_vec()),
         None => {
             let found = present_imu_columns(headers);
             if found.is_empty() {
-                return Err(Error::input(format!(
-                    "no inertial columns (ax … gz) in the input: name them with --columns; it has {}",
-                    crate::error::NameList(headers)
-                )));
+                return Err(Error::NoInertialColumns {
+                    found: headers.to_vec(),
+                });
             }
             Ok(found)
         }

@@ -503,7 +503,7 @@ pub fn run_script(session: &mut Session, input: &mut dyn BufRead, out: &mut dyn 
                 if e.is_broken_pipe() {
                     break;
                 }
-                eprintln!("{NAME}: line {}: {e}", k + 1);
+                eprintln!("{NAME}: line {}: {}", k + 1, crate::cli::describe(&e));
                 failed += 1;
             }
         }
