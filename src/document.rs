@@ -100,3 +100,21 @@ where
 pub fn write_sorted<T: Serialize + ?Sized>(doc: &T, output: &mut dyn Write) -> Result<()> {
     write(&serde_json::to_value(doc)?, output)
 }
+
+/// An f64 that a document may hold as `null` (serde_json writes NaN and infinities as
+/// `null`; this reads `null` back as NaN).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Real(pub f64);
+
+impl Serialize for Real {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_f64(self.0)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Real {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Real, D::Error> {
+        let v: Option<f64> = serde::Deserialize::deserialize(d)?;
+        Ok(Real(v.unwrap_or(f64::NAN)))
+    }
+}

@@ -3,7 +3,7 @@
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::document::{self, Document};
+use crate::document::{self, Document, Real};
 use crate::error::{Error, Result};
 
 /// The `format` field of a calibration file.
@@ -20,12 +20,95 @@ pub struct TriadCalib {
     /// Offset, input units.
     #[serde(rename = "O")]
     pub o: [f64; 3],
-    /// Anything else the fit reports (standard deviations, residuals, solver).
+    /// What the fit says about it.
     #[serde(flatten)]
-    pub stats: serde_json::Map<String, serde_json::Value>,
+    pub stats: TriadStats,
+}
+
+/// What a fit reports about one triad; only the fields the model has are written
+/// (in alphabetical order, the file's order).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct TriadStats {
+    /// σ of O, input units.
+    #[serde(rename = "O_sd", default, skip_serializing_if = "Option::is_none")]
+    pub o_sd: Option<[Real; 3]>,
+    /// σ of S's elements.
+    #[serde(rename = "S_sd", default, skip_serializing_if = "Option::is_none")]
+    pub s_sd: Option<[[Real; 3]; 3]>,
+    /// Scaled condition number of the fit's Jacobian.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub condition_number: Option<f64>,
+    /// Largest gravity-direction error across rotations after the fit, degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity_direction_max_deg: Option<f64>,
+    /// RMS gravity-direction error across rotations, degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity_direction_rms_deg: Option<f64>,
+    /// The same before the fit, degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity_direction_rms_deg_before: Option<f64>,
+    /// Solver iterations.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub iterations: Option<usize>,
+    /// The full model's own parameters (they are not S's elements).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub params: Option<ModelParams>,
+    /// RMS of |a| − g over the positions after the fit, m/s².
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub residual_rms_after: Option<f64>,
+    /// The same before, m/s².
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub residual_rms_before: Option<f64>,
+    /// σ of one residual from the fit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub residual_sigma: Option<f64>,
+    /// Rotations between static intervals used.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotations: Option<usize>,
+    /// RMS of |a| − g per sample over the intervals after the fit, m/s².
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sample_residual_rms_after: Option<f64>,
+    /// The same before, m/s².
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sample_residual_rms_before: Option<f64>,
+    /// The solver's name.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub solver: Option<String>,
+}
+
+/// A model's parameters by name with their σ.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelParams {
+    /// Names.
+    pub names: Vec<String>,
+    /// σ of each.
+    pub sd: Vec<Real>,
+    /// Values.
+    pub values: Vec<f64>,
+}
+
+/// A static interval of the recording.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IntervalRecord {
+    /// Samples in it.
+    pub samples: usize,
+    /// Its last time, s.
+    pub t_end: f64,
+    /// Its first time, s.
+    pub t_start: f64,
 }
 
 impl TriadCalib {
+    /// The identity correction (a sensor that was not calibrated).
+    pub fn none() -> TriadCalib {
+        TriadCalib {
+            model: "none".into(),
+            s: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            o: [0.0; 3],
+            stats: TriadStats::default(),
+        }
+    }
+
     /// S as a matrix.
     pub fn matrix(&self) -> Matrix3<f64> {
         Matrix3::from_fn(|i, j| self.s[i][j])
@@ -55,9 +138,15 @@ pub struct CalibFile {
     pub accel: TriadCalib,
     /// Gyroscope: ω = S(V − O).
     pub gyro: TriadCalib,
-    /// Everything else (positions, intervals, residuals).
-    #[serde(flatten)]
-    pub extra: serde_json::Map<String, serde_json::Value>,
+    /// The static intervals used (a recording's fit).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub intervals: Option<Vec<IntervalRecord>>,
+    /// Positions (orientations) used.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub positions: Option<usize>,
+    /// Threshold multiplier of the static detector.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub threshold_multiplier: Option<f64>,
 }
 
 impl Document for CalibFile {

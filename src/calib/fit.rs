@@ -2,14 +2,14 @@
 //! gyroscope, and the file that records them.
 
 use nalgebra::{Matrix3, Vector3};
-use serde_json::{Map, Value, json};
 
 use super::accel::{self, AccelModel, Positions};
-use super::file::{CALIB_FORMAT, CalibFile, TriadCalib};
+use super::file::{CALIB_FORMAT, CalibFile, IntervalRecord, ModelParams, TriadCalib, TriadStats};
 use super::gyro::{self, GyroModel, Rotations};
 use super::intervals::{self, Interval};
 use super::lm;
 use super::Error as CalibError;
+use crate::document::Real;
 use crate::error::{Error, Result};
 
 /// Which solver fits the accelerometer.
@@ -64,12 +64,8 @@ fn rms(v: &[f64]) -> f64 {
     (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt()
 }
 
-fn matrix_json(m: &Matrix3<f64>) -> Value {
-    json!([
-        [m[(0, 0)], m[(0, 1)], m[(0, 2)]],
-        [m[(1, 0)], m[(1, 1)], m[(1, 2)]],
-        [m[(2, 0)], m[(2, 1)], m[(2, 2)]]
-    ])
+fn real_rows(m: &Matrix3<f64>) -> [[Real; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| Real(m[(i, j)])))
 }
 
 fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
@@ -139,19 +135,24 @@ pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> 
         ),
     };
     let after = rms(&problem.norm_errors(&p));
-    let mut stats = Map::new();
+    let mut stats = TriadStats::default();
     if opts.accel_model == AccelModel::Frosio {
-        stats.insert("S_sd".into(), matrix_json(&s_sd));
+        stats.s_sd = Some(real_rows(&s_sd));
     } else {
-        stats.insert("params".into(), json!({"names": ["a_yx", "a_zx", "a_zy", "k_x", "k_y", "k_z", "b_x", "b_y", "b_z"], "values": p, "sd": sd}));
+        let names = ["a_yx", "a_zx", "a_zy", "k_x", "k_y", "k_z", "b_x", "b_y", "b_z"];
+        stats.params = Some(ModelParams {
+            names: names.map(String::from).to_vec(),
+            sd: sd.iter().map(|v| Real(*v)).collect(),
+            values: p.clone(),
+        });
     }
-    stats.insert("O_sd".into(), json!([o_sd[0], o_sd[1], o_sd[2]]));
-    stats.insert("residual_rms_before".into(), json!(before));
-    stats.insert("residual_rms_after".into(), json!(after));
-    stats.insert("residual_sigma".into(), json!(at.sigma2().sqrt()));
-    stats.insert("condition_number".into(), json!(cond));
-    stats.insert("solver".into(), json!(solver));
-    stats.insert("iterations".into(), json!(iterations));
+    stats.o_sd = Some([Real(o_sd[0]), Real(o_sd[1]), Real(o_sd[2])]);
+    stats.residual_rms_before = Some(before);
+    stats.residual_rms_after = Some(after);
+    stats.residual_sigma = Some(at.sigma2().sqrt());
+    stats.condition_number = Some(cond);
+    stats.solver = Some(solver.to_string());
+    stats.iterations = Some(iterations);
     Ok(AccelFit {
         calib: TriadCalib {
             model: format!("{:?}", opts.accel_model).to_lowercase(),
@@ -160,6 +161,21 @@ pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> 
             stats,
         },
         rms_after: after,
+    })
+}
+
+/// The calibration file of an accelerometer fit on averaged positions `v` (no gyroscope).
+pub fn from_positions(v: &[[f64; 3]], opts: &FitOptions) -> Result<CalibFile> {
+    let accel = fit_accel(v, None, opts)?;
+    Ok(CalibFile {
+        format: CALIB_FORMAT.into(),
+        g: opts.g,
+        input: if opts.raw { "counts" } else { "si" }.into(),
+        accel: accel.calib,
+        gyro: TriadCalib::none(),
+        intervals: None,
+        positions: Some(v.len()),
+        threshold_multiplier: None,
     })
 }
 
@@ -233,38 +249,21 @@ pub fn fit(
     }
     let mut accel_fit = accel_fit;
     if !opts.raw {
-        accel_fit
-            .calib
-            .stats
-            .insert("sample_residual_rms_before".into(), json!(rms(&before)));
+        accel_fit.calib.stats.sample_residual_rms_before = Some(rms(&before));
     }
-    accel_fit
-        .calib
-        .stats
-        .insert("sample_residual_rms_after".into(), json!(rms(&after)));
+    accel_fit.calib.stats.sample_residual_rms_after = Some(rms(&after));
     let gyro_calib = match gyro {
-        None => TriadCalib {
-            model: "none".into(),
-            s: rows(&Matrix3::identity()),
-            o: [0.0; 3],
-            stats: Map::new(),
-        },
+        None => TriadCalib::none(),
         Some(g) => fit_gyro(t, g, &found, &accel_fit.calib, opts)?,
     };
-    let mut extra = Map::new();
-    extra.insert("positions".into(), json!(found.len()));
-    extra.insert("threshold_multiplier".into(), json!(threshold));
-    extra.insert(
-        "intervals".into(),
-        Value::Array(
-            found
-                .iter()
-                .map(
-                    |i| json!({"t_start": i.t_start, "t_end": i.t_end, "samples": i.end - i.start}),
-                )
-                .collect(),
-        ),
-    );
+    let intervals = found
+        .iter()
+        .map(|i| IntervalRecord {
+            samples: i.end - i.start,
+            t_end: i.t_end,
+            t_start: i.t_start,
+        })
+        .collect();
     Ok(Fitted {
         file: CalibFile {
             format: CALIB_FORMAT.into(),
@@ -272,7 +271,9 @@ pub fn fit(
             input: if opts.raw { "counts" } else { "si" }.into(),
             accel: accel_fit.calib,
             gyro: gyro_calib,
-            extra,
+            intervals: Some(intervals),
+            positions: Some(found.len()),
+            threshold_multiplier: Some(threshold),
         },
         intervals: found,
         threshold,
@@ -297,8 +298,10 @@ fn fit_gyro(
                 .sqrt()
         })
         .collect();
-    let mut stats = Map::new();
-    stats.insert("O_sd".into(), json!(spread));
+    let mut stats = TriadStats {
+        o_sd: Some([Real(spread[0]), Real(spread[1]), Real(spread[2])]),
+        ..TriadStats::default()
+    };
     let directions: Vec<Vector3<f64>> = found
         .iter()
         .map(|i| accel.correct(Vector3::from(i.accel)))
@@ -317,7 +320,7 @@ fn fit_gyro(
                 return Err(CalibError::RawGyroNeedsScale.into());
             }
             let errs = problem.angle_errors(&identity);
-            stats.insert("gravity_direction_rms_deg".into(), json!(rms(&errs)));
+            stats.gravity_direction_rms_deg = Some(rms(&errs));
             Ok(TriadCalib {
                 model: "offset".into(),
                 s: rows(&identity),
@@ -341,26 +344,15 @@ fn fit_gyro(
             let s = gyro::matrix(&sol.p);
             let after = problem.angle_errors(&s);
             let sd = sol.std_devs().unwrap_or_else(|| vec![f64::NAN; 9]);
-            stats.insert(
-                "S_sd".into(),
-                json!([
-                    [sd[0], sd[1], sd[2]],
-                    [sd[3], sd[4], sd[5]],
-                    [sd[6], sd[7], sd[8]]
-                ]),
-            );
-            stats.insert(
-                "gravity_direction_rms_deg_before".into(),
-                json!(rms(&before)),
-            );
-            stats.insert("gravity_direction_rms_deg".into(), json!(rms(&after)));
-            stats.insert(
-                "gravity_direction_max_deg".into(),
-                json!(after.iter().fold(0.0f64, |a, b| a.max(*b))),
-            );
-            stats.insert("rotations".into(), json!(rots.len()));
-            stats.insert("iterations".into(), json!(sol.iterations));
-            stats.insert("condition_number".into(), json!(sol.condition_number()));
+            stats.s_sd = Some(std::array::from_fn(|i| {
+                std::array::from_fn(|j| Real(sd[3 * i + j]))
+            }));
+            stats.gravity_direction_rms_deg_before = Some(rms(&before));
+            stats.gravity_direction_rms_deg = Some(rms(&after));
+            stats.gravity_direction_max_deg = Some(after.iter().fold(0.0f64, |a, b| a.max(*b)));
+            stats.rotations = Some(rots.len());
+            stats.iterations = Some(sol.iterations);
+            stats.condition_number = Some(sol.condition_number());
             Ok(TriadCalib {
                 model: "full".into(),
                 s: rows(&s),

@@ -2,6 +2,7 @@
 //! gyroscope (offsets, gravity matching) models, and the calibration file.
 
 pub mod accel;
+pub mod check;
 pub mod file;
 pub mod fit;
 pub mod gyro;

@@ -178,6 +178,15 @@ mod tests {
     }
 }
 
+/// The logger's counts of SI values `si` (ax … gz) at `a_lsb` m/s² and `g_lsb` rad/s per
+/// count, rounded and saturated at the 16-bit range.
+pub fn counts(si: &[f64; 6], a_lsb: f64, g_lsb: f64) -> [i16; 6] {
+    std::array::from_fn(|k| {
+        let lsb = if k < 3 { a_lsb } else { g_lsb };
+        (si[k] / lsb).round().clamp(-32768.0, 32767.0) as i16
+    })
+}
+
 /// Logger lines into canonical samples: counts converted with the nominal sensitivity
 /// of the ranges (or kept with `raw`), time accumulated from each later sample's dt
 /// (the first sample's dt is the time before logging began), and the timing kept.

@@ -5,6 +5,7 @@ pub mod arduino;
 pub mod columns;
 pub mod interrupt;
 pub mod serial;
+pub mod sniff;
 pub mod table;
 pub mod timebase;
 pub mod timing;

@@ -5,16 +5,15 @@ use std::path::{Path, PathBuf};
 
 use clap::{Args as ClapArgs, Parser, Subcommand};
 use nalgebra::Vector3;
-use serde_json::json;
 
 use super::{IoArgs, Tool, warn};
 use crate::calib::accel::AccelModel;
-use crate::calib::file::CalibFile;
+use crate::calib::check::check;
 use crate::calib::fit::{self, FitOptions, Solver};
 use crate::calib::gyro::GyroModel;
 use crate::error::{Error, Result};
 use crate::schema;
-use crate::table::columns::load;
+use crate::table::columns::{load, load_series};
 use crate::table::filter::map_rows;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
@@ -204,47 +203,26 @@ fn sensor_columns(headers: &[String]) -> (Vec<String>, bool) {
     }
 }
 
-fn write_json(output: &mut dyn Write, v: &impl serde::Serialize) -> Result<()> {
-    serde_json::to_writer_pretty(&mut *output, v)?;
-    writeln!(output).map_err(|e| Error::io("writing output", e))
-}
-
 fn run_fit(a: &FitArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    if a.solver == Solver::Nm && a.accel_model != AccelModel::Frosio {
+        return Err(Error::usage("--solver nm fits the frosio model only"));
+    }
     if let Some(path) = &a.positions {
         return fit_positions(a, path, output);
     }
-    // The header decides SI or raw: read it byte by byte, then replay it to the loader.
-    let mut head = Vec::new();
-    let header_line = loop {
-        let start = head.len();
-        let mut byte = [0u8; 1];
-        while input
-            .read(&mut byte)
-            .map_err(|e| Error::io("reading input", e))?
-            == 1
-        {
-            head.push(byte[0]);
-            if byte[0] == b'\n' {
-                break;
-            }
+    // The header decides SI or raw.
+    let mut raw = false;
+    let series = load_series(input, |headers| {
+        let (names, is_raw) = sensor_columns(headers);
+        if names.len() < 3 || !names[0].starts_with("ax") {
+            return Err(Error::input(format!(
+                "no accelerometer columns (ax, ay, az or ax_raw, ay_raw, az_raw); the input has {}",
+                crate::error::NameList(headers)
+            )));
         }
-        let line = String::from_utf8_lossy(&head[start..]).trim().to_string();
-        if head.len() == start || (!line.is_empty() && !line.starts_with('#')) {
-            break line;
-        }
-    };
-    let headers: Vec<String> = header_line
-        .split(',')
-        .map(|s| s.trim().to_string())
-        .collect();
-    let (names, raw) = sensor_columns(&headers);
-    if names.len() < 3 || !names[0].starts_with("ax") {
-        return Err(Error::input(format!(
-            "no accelerometer columns (ax, ay, az or ax_raw, ay_raw, az_raw); the input has {}",
-            crate::error::NameList(&headers)
-        )));
-    }
-    let series = load(std::io::Cursor::new(head).chain(input), Some(&names))?;
+        raw = is_raw;
+        Ok(names)
+    })?;
     let opts = options(a, raw)?;
     let col = |i: usize| series.data[i].as_slice();
     let accel = [col(0), col(1), col(2)];
@@ -257,26 +235,19 @@ fn run_fit(a: &FitArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     }
     let fitted = fit::fit(&series.t, accel, gyro, &opts)?;
     let f = &fitted.file;
-    let get = |m: &serde_json::Map<String, serde_json::Value>, k: &str| {
-        m.get(k).and_then(|v| v.as_f64()).unwrap_or(f64::NAN)
-    };
+    let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
     let mut summary = format!(
         "{NAME}: {} static intervals (threshold {} × initial level); |a| − g RMS {:.4} → {:.4} m/s²",
         fitted.intervals.len(),
         fitted.threshold,
-        get(&f.accel.stats, "residual_rms_before"),
-        get(&f.accel.stats, "residual_rms_after"),
+        nan(f.accel.stats.residual_rms_before),
+        nan(f.accel.stats.residual_rms_after),
     );
-    if let Some(d) = f
-        .gyro
-        .stats
-        .get("gravity_direction_rms_deg")
-        .and_then(|v| v.as_f64())
-    {
+    if let Some(d) = f.gyro.stats.gravity_direction_rms_deg {
         summary.push_str(&format!("; gravity direction across rotations RMS {d:.3}°"));
     }
     eprintln!("{summary}");
-    write_json(output, f)
+    crate::document::write(f, output)
 }
 
 fn fit_positions(a: &FitArgs, path: &Path, output: &mut dyn Write) -> Result<()> {
@@ -295,23 +266,7 @@ fn fit_positions(a: &FitArgs, path: &Path, output: &mut dyn Write) -> Result<()>
         v.push([r.f64(idx[0])?, r.f64(idx[1])?, r.f64(idx[2])?]);
     }
     let opts = options(a, raw)?;
-    let accel = fit::fit_accel(&v, None, &opts)?;
-    let file = CalibFile {
-        format: crate::calib::file::CALIB_FORMAT.into(),
-        g: opts.g,
-        input: if raw { "counts" } else { "si" }.into(),
-        accel: accel.calib,
-        gyro: crate::calib::file::TriadCalib {
-            model: "none".into(),
-            s: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-            o: [0.0; 3],
-            stats: serde_json::Map::new(),
-        },
-        extra: [("positions".to_string(), json!(v.len()))]
-            .into_iter()
-            .collect(),
-    };
-    write_json(output, &file)
+    crate::document::write(&fit::from_positions(&v, &opts)?, output)
 }
 
 fn run_apply(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
@@ -368,25 +323,6 @@ fn run_check(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Res
     let calib = super::read_calib(&a.calib)?;
     let cols = calib.input_columns();
     let series = load(input, Some(&cols[..3]))?;
-    let n = series.t.len();
-    let (mut before, mut after) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for i in 0..n {
-        let v = Vector3::new(series.data[0][i], series.data[1][i], series.data[2][i]);
-        before.push(v.norm() - calib.g);
-        after.push(calib.accel.correct(v).norm() - calib.g);
-    }
-    let stat = |e: &[f64]| {
-        let mean = e.iter().sum::<f64>() / e.len() as f64;
-        let rms = (e.iter().map(|x| x * x).sum::<f64>() / e.len() as f64).sqrt();
-        json!({"mean": mean, "rms": rms})
-    };
-    let doc = json!({
-        "format": "imukit.calib-check.v1",
-        "samples": n,
-        "g": calib.g,
-        "norm_error_before": if calib.input == "si" { stat(&before) } else { serde_json::Value::Null },
-        "norm_error_after": stat(&after),
-        "units": "m/s^2 (|a| - g per sample)",
-    });
-    write_json(output, &doc)
+    let d = &series.data;
+    crate::document::write(&check(&calib, [&d[0], &d[1], &d[2]]), output)
 }

@@ -7,10 +7,11 @@ use std::time::{Duration, Instant};
 use clap::{Parser, ValueEnum};
 
 use super::{IoArgs, Tool, WARN_LIMIT, warn};
-use crate::capture::arduino::{self, Decoded, Decoder, Reject};
+use crate::capture::arduino::{Decoded, Decoder, Reject};
 use crate::capture::columns::{Layout, UNITS, unit_factor};
 use crate::capture::interrupt;
 use crate::capture::serial::{self, End};
+use crate::capture::sniff::{self, Sniffed};
 use crate::capture::table::{Converter, Mapping, MappingSpec, RowOutcome};
 use crate::capture::timing::Step;
 use crate::error::{Error, Result};
@@ -243,47 +244,27 @@ fn detect_format(args: &Args, input: &mut BufReader<&mut dyn Read>) -> Result<Fo
     if args.columns.is_some() || args.map.is_some() {
         return Ok(Format::Csv);
     }
-    let first = peek_first_line(input)?;
-    if first.starts_with(b"#timestamp") {
-        return Ok(Format::Euroc);
-    }
+    // Inside the buffer only: the reader keeps every byte for the real parse.
+    let buf = input
+        .fill_buf()
+        .map_err(|e| Error::io("reading input", e))?;
+    let first = sniff::first_line(buf);
     if first.is_empty() {
         return Err(Error::input(
             "empty input: expected an Arduino log or a CSV table",
         ));
     }
-    if arduino::parse_line(&first).is_ok() {
-        return Ok(Format::Arduino7);
+    match sniff::sniff(first) {
+        Some(Sniffed::Arduino7) => Ok(Format::Arduino7),
+        Some(Sniffed::Csv) => Ok(Format::Csv),
+        Some(Sniffed::Xio) => Ok(Format::Xio),
+        Some(Sniffed::Euroc) => Ok(Format::Euroc),
+        None => Err(Error::input(format!(
+            "cannot tell the input format from its first line {:?}: give --format \
+             (arduino7, csv with --map, xio, euroc)",
+            String::from_utf8_lossy(first).trim_end()
+        ))),
     }
-    let text = String::from_utf8_lossy(&first);
-    if text.contains("Gyroscope X (deg/s)") {
-        return Ok(Format::Xio);
-    }
-    let names: Vec<&str> = text.split([',', ';', '\t']).map(str::trim).collect();
-    if names.contains(&schema::T) || schema::IMU6.iter().any(|c| names.contains(c)) {
-        return Ok(Format::Csv);
-    }
-    Err(Error::input(format!(
-        "cannot tell the input format from its first line {:?}: give --format \
-         (arduino7, csv with --map, xio, euroc)",
-        text.trim_end()
-    )))
-}
-
-/// The first line that is neither blank nor a `#` comment (EuRoC's `#timestamp` header counts).
-fn peek_first_line(input: &mut BufReader<&mut dyn Read>) -> Result<Vec<u8>> {
-    // Look inside the buffer only: the reader keeps every byte for the real parse.
-    let buf = input
-        .fill_buf()
-        .map_err(|e| Error::io("reading input", e))?;
-    for line in buf.split(|&b| b == b'\n') {
-        let blank = line.iter().all(|b| b.is_ascii_whitespace());
-        let comment = line.first() == Some(&b'#') && !line.starts_with(b"#timestamp");
-        if !blank && !comment {
-            return Ok(line.to_vec());
-        }
-    }
-    Ok(Vec::new())
 }
 
 /// Arduino lines written as rows, shared by the file and the live path.

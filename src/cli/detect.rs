@@ -16,6 +16,7 @@ use crate::error::{Error, Result};
 use crate::nav::rest::Rest;
 use crate::schema;
 use crate::sensor::Sample;
+use crate::table::layout::Layout;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-detect";
@@ -268,8 +269,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
 /// The output end: labelled rows, or the events they make.
 struct Sink<W: Write> {
     w: TableWriter<W>,
-    still_col: Option<usize>,
-    stat_col: Option<usize>,
+    layout: Layout,
     events: Option<Segmenter>,
 }
 
@@ -290,24 +290,15 @@ const EVENT_COLUMNS: [&str; 11] = [
 impl<W: Write> Sink<W> {
     fn new(args: &Args, r: &TableReader, output: W) -> Result<Sink<W>> {
         let mut w = TableWriter::new(output, None);
-        let still_col = r.column(schema::STILL);
-        let stat_col = r.column("stat");
+        let layout = Layout::new(r.headers(), &[schema::STILL, "stat"], &[schema::STILL]);
         if args.events {
             w.header(&EVENT_COLUMNS)?;
         } else {
-            let mut header: Vec<String> = r.headers().to_vec();
-            if still_col.is_none() {
-                header.push(schema::STILL.into());
-            }
-            if stat_col.is_none() {
-                header.push("stat".into());
-            }
-            w.header(&header)?;
+            w.header(layout.header())?;
         }
         Ok(Sink {
             w,
-            still_col,
-            stat_col,
+            layout,
             events: args.events.then(|| Segmenter::new(args.g)),
         })
     }
@@ -326,22 +317,8 @@ impl<W: Write> Sink<W> {
             }
             return Ok(());
         }
-        for (i, f) in l.payload.iter().enumerate() {
-            if Some(i) == self.still_col {
-                self.w.int(i64::from(l.still));
-            } else if Some(i) == self.stat_col {
-                self.w.f64(l.stat);
-            } else {
-                self.w.text(f);
-            }
-        }
-        if self.still_col.is_none() {
-            self.w.int(i64::from(l.still));
-        }
-        if self.stat_col.is_none() {
-            self.w.f64(l.stat);
-        }
-        self.w.end_row()
+        let values = [f64::from(u8::from(l.still)), l.stat];
+        self.layout.write(&mut self.w, &l.payload, &values)
     }
 
     fn finish(&mut self) -> Result<()> {

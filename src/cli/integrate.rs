@@ -17,6 +17,7 @@ use crate::nav::strapdown::{Method, State};
 use crate::nav::zupt::Sample;
 use crate::schema;
 use crate::sensor::Sample as Reading;
+use crate::table::layout::Layout;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-integrate";
@@ -286,21 +287,18 @@ fn not_still(plan: &Plan, e: labeller::Error) -> Error {
     }
 }
 
-/// Where the output's columns go: input columns replaced in place or appended.
-struct Layout {
-    names: Vec<&'static str>,
-    /// Per input column, the output value replacing it.
-    replace: Vec<Option<usize>>,
-    /// Output values appended after the input columns.
-    appended: Vec<usize>,
-    header: Vec<String>,
+/// The output columns after the input's (or in place of ones of the same name): with
+/// `labels`, the labeller's `still` and `stat` as imu-detect writes them, then the state.
+struct Output {
+    layout: Layout,
     values: Vec<f64>,
+    labels: bool,
+    sd: bool,
+    euler: bool,
 }
 
-impl Layout {
-    /// With `labels`, the input's columns are followed by the labeller's `still` (and
-    /// `stat` where the input has none), as imu-detect writes them.
-    fn new(plan: &Plan, headers: &[String], labels: bool) -> Layout {
+impl Output {
+    fn new(plan: &Plan, headers: &[String], labels: bool) -> Output {
         let mut names: Vec<&'static str> = Vec::new();
         if labels {
             names.extend([schema::STILL, "stat"]);
@@ -312,29 +310,31 @@ impl Layout {
         if plan.euler {
             names.extend(EULER);
         }
-        let replace = headers
-            .iter()
-            .map(|h| names.iter().position(|e| e == h))
-            .collect();
-        let appended: Vec<usize> = (0..names.len())
-            .filter(|&k| !headers.iter().any(|h| h == names[k]))
-            .collect();
-        let mut header = headers.to_vec();
-        header.extend(appended.iter().map(|&k| names[k].to_string()));
-        let values = vec![0.0; names.len()];
-        Layout {
-            names,
-            replace,
-            appended,
-            header,
-            values,
+        Output {
+            values: vec![0.0; names.len()],
+            layout: Layout::new(headers, &names, &[schema::STILL]),
+            labels,
+            sd: plan.sd,
+            euler: plan.euler,
         }
     }
 
-    fn set(&mut self, label: Option<(bool, f64)>, s: &State, sd: Option<[f64; 6]>) {
+    fn header(&self) -> &[String] {
+        self.layout.header()
+    }
+
+    fn write<W: Write>(
+        &mut self,
+        w: &mut TableWriter<W>,
+        record: &ByteRecord,
+        label: Option<(bool, f64)>,
+        s: &State,
+        sd: Option<[f64; 6]>,
+    ) -> Result<()> {
         let v = &mut self.values;
         let mut k = 0;
-        if let Some((still, stat)) = label {
+        if self.labels {
+            let (still, stat) = label.unwrap_or((false, f64::NAN));
             v[0] = f64::from(u8::from(still));
             v[1] = stat;
             k = 2;
@@ -343,35 +343,15 @@ impl Layout {
             s.p.x, s.p.y, s.p.z, s.v.x, s.v.y, s.v.z, s.q.w, s.q.i, s.q.j, s.q.k,
         ]);
         k += 10;
-        if self.names.len() > k && self.names[k] == SD[0] {
+        if self.sd {
             v[k..k + 6].copy_from_slice(&sd.unwrap_or([f64::NAN; 6]));
             k += 6;
         }
-        if self.names.len() > k {
+        if self.euler {
             let (roll, pitch, yaw) = s.q.euler_angles();
             v[k..k + 3].copy_from_slice(&[roll.to_degrees(), pitch.to_degrees(), yaw.to_degrees()]);
         }
-    }
-
-    fn write<W: Write>(&self, w: &mut TableWriter<W>, record: &ByteRecord) -> Result<()> {
-        for (i, field) in record.iter().enumerate() {
-            match self.replace.get(i).copied().flatten() {
-                Some(k) => self.value(w, k),
-                None => w.text(field),
-            }
-        }
-        for &k in &self.appended {
-            self.value(w, k);
-        }
-        w.end_row()
-    }
-
-    fn value<W: Write>(&self, w: &mut TableWriter<W>, k: usize) {
-        if self.names[k] == schema::STILL {
-            w.int(self.values[k] as i64);
-        } else {
-            w.f64(self.values[k]);
-        }
+        self.layout.write(w, record, &self.values)
     }
 }
 
@@ -392,19 +372,17 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
     let rest = initial_rest(&samples)?;
     let mut nav = Navigator::new(&plan.nav, &rest, plan.q0.unwrap_or(rest.level()));
     let label = plan.nav.aided.is_some() && cols.still.is_none();
-    let mut layout = Layout::new(plan, r.headers(), label);
+    let mut out = Output::new(plan, r.headers(), label);
     let mut w = TableWriter::new(output, plan.precision);
-    w.header(&layout.header)?;
+    w.header(out.header())?;
     if !label {
         for (record, s) in &held {
             let (state, sd) = nav.step(s);
-            layout.set(None, &state, sd);
-            layout.write(&mut w, record)?;
+            out.write(&mut w, record, None, &state, sd)?;
         }
         while r.read()? {
             let (state, sd) = nav.step(&cols.read(&r)?);
-            layout.set(None, &state, sd);
-            layout.write(&mut w, r.record())?;
+            out.write(&mut w, r.record(), None, &state, sd)?;
         }
         return w.flush();
     }
@@ -421,8 +399,7 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
                 still: l.still,
             };
             let (state, sd) = nav.step(&s);
-            layout.set(Some((l.still, l.stat)), &state, sd);
-            layout.write(&mut w, &l.payload)?;
+            out.write(&mut w, &l.payload, Some((l.still, l.stat)), &state, sd)?;
         }
         Ok(())
     };
@@ -473,15 +450,14 @@ fn smoothed(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
     let q0 = plan.q0.unwrap_or(rest.level());
     let out = smooth(navigator::tracker(aided, plan.nav.g, &rest, q0), &samples, plan.sd);
     let mut r = TableReader::new(data, &ReadOptions::default())?;
-    let mut layout = Layout::new(plan, r.headers(), label);
+    let mut writer = Output::new(plan, r.headers(), label);
     let mut w = TableWriter::new(output, plan.precision);
-    w.header(&layout.header)?;
+    w.header(writer.header())?;
     for (k, s) in out.iter().enumerate() {
         if !r.read()? {
             break;
         }
-        layout.set(labels.get(k).copied(), &s.x.nav, s.sd);
-        layout.write(&mut w, r.record())?;
+        writer.write(&mut w, r.record(), labels.get(k).copied(), &s.x.nav, s.sd)?;
     }
     w.flush()
 }

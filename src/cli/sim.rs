@@ -5,7 +5,6 @@ use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand, ValueEnum};
-use nalgebra::UnitQuaternion;
 
 use super::{Tool, progress};
 use crate::capture::arduino;
@@ -16,7 +15,7 @@ use crate::sim::array::ArraySimulator;
 use crate::sim::kinematics::from_euler;
 use crate::sim::motions::{self, Motion, Waypoint, walk::WalkParams};
 use crate::sim::sensor::{Preset, SensorParams};
-use crate::sim::{STREAM_MOTION, Sample, Simulator, rng};
+use crate::sim::{STREAM_MOTION, Simulator, rng, truth};
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-sim";
@@ -457,16 +456,6 @@ fn read_waypoints(path: &Path) -> Result<Vec<Waypoint>> {
     Ok(out)
 }
 
-/// Column names of the truth file.
-pub const TRUTH_COLUMNS: [&str; 18] = [
-    "t", "px", "py", "pz", "vx", "vy", "vz", "qw", "qx", "qy", "qz", "still", "ax", "ay", "az",
-    "gx", "gy", "gz",
-];
-
-fn write_truth_row(w: &mut TableWriter<impl Write>, s: &Sample) -> Result<()> {
-    write_truth(w, s.t, &s.truth, &s.f)
-}
-
 /// One truth row: time, state, the true specific force `f` and rate (body frame).
 fn write_truth(
     w: &mut TableWriter<impl Write>,
@@ -474,19 +463,13 @@ fn write_truth(
     k: &crate::sim::kinematics::Kinematics,
     f: &nalgebra::Vector3<f64>,
 ) -> Result<()> {
-    w.f64(t);
-    for v in [k.p, k.v] {
-        for x in v.iter() {
-            w.f64(*x);
+    let row = truth::row(t, k, f);
+    for (i, v) in row.iter().enumerate() {
+        if i == truth::STILL {
+            w.int(*v as i64);
+        } else {
+            w.f64(*v);
         }
-    }
-    let q: &UnitQuaternion<f64> = &k.q;
-    for x in [q.w, q.i, q.j, q.k] {
-        w.f64(x);
-    }
-    w.int(i64::from(k.still));
-    for x in f.iter().chain(k.w_b.iter()) {
-        w.f64(*x);
     }
     w.end_row()
 }
@@ -507,25 +490,26 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
     let motion = build_motion(args.motion.motion(), args.seed)?;
     let (ar, gr) = ranges(args);
     if let Some(path) = &args.params {
-        let mut doc = serde_json::to_value(&params)?;
-        doc["simulation"] = serde_json::json!({
-            "motion": format!("{:?}", args.motion),
-            "rate_hz": args.rate,
-            "seed": args.seed,
-            "duration_s": motion.duration(),
-            "accel_range": ar.to_string(),
-            "gyro_range": gr.to_string(),
-        });
+        let doc = truth::ParamsFile {
+            params: params.clone(),
+            simulation: truth::Simulation {
+                motion: format!("{:?}", args.motion),
+                rate_hz: args.rate,
+                seed: args.seed,
+                duration_s: motion.duration(),
+                accel_range: ar.to_string(),
+                gyro_range: gr.to_string(),
+            },
+        };
         let mut f = create(path)?;
-        serde_json::to_writer_pretty(&mut f, &doc)?;
-        writeln!(f)
-            .and_then(|_| f.flush())
+        crate::document::write_sorted(&doc, &mut f)?;
+        f.flush()
             .map_err(|e| Error::io(format!("writing {}", path.display()), e))?;
     }
     let mut truth = match &args.truth {
         Some(p) => {
             let mut w = TableWriter::new(create(p)?, args.precision);
-            w.header(&TRUTH_COLUMNS)?;
+            w.header(&truth::COLUMNS)?;
             Some(w)
         }
         None => None,
@@ -573,11 +557,7 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
                 out.end_row()?;
             }
             SimFormat::Arduino7 => {
-                let mut counts = [0i16; 6];
-                for (k, v) in s.reading.si.iter().enumerate() {
-                    let lsb = if k < 3 { a_lsb } else { g_lsb };
-                    counts[k] = (v / lsb).round().clamp(-32768.0, 32767.0) as i16;
-                }
+                let counts = arduino::counts(&s.reading.si, a_lsb, g_lsb);
                 line.clear();
                 arduino::format_line(&mut line, &counts, s.dt_ms);
                 out.get_mut()
@@ -586,7 +566,7 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
             }
         }
         if let Some(w) = truth.as_mut() {
-            write_truth_row(w, &s)?;
+            write_truth(w, s.t, &s.truth, &s.f)?;
         }
         if i % 65_536 == 0 {
             bar.set_position(i as u64);

@@ -7,7 +7,7 @@ use clap::{Parser, ValueEnum};
 
 use super::Tool;
 use crate::error::{Error, NameList, Result};
-use crate::plot::{self, Column, Figure, Lines};
+use crate::plot::{self, Column, Figure, Lines, NoiseFigure};
 use crate::schema;
 use crate::table::columns::load_selected;
 
@@ -340,7 +340,9 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                 .collect();
             plot::histogram(&panels, &fig)?
         }
-        Kind::Acf | Kind::Psd | Kind::Allan => line_figure(kind, &tables[0], &fig)?,
+        Kind::Acf => plot::noise_lines(NoiseFigure::Acf, &tables[0].columns, &fig)?,
+        Kind::Psd => plot::noise_lines(NoiseFigure::Psd, &tables[0].columns, &fig)?,
+        Kind::Allan => plot::noise_lines(NoiseFigure::Allan, &tables[0].columns, &fig)?,
         Kind::Loglog => {
             let t = &tables[0];
             let ys: Vec<&Column> = t.columns.iter().skip(1).collect();
@@ -368,55 +370,4 @@ fn path_of(t: &Table, a: &str, b: &str, label: String, reference: bool) -> plot:
         y: t.get(b).map(|c| c.values.clone()).unwrap_or_default(),
         reference,
     }
-}
-
-fn line_figure(kind: Kind, t: &Table, fig: &Figure) -> Result<String> {
-    let (prefix, log) = match kind {
-        Kind::Acf => ("acf_", false),
-        Kind::Psd => ("psd_", true),
-        _ => ("adev_", true),
-    };
-    let x = &t.columns[0];
-    let ys: Vec<&Column> = t
-        .columns
-        .iter()
-        .filter(|c| {
-            c.name.starts_with(prefix) && !c.name.ends_with("_lo") && !c.name.ends_with("_hi")
-        })
-        .collect();
-    let base = |c: &Column| c.name.trim_start_matches(prefix).to_string();
-    let units: Vec<&str> = ys
-        .iter()
-        .filter_map(|c| schema::unit_of(&base(c)))
-        .collect();
-    let unit = units
-        .first()
-        .copied()
-        .filter(|u| units.iter().all(|v| v == u));
-    let y_label = match (kind, unit) {
-        (Kind::Acf, _) => "autocorrelation".to_string(),
-        (Kind::Psd, Some(u)) => format!("PSD (({u})²/Hz)"),
-        (Kind::Psd, None) => "PSD (units²/Hz)".to_string(),
-        (_, Some(u)) => format!("Allan deviation ({u})"),
-        (_, None) => "Allan deviation".to_string(),
-    };
-    let spec = Lines {
-        x,
-        bands: ys
-            .iter()
-            .map(|c| {
-                t.get(&format!("{}_lo", c.name))
-                    .zip(t.get(&format!("{}_hi", c.name)))
-            })
-            .collect(),
-        fits: ys
-            .iter()
-            .map(|c| t.get(&format!("fit_{}", base(c))))
-            .collect(),
-        y: ys,
-        plus_minus: t.get("band").and_then(|b| b.values.first().copied()),
-        log,
-        y_label,
-    };
-    plot::lines(&spec, fig)
 }

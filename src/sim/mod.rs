@@ -11,6 +11,7 @@ pub mod kinematics;
 pub mod motions;
 pub mod profile;
 pub mod sensor;
+pub mod truth;
 
 use nalgebra::Vector3;
 use rand::SeedableRng;

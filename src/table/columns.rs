@@ -24,9 +24,17 @@ pub struct Series {
 /// increase, or the error names the line. Comma-separated input is parsed on two
 /// threads ([`fastload`](super::fastload)); other delimiters by the streaming reader.
 pub fn load(input: impl Read, names: Option<&[String]>) -> Result<Series> {
+    load_series(input, |headers| choose(headers, names))
+}
+
+/// [`load`] with the data columns picked from the header by `select` (`t` is added).
+pub fn load_series(
+    input: impl Read,
+    select: impl FnOnce(&[String]) -> Result<Vec<String>>,
+) -> Result<Series> {
     let (names, mut columns, header_line) = load_selected(input, |headers| {
         let mut wanted = vec![schema::T.to_string()];
-        wanted.extend(choose(headers, names)?);
+        wanted.extend(select(headers)?);
         Ok(wanted)
     })?;
     let t = columns.remove(0);

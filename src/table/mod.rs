@@ -6,6 +6,7 @@
 
 pub mod columns;
 pub mod fastload;
+pub mod layout;
 pub mod filter;
 pub mod number;
 mod reader;

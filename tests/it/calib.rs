@@ -86,10 +86,6 @@ fn fit_run(run: &Run, gyro_model: GyroModel) -> fit::Fitted {
     .unwrap()
 }
 
-fn sd_of(stats: &serde_json::Map<String, serde_json::Value>, key: &str) -> serde_json::Value {
-    stats[key].clone()
-}
-
 #[test]
 fn frosio_recovers_the_thesis_parameters_with_honest_uncertainties() {
     let truth = thesis_sensor();
@@ -102,16 +98,16 @@ fn frosio_recovers_the_thesis_parameters_with_honest_uncertainties() {
         let f = fit_run(&multipos(truth.clone(), seed), GyroModel::Offset);
         assert_eq!(f.intervals.len(), 20, "seed {seed}: positions");
         let a = &f.file.accel;
-        let s_sd = sd_of(&a.stats, "S_sd");
-        let o_sd = sd_of(&a.stats, "O_sd");
+        let s_sd = a.stats.s_sd.unwrap();
+        let o_sd = a.stats.o_sd.unwrap();
         let pick = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)];
         for (k, (i, j)) in pick.iter().enumerate() {
             errors[k].push(a.s[*i][*j] - truth.accel.s[*i][*j]);
-            sigmas[k].push(s_sd[*i][*j].as_f64().unwrap());
+            sigmas[k].push(s_sd[*i][*j].0);
         }
         for i in 0..3 {
             errors[6 + i].push(a.o[i] - truth.accel.o[i]);
-            sigmas[6 + i].push(o_sd[i].as_f64().unwrap());
+            sigmas[6 + i].push(o_sd[i].0);
         }
         for k in 0..9 {
             if errors[k].last().unwrap().abs() > 3.0 * sigmas[k].last().unwrap() {
@@ -131,7 +127,7 @@ fn frosio_recovers_the_thesis_parameters_with_honest_uncertainties() {
             * 11.0
             / 20.0)
             .sqrt();
-        let after = a.stats["residual_rms_after"].as_f64().unwrap();
+        let after = a.stats.residual_rms_after.unwrap();
         assert!(
             (0.5 * floor..1.6 * floor).contains(&after),
             "seed {seed}: residual {after} vs floor {floor}"
@@ -181,7 +177,7 @@ fn gravity_matching_recovers_gyro_scale_and_misalignment() {
             );
         }
     }
-    let rms = g.stats["gravity_direction_rms_deg"].as_f64().unwrap();
+    let rms = g.stats.gravity_direction_rms_deg.unwrap();
     assert!(rms < 0.2, "gravity direction RMS {rms}°");
 }
 

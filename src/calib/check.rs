@@ -1,0 +1,85 @@
+//! How well a calibration does on a static recording: |a| − g per sample, before and
+//! after the correction (the `imukit.calib-check.v1` report).
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use super::file::CalibFile;
+use crate::document::Document;
+
+/// Mean and RMS of |a| − g over the samples, m/s².
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct NormError {
+    /// Mean, m/s².
+    pub mean: f64,
+    /// RMS, m/s².
+    pub rms: f64,
+}
+
+impl NormError {
+    fn of(e: &[f64]) -> NormError {
+        let n = e.len().max(1) as f64;
+        NormError {
+            mean: e.iter().sum::<f64>() / n,
+            rms: (e.iter().map(|x| x * x).sum::<f64>() / n).sqrt(),
+        }
+    }
+}
+
+/// The `imukit.calib-check.v1` report (fields in the file's alphabetical order).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CheckReport {
+    /// Always `imukit.calib-check.v1`.
+    pub format: String,
+    /// Gravity of the calibration, m/s².
+    pub g: f64,
+    /// After the correction.
+    pub norm_error_after: NormError,
+    /// Before it (`null` for raw counts, which are not in m/s²).
+    pub norm_error_before: Option<NormError>,
+    /// Samples checked.
+    pub samples: usize,
+    /// What the numbers are.
+    pub units: String,
+}
+
+impl Document for CheckReport {
+    const FORMAT: &'static str = "imukit.calib-check.v1";
+}
+
+/// The report of `calib` on accelerometer samples `ax, ay, az` (input units).
+///
+/// ```
+/// use imukit::calib::check::check;
+/// use imukit::calib::file::{CalibFile, TriadCalib};
+///
+/// let calib = CalibFile {
+///     format: "imukit.calib.v1".into(),
+///     g: 9.8,
+///     input: "si".into(),
+///     accel: TriadCalib { o: [0.1, 0.0, 0.0], ..TriadCalib::none() },
+///     gyro: TriadCalib::none(),
+///     intervals: None,
+///     positions: None,
+///     threshold_multiplier: None,
+/// };
+/// let r = check(&calib, [&[0.1], &[0.0], &[9.8]]);
+/// assert!(r.norm_error_after.rms < 1e-12);
+/// ```
+pub fn check(calib: &CalibFile, accel: [&[f64]; 3]) -> CheckReport {
+    let n = accel[0].len();
+    let (mut before, mut after) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    for i in 0..n {
+        let v = Vector3::new(accel[0][i], accel[1][i], accel[2][i]);
+        before.push(v.norm() - calib.g);
+        after.push(calib.accel.correct(v).norm() - calib.g);
+    }
+    CheckReport {
+        format: <CheckReport as Document>::FORMAT.to_string(),
+        g: calib.g,
+        norm_error_after: NormError::of(&after),
+        norm_error_before: (calib.input == "si").then(|| NormError::of(&before)),
+        samples: n,
+        units: "m/s^2 (|a| - g per sample)".to_string(),
+    }
+}

@@ -1,0 +1,158 @@
+//! Time series and histograms.
+
+use plotters::prelude::*;
+
+use super::decimate::min_max_envelope;
+use super::*;
+use crate::error::Result;
+
+/// Time series of `columns` against `t`: one panel, or one per column with `stack`;
+/// `shade` marks the spans where that 0/1 column is 1.
+pub fn time_series(
+    t: &Column,
+    columns: &[Column],
+    stack: bool,
+    shade: Option<&Column>,
+    fig: &Figure,
+) -> Result<String> {
+    let groups: Vec<Vec<&Column>> = if stack {
+        columns.iter().map(|c| vec![c]).collect()
+    } else {
+        vec![columns.iter().collect()]
+    };
+    let tr = range(t.values.iter().copied()).ok_or_else(|| Error::input("no rows to draw"))?;
+    let bins = fig.width.saturating_sub(2 * MARGIN + Y_LABEL_AREA).max(50) as usize;
+    let shaded = shade
+        .map(|s| spans(&t.values, &s.values))
+        .unwrap_or_default();
+    render(fig, |area| {
+        let panels = area.split_evenly((groups.len(), 1));
+        for (gi, (group, panel)) in groups.iter().zip(&panels).enumerate() {
+            let yr =
+                range(group.iter().flat_map(|c| c.values.iter().copied())).unwrap_or((0.0, 1.0));
+            let yr = padded(yr);
+            let last = gi + 1 == groups.len();
+            let mut chart = ChartBuilder::on(panel)
+                .margin(MARGIN)
+                .x_label_area_size(if last { X_LABEL_AREA } else { 24 })
+                .y_label_area_size(Y_LABEL_AREA)
+                .build_cartesian_2d(tr.0..tr.1, yr.0..yr.1)
+                .map_err(draw_err)?;
+            let names: Vec<&str> = group.iter().map(|c| c.name.as_str()).collect();
+            let x_fmt = |v: &f64| tick_on(*v, tr.1 - tr.0);
+            let y_fmt = |v: &f64| tick_on(*v, yr.1 - yr.0);
+            let mut mesh = chart.configure_mesh();
+            mesh.y_desc(joint_label(&names))
+                .x_labels(8)
+                .y_labels(6)
+                .x_label_formatter(&x_fmt)
+                .y_label_formatter(&y_fmt)
+                .label_style(("sans-serif", 13));
+            if last {
+                mesh.x_desc(label(&t.name));
+            }
+            mesh.draw().map_err(draw_err)?;
+            chart
+                .draw_series(shaded.iter().map(|&(a, b)| {
+                    Rectangle::new(
+                        [(a, yr.0), (b, yr.1)],
+                        RGBColor(200, 200, 200).mix(0.5).filled(),
+                    )
+                }))
+                .map_err(draw_err)?;
+            for c in group {
+                let k = columns.iter().position(|x| x.name == c.name).unwrap_or(0);
+                let col = color(k);
+                chart
+                    .draw_series(LineSeries::new(
+                        min_max_envelope(&t.values, &c.values, bins),
+                        col.stroke_width(1),
+                    ))
+                    .map_err(draw_err)?
+                    .label(c.name.clone())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
+                    });
+            }
+            if group.len() > 1 || shade.is_some() {
+                legend(&mut chart, 13)?;
+            }
+        }
+        Ok(())
+    })
+}
+
+/// Histograms (bars) with the fitted normal's expected counts (line), one panel per
+/// column: `x` bin centres, `count` and `gauss` as `imu-noise hist` writes them.
+pub fn histogram(panels: &[(String, Column, Column, Column)], fig: &Figure) -> Result<String> {
+    render(fig, |area| {
+        let cols = (panels.len() as f64).sqrt().ceil().max(1.0) as usize;
+        let rows = panels.len().div_ceil(cols).max(1);
+        let areas = area.split_evenly((rows, cols));
+        for (k, ((name, x, count, gauss), a)) in panels.iter().zip(&areas).enumerate() {
+            let width = if x.values.len() > 1 {
+                x.values[1] - x.values[0]
+            } else {
+                1.0
+            };
+            let xr = range(x.values.iter().copied()).unwrap_or((0.0, 1.0));
+            let xr = (xr.0 - width, xr.1 + width);
+            let ymax = range(count.values.iter().chain(&gauss.values).copied())
+                .map_or(1.0, |r| r.1)
+                * 1.08;
+            let mut chart = ChartBuilder::on(a)
+                .margin(MARGIN)
+                .x_label_area_size(X_LABEL_AREA)
+                .y_label_area_size(Y_LABEL_AREA)
+                .build_cartesian_2d(xr.0..xr.1, 0.0..ymax.max(1.0))
+                .map_err(draw_err)?;
+            chart
+                .configure_mesh()
+                .x_desc(label(name))
+                .y_desc("count")
+                .x_labels(if panels.len() > 2 { 4 } else { 8 })
+                .x_label_formatter(&|v| tick_on(*v, xr.1 - xr.0))
+                .y_label_formatter(&|v| tick(*v))
+                .label_style(("sans-serif", 13))
+                .draw()
+                .map_err(draw_err)?;
+            let c = color(k);
+            chart
+                .draw_series(x.values.iter().zip(&count.values).map(|(&cx, &n)| {
+                    Rectangle::new(
+                        [(cx - 0.5 * width, 0.0), (cx + 0.5 * width, n)],
+                        c.mix(0.45).filled(),
+                    )
+                }))
+                .map_err(draw_err)?;
+            chart
+                .draw_series(LineSeries::new(
+                    x.values.iter().copied().zip(gauss.values.iter().copied()),
+                    BLACK.stroke_width(2),
+                ))
+                .map_err(draw_err)?;
+        }
+        Ok(())
+    })
+}
+
+/// Spans of x where `flag` is 1, as (start, end) pairs.
+fn spans(x: &[f64], flag: &[f64]) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (i, (&t, &f)) in x.iter().zip(flag).enumerate() {
+        match (start, f >= 0.5) {
+            (None, true) => start = Some(t),
+            (Some(s), false) => {
+                out.push((s, x[i.saturating_sub(1)]));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let (Some(s), Some(&e)) = (start, x.last()) {
+        out.push((s, e));
+    }
+    out
+}
+
