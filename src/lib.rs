@@ -6,6 +6,8 @@
 //! arguments to [`cli`]. Columns and units are in [`schema`]; streaming tables in
 //! [`table`]; foreign formats and serial capture in [`capture`].
 
+#![warn(missing_docs)]
+
 pub mod calib;
 pub mod capture;
 pub mod cli;

@@ -69,8 +69,8 @@ impl Document for CheckReport {
 pub fn check(calib: &CalibFile, accel: [&[f64]; 3]) -> CheckReport {
     let n = accel[0].len();
     let (mut before, mut after) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    for i in 0..n {
-        let v = Vector3::new(accel[0][i], accel[1][i], accel[2][i]);
+    for ((&x, &y), &z) in accel[0].iter().zip(accel[1]).zip(accel[2]) {
+        let v = Vector3::new(x, y, z);
         before.push(v.norm() - calib.g);
         after.push(calib.accel.correct(v).norm() - calib.g);
     }

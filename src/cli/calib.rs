@@ -49,6 +49,7 @@ pub enum Command {
 /// Options of `imu-calib fit`.
 #[derive(Debug, Clone, ClapArgs)]
 pub struct FitArgs {
+    /// Input and output files.
     #[command(flatten)]
     pub io: IoArgs,
     /// Averaged positions instead of a recording: a CSV with ax,ay,az (or ax_raw,…) per row.
@@ -85,6 +86,7 @@ pub struct FitArgs {
 pub struct ApplyArgs {
     /// The calibration file (imukit.calib.v1).
     pub calib: PathBuf,
+    /// Input and output files.
     #[command(flatten)]
     pub io: IoArgs,
     /// Write floats with this many decimals.

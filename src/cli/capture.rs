@@ -89,6 +89,7 @@ pub enum DelimiterArg {
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
+    /// Input and output files.
     #[command(flatten)]
     pub io: IoArgs,
     /// Input format.

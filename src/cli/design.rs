@@ -111,6 +111,7 @@ pub struct Args {
     /// An imu-noise report (imukit.noise.v1): white densities and rate random walks.
     #[arg(long, value_name = "FILE")]
     pub noise: Option<std::path::PathBuf>,
+    /// The array.
     #[command(flatten)]
     pub geometry: GeometryArgs,
     /// Angular rate for the bound, rad/s: x,y,z or a magnitude about z.

@@ -72,6 +72,7 @@ pub enum Preset {
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
+    /// Input and output files.
     #[command(flatten)]
     pub io: IoArgs,
     /// The detector.
@@ -89,6 +90,7 @@ pub struct Args {
     /// False-alarm probability that sets γ (calling a still sensor moving).
     #[arg(long, default_value_t = 1e-3)]
     pub pfa: f64,
+    /// The white-noise σ options.
     #[command(flatten)]
     pub noise: NoiseArgs,
     /// A calibration (imukit.calib.v1) whose gyro offset is removed first.

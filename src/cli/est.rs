@@ -75,6 +75,7 @@ pub enum Model {
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
+    /// Input and output files.
     #[command(flatten)]
     pub io: IoArgs,
     /// The estimator.
@@ -95,6 +96,7 @@ pub struct Args {
     /// A calibration file (imukit.calib.v1): H = S⁻¹ and the offsets O.
     #[arg(long, value_name = "FILE")]
     pub calib: Option<PathBuf>,
+    /// The white-noise σ options.
     #[command(flatten)]
     pub noise: NoiseArgs,
     /// Columns to estimate (default: the ax … gz present).

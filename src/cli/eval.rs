@@ -4,12 +4,10 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 use clap::Parser;
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use super::Tool;
 use crate::error::{Error, Result};
 use crate::eval::{Trajectory, compare};
-use crate::table::columns::load_selected;
 
 const NAME: &str = "imu-eval";
 
@@ -30,7 +28,7 @@ Examples:
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
-    /// The truth: t,px,py,pz[,qw,qx,qy,qz] (e.g. imu-sim --truth).
+    /// The truth: t,px,py,pz, and qw,qx,qy,qz when it has them (e.g. imu-sim --truth).
     pub truth: PathBuf,
     /// The estimate (default: standard input).
     pub estimate: Option<PathBuf>,
@@ -58,45 +56,10 @@ impl Tool for Args {
     }
 }
 
-fn trajectory(input: impl Read, what: &str) -> Result<Trajectory> {
-    let (names, data, _) = load_selected(input, |h| {
-        let mut w: Vec<String> = ["t", "px", "py", "pz"].map(String::from).to_vec();
-        if ["qw", "qx", "qy", "qz"]
-            .iter()
-            .all(|q| h.iter().any(|x| x == q))
-        {
-            w.extend(["qw", "qx", "qy", "qz"].map(String::from));
-        }
-        Ok(w)
-    })
-    .map_err(|e| Error::input(format!("{what}: {e}")))?;
-    let n = data[0].len();
-    if n == 0 {
-        return Err(Error::input(format!("{what}: no rows")));
-    }
-    let p = (0..n)
-        .map(|i| Vector3::new(data[1][i], data[2][i], data[3][i]))
-        .collect();
-    let q = (names.len() == 8).then(|| {
-        (0..n)
-            .map(|i| {
-                UnitQuaternion::from_quaternion(Quaternion::new(
-                    data[4][i], data[5][i], data[6][i], data[7][i],
-                ))
-            })
-            .collect()
-    });
-    Ok(Trajectory {
-        t: data[0].clone(),
-        p,
-        q,
-    })
-}
-
 /// Runs `imu-eval`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-    let truth = trajectory(super::open(&args.truth)?, &args.truth.display().to_string())?;
-    let est = trajectory(input, "estimate")?;
+    let truth = Trajectory::load(super::open(&args.truth)?, &args.truth.display().to_string())?;
+    let est = Trajectory::load(input, "estimate")?;
     let report = compare(&truth, &est, args.align);
     serde_json::to_writer_pretty(&mut *output, &report)?;
     writeln!(output).map_err(|e| Error::io("writing output", e))

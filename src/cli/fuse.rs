@@ -43,10 +43,13 @@ Examples:
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
+    /// Input and output files.
     #[command(flatten)]
     pub io: IoArgs,
+    /// The array.
     #[command(flatten)]
     pub geometry: GeometryArgs,
+    /// The white-noise σ options.
     #[command(flatten)]
     pub noise: NoiseArgs,
     /// Add the Cramér–Rao σ of every output column (`ax_sd` …).
@@ -91,11 +94,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         (args.full_scale_a, "--full-scale-a"),
         (args.full_scale_g, "--full-scale-g"),
     ] {
-        if let Some(v) = v
-            && !(v.is_finite() && v > 0.0)
-        {
-            return Err(Error::usage(format!("{what} must be positive, not {v}")));
-        }
+        v.map(|v| super::parse::positive(v, what)).transpose()?;
     }
     let sigmas = args.noise.load()?;
     let mut r = TableReader::new(input, &ReadOptions::default())?;
@@ -121,10 +120,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     let mut first_t: Option<f64> = None;
     let mut held: Vec<csv::ByteRecord> = Vec::new();
     let mut dropped = 0u64;
-    let mut y = Readings {
-        accel: vec![None; ids.len()],
-        gyro: vec![None; ids.len()],
-    };
+    let mut y = Readings::new(ids.len());
     while r.read()? {
         let t = r.f64(t_col)?;
         if noise.is_none() {
@@ -210,20 +206,8 @@ fn read_sensors<'y>(
     for (k, c) in cols.iter().enumerate() {
         let a = Vector3::new(value(c[0])?, value(c[1])?, value(c[2])?);
         let g = Vector3::new(value(c[3])?, value(c[4])?, value(c[5])?);
-        let rot = &geometry.sensors[k].c;
-        let saturated = |v: &Vector3<f64>, fs: Option<f64>| fs.is_some_and(|fs| v.amax() >= fs);
-        y.accel[k] = if saturated(&a, args.full_scale_a) {
-            *dropped += 1;
-            None
-        } else {
-            Some(rot * a)
-        };
-        y.gyro[k] = if saturated(&g, args.full_scale_g) {
-            *dropped += 1;
-            None
-        } else {
-            Some(rot * g)
-        };
+        let fs = (args.full_scale_a, args.full_scale_g);
+        *dropped += u64::from(y.set(k, &geometry.sensors[k].c, a, g, fs));
     }
     Ok(y)
 }

@@ -67,6 +67,7 @@ Examples:
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
+    /// Input and output files.
     #[command(flatten)]
     pub io: IoArgs,
     /// Integration scheme.
@@ -102,6 +103,7 @@ pub struct Args {
     /// σ of the flat-floor height, m.
     #[arg(long, default_value_t = 0.003, value_name = "M")]
     pub level_sd: f64,
+    /// The white-noise σ options.
     #[command(flatten)]
     pub noise: NoiseArgs,
     /// Initial σ of the accelerometer bias across gravity (a good calibration's), m/s².

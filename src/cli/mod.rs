@@ -318,7 +318,7 @@ impl GeometryArgs {
     /// The array and, per sensor used, its index in the full array (its column `ax.k`);
     /// `None` when no `--geometry` was given.
     pub fn load(&self) -> Result<Option<(crate::sensor::geometry::Geometry, Vec<usize>)>> {
-        use crate::sensor::geometry::Geometry;
+        use crate::sensor::geometry::{Geometry, Origin};
         let Some(name) = &self.geometry else {
             return Ok(None);
         };
@@ -333,30 +333,14 @@ impl GeometryArgs {
         } else {
             Geometry::preset(name, self.spacing)?
         };
-        let ids: Vec<usize> = match &self.subset {
-            Some(ids) => ids.clone(),
-            None => (0..full.len()).collect(),
+        let origin = match self.origin.as_deref() {
+            None => None,
+            Some("centroid") => Some(Origin::Centroid),
+            Some(text) => Some(Origin::At(
+                parse::vec3(text, "--origin", "centroid or x,y,z in m")?.into(),
+            )),
         };
-        let mut g = full.subset(&ids)?;
-        match self.origin.as_deref() {
-            None => {}
-            Some("centroid") => g = g.with_origin(&g.centroid()),
-            Some(text) => {
-                let v: Vec<f64> = text
-                    .split(',')
-                    .map(|s| s.trim().parse::<f64>())
-                    .collect::<std::result::Result<_, _>>()
-                    .ok()
-                    .filter(|v: &Vec<f64>| v.len() == 3 && v.iter().all(|x| x.is_finite()))
-                    .ok_or_else(|| {
-                        Error::usage(format!(
-                            "--origin takes centroid or x,y,z in m, not {text:?}"
-                        ))
-                    })?;
-                g = g.with_origin(&nalgebra::Vector3::new(v[0], v[1], v[2]));
-            }
-        }
-        Ok(Some((g, ids)))
+        Ok(Some(full.arrange(self.subset.as_deref(), origin)?))
     }
 
     /// [`GeometryArgs::load`] for tools that need an array.

@@ -39,6 +39,7 @@ Examples:
 /// Options every mode shares.
 #[derive(Debug, Clone, ClapArgs)]
 pub struct Common {
+    /// Input and output files.
     #[command(flatten)]
     pub io: IoArgs,
     /// Columns to analyse (default: the ax … gz present).
@@ -52,6 +53,7 @@ pub struct Common {
 /// The report's own options.
 #[derive(Debug, Clone, ClapArgs)]
 pub struct ReportArgs {
+    /// The options every mode shares.
     #[command(flatten)]
     pub common: Common,
     /// Lags of the Ljung–Box test and the autocorrelation band count.
@@ -73,6 +75,7 @@ pub struct ReportArgs {
 pub enum Mode {
     /// Overlapping Allan deviation: tau, adev_<col>, adev_<col>_lo, adev_<col>_hi.
     Allan {
+        /// The options every mode shares.
         #[command(flatten)]
         common: Common,
         /// τ per decade, from one sample period to a tenth of the record.
@@ -87,6 +90,7 @@ pub enum Mode {
     },
     /// Histogram: x_<col> (bin centre), count_<col>, gauss_<col> (expected count of the fitted normal).
     Hist {
+        /// The options every mode shares.
         #[command(flatten)]
         common: Common,
         /// Number of bins.
@@ -95,6 +99,7 @@ pub enum Mode {
     },
     /// Autocorrelation: lag, acf_<col>, and band (±1.96/√N).
     Acf {
+        /// The options every mode shares.
         #[command(flatten)]
         common: Common,
         /// Largest lag.
@@ -103,6 +108,7 @@ pub enum Mode {
     },
     /// Welch PSD (Hann, 50 % overlap, one-sided): f, psd_<col> in units²/Hz.
     Psd {
+        /// The options every mode shares.
         #[command(flatten)]
         common: Common,
         /// Segment length, samples.
@@ -138,6 +144,7 @@ pub struct Args {
     /// A mode other than the report.
     #[command(subcommand)]
     pub mode: Option<Mode>,
+    /// The report's own options.
     #[command(flatten)]
     pub report: ReportArgs,
 }

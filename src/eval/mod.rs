@@ -1,7 +1,7 @@
 //! Trajectory comparison against ground truth.
 
 use nalgebra::{UnitQuaternion, Vector3};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A trajectory: times, positions and, when known, attitudes.
 #[derive(Debug, Clone, Default)]
@@ -14,11 +14,47 @@ pub struct Trajectory {
     pub q: Option<Vec<UnitQuaternion<f64>>>,
 }
 
+impl Trajectory {
+    /// Reads `t,px,py,pz` (and `qw,qx,qy,qz` when all four are there) from a table;
+    /// `what` names it in errors.
+    pub fn load(input: impl std::io::Read, what: &str) -> crate::Result<Trajectory> {
+        let (names, data, _) = crate::table::columns::load_selected(input, |h| {
+            let mut w: Vec<String> = ["t", "px", "py", "pz"].map(String::from).to_vec();
+            if crate::schema::QUAT.iter().all(|q| h.iter().any(|x| x == q)) {
+                w.extend(crate::schema::QUAT.map(String::from));
+            }
+            Ok(w)
+        })
+        .map_err(|e| crate::Error::input(format!("{what}: {e}")))?;
+        let n = data[0].len();
+        if n == 0 {
+            return Err(crate::Error::input(format!("{what}: no rows")));
+        }
+        let p = (0..n)
+            .map(|i| Vector3::new(data[1][i], data[2][i], data[3][i]))
+            .collect();
+        let q = (names.len() == 8).then(|| {
+            (0..n)
+                .map(|i| {
+                    UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+                        data[4][i], data[5][i], data[6][i], data[7][i],
+                    ))
+                })
+                .collect()
+        });
+        Ok(Trajectory {
+            t: data[0].clone(),
+            p,
+            q,
+        })
+    }
+}
+
 /// Errors of an estimate against the truth.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Report {
     /// Always `imukit.eval.v1`.
-    pub format: &'static str,
+    pub format: String,
     /// Samples compared.
     pub samples: usize,
     /// Position RMSE, m.
@@ -41,8 +77,12 @@ pub struct Report {
     pub alignment: Option<Alignment>,
 }
 
+impl crate::document::Document for Report {
+    const FORMAT: &'static str = "imukit.eval.v1";
+}
+
 /// A rigid alignment about the vertical.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct Alignment {
     /// Rotation about z, degrees.
     pub yaw_deg: f64,
@@ -136,7 +176,7 @@ pub fn compare(truth: &Trajectory, est: &Trajectory, align: bool) -> Report {
         _ => None,
     };
     Report {
-        format: "imukit.eval.v1",
+        format: <Report as crate::document::Document>::FORMAT.to_string(),
         samples: errors.len(),
         rmse,
         max_error: errors.iter().fold(0.0, |a, b| a.max(*b)),

@@ -7,7 +7,7 @@
 //! δx = [δp, δv, δθ, δbₐ, δb_g] (m, m/s, rad, m/s², rad/s) carry the covariance.
 //! The true attitude is exp(δθ) applied on the navigation side of the nominal one.
 //! Error dynamics (first order over a sample interval h):
-//! δp += h δv; δv += −h[a]× δθ − h R δbₐ; δθ += −h R δb_g; biases random walks, where
+//! δp += h δv; δv += −h\[a\]× δθ − h R δbₐ; δθ += −h R δb_g; biases random walks, where
 //! R is the nominal attitude and a = R(f − bₐ) the navigation-frame specific force.
 
 use nalgebra::{Matrix3, SMatrix, SVector, UnitQuaternion, Vector3};
@@ -79,7 +79,7 @@ impl Nominal {
 pub struct Transition {
     /// The interval, s.
     pub h: f64,
-    /// E[v, θ] = −h[a]×.
+    /// E\[v, θ\] = −h\[a\]×.
     pub v_th: Matrix3<f64>,
     /// E[v, bₐ] = E[θ, b_g] = −hR.
     pub minus_hr: Matrix3<f64>,

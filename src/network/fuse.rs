@@ -28,6 +28,34 @@ pub struct Readings {
     pub gyro: Vec<Option<Vector3<f64>>>,
 }
 
+impl Readings {
+    /// Room for `n` sensors, none read yet.
+    pub fn new(n: usize) -> Readings {
+        Readings {
+            accel: vec![None; n],
+            gyro: vec![None; n],
+        }
+    }
+
+    /// Sets sensor `k`'s sample (sensor frame) rotated into the body frame by its
+    /// mounting `c`; a triad at or beyond its full scale (m/s², rad/s; `None`: no
+    /// limit) is left out. Returns how many triads were left out (0, 1 or 2).
+    pub fn set(
+        &mut self,
+        k: usize,
+        c: &nalgebra::Rotation3<f64>,
+        accel: Vector3<f64>,
+        gyro: Vector3<f64>,
+        full_scale: (Option<f64>, Option<f64>),
+    ) -> u32 {
+        let saturated = |v: &Vector3<f64>, fs: Option<f64>| fs.is_some_and(|fs| v.amax() >= fs);
+        let (sa, sg) = (saturated(&accel, full_scale.0), saturated(&gyro, full_scale.1));
+        self.accel[k] = (!sa).then(|| c * accel);
+        self.gyro[k] = (!sg).then(|| c * gyro);
+        u32::from(sa) + u32::from(sg)
+    }
+}
+
 /// White-noise σ per sample of each sensor.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Noise {

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 pub struct Moments {
     /// Number of values.
     pub n: usize,
-    /// Mean Â = (1/N) Σ x[n] (thesis eq. 3.2), units.
+    /// Mean Â = (1/N) Σ x\[n\] (thesis eq. 3.2), units.
     pub mean: f64,
     /// Standard error of the mean, σ/√N, units.
     pub mean_se: f64,

@@ -58,6 +58,15 @@ pub struct Geometry {
     pub sensors: Vec<Mount>,
 }
 
+/// Where the body origin of an array is put.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Origin {
+    /// At the centroid of the sensors used.
+    Centroid,
+    /// At this point of the array's frame, m.
+    At(Vector3<f64>),
+}
+
 /// The presets, with their default spacing (m).
 pub const PRESETS: &str = "grid4x4x2 (OpenShoe's 32 IMUs: 4×4 grid of 6.3 mm pitch on both faces, z = ±1 mm, \
 the lower face turned 180° about x), tetra (4 at the vertices of a regular tetrahedron, edge 0.05 m), \
@@ -266,6 +275,26 @@ impl Geometry {
             })
             .collect::<Result<Vec<_>>>()?;
         Ok(Geometry { sensors })
+    }
+
+    /// The sensors at `subset` (all of them with `None`) with the body origin moved to
+    /// `origin`, and, per sensor kept, its index in this array (its column `ax.k`).
+    pub fn arrange(
+        &self,
+        subset: Option<&[usize]>,
+        origin: Option<Origin>,
+    ) -> Result<(Geometry, Vec<usize>)> {
+        let ids: Vec<usize> = match subset {
+            Some(ids) => ids.to_vec(),
+            None => (0..self.len()).collect(),
+        };
+        let g = self.subset(&ids)?;
+        let g = match origin {
+            None => g,
+            Some(Origin::Centroid) => g.with_origin(&g.centroid()),
+            Some(Origin::At(p)) => g.with_origin(&p),
+        };
+        Ok((g, ids))
     }
 
     /// The largest distance of a sensor from the origin, m.

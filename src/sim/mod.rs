@@ -1,8 +1,8 @@
 //! Simulation: reference motions with exact ground truth, and the sensor error model.
 //!
-//! A [`Simulator`] walks a [`Motion`](motions::Motion) at the sample times of a
-//! [`SampleClock`](clock::SampleClock) and reads each true state through a
-//! [`SensorModel`](sensor::SensorModel). Every random choice comes from one seed,
+//! A [`Simulator`] walks a [`Motion`] at the sample times of a
+//! [`SampleClock`] and reads each true state through a
+//! [`SensorModel`]. Every random choice comes from one seed,
 //! in separate streams for the sensor noise, the clock and the motion.
 
 pub mod array;

@@ -1,6 +1,6 @@
 //! The sensor error model (thesis 3.2): a stateful [`SensorModel`] that turns the true
 //! specific force and rate into what an IMU with the parameters of
-//! [`SensorParams`](crate::sensor::SensorParams) reports.
+//! [`SensorParams`] reports.
 //!
 //! Each triad outputs V = S⁻¹A + O + b(t) + w, i.e. the thesis's A = S(V − O)
 //! (eq. 3.3) plus a drifting bias and white noise:
