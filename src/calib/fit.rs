@@ -187,7 +187,7 @@ pub fn detect(
     k: f64,
     opts: &FitOptions,
 ) -> Vec<Interval> {
-    let rate = (t.len() - 1) as f64 / (t[t.len() - 1] - t[0]).max(f64::MIN_POSITIVE);
+    let rate = crate::sensor::sample_rate(t).unwrap_or(1.0);
     let half = ((opts.window * rate / 2.0).round() as usize).max(1);
     let det = intervals::variance_norm(accel, half);
     let init = ((opts.init_static * rate) as usize).max(2);

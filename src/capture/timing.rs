@@ -94,8 +94,7 @@ impl Timing {
 
     /// Mean sample rate (Hz) over the whole capture.
     pub fn mean_rate(&self) -> Option<f64> {
-        let span = self.last_t - self.first_t;
-        (self.samples > 1 && span > 0.0).then(|| (self.samples - 1) as f64 / span)
+        crate::sensor::rate_over(self.samples as usize, self.last_t - self.first_t)
     }
 
     /// Samples whose time equalled the previous one.

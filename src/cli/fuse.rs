@@ -132,7 +132,8 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                     continue;
                 }
                 Some(t0) => {
-                    noise = Some(sensor_noise(&sigmas, &ids, 1.0 / (t - t0).max(1e-9)));
+                    let rate = crate::sensor::sample_rate(&[t0, t]).unwrap_or(1e9);
+                    noise = Some(sensor_noise(&sigmas, &ids, rate));
                 }
             }
         }

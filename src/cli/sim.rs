@@ -330,25 +330,11 @@ pub fn sensor_params(args: &Args) -> Result<SensorParams> {
     Ok(p)
 }
 
-fn parse_triple(text: &str, what: &str) -> Result<[f64; 3]> {
-    let v: Vec<f64> = text
-        .split(',')
-        .map(|s| s.trim().parse::<f64>())
-        .collect::<std::result::Result<_, _>>()
-        .map_err(|_| Error::usage(format!("{what} takes three numbers a,b,c, not {text:?}")))?;
-    match v.as_slice() {
-        [a, b, c] if v.iter().all(|x| x.is_finite()) => Ok([*a, *b, *c]),
-        _ => Err(Error::usage(format!(
-            "{what} takes three numbers a,b,c, not {text:?}"
-        ))),
-    }
-}
-
 /// Builds the motion from its arguments; `seed` drives the `multipos` orientations.
 pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<Box<dyn Motion>> {
     Ok(match motion {
         MotionArgs::Static { rpy, duration } => {
-            let [r, p, y] = parse_triple(rpy, "--rpy")?;
+            let [r, p, y] = super::parse::vec3(rpy, "--rpy", "three numbers a,b,c")?;
             Box::new(motions::StaticPose {
                 q: from_euler(r.to_radians(), p.to_radians(), y.to_radians()),
                 duration: positive(*duration, "--duration")?,

@@ -188,11 +188,7 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
 /// Process noise q maximising the innovation likelihood of `z` at times `t` for
 /// measurement variance `r` (golden-section search on log q over twenty decades).
 pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
-    let dt = if t.len() > 1 {
-        (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64
-    } else {
-        1.0
-    };
+    let dt = crate::sensor::mean_interval(t).unwrap_or(1.0);
     let center = match model {
         SignalModel::Rw => r / dt,
         SignalModel::Cv => r / dt.powi(3),

@@ -81,8 +81,7 @@ impl Rest {
 
     /// The sampling rate over the rest, Hz; `None` when its samples span no time.
     pub fn rate(&self) -> Option<f64> {
-        let span = self.duration();
-        (span > 0.0).then(|| (self.samples - 1) as f64 / span)
+        crate::sensor::rate_over(self.samples, self.duration())
     }
 
     /// Accelerometer white-noise σ per sample, the mean over the axes, m/s².

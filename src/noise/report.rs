@@ -126,11 +126,9 @@ impl Timing {
             n,
             duration,
             // (n − 1)/duration rather than 1/median: exact for evenly spaced stamps.
-            rate: rate.unwrap_or(if duration > 0.0 {
-                (n - 1) as f64 / duration
-            } else {
-                1.0 / median
-            }),
+            rate: rate
+                .or(crate::sensor::sample_rate(t))
+                .unwrap_or(1.0 / median),
             dt_median: median,
             dt_min: min,
             dt_max: max,

@@ -17,4 +17,4 @@ pub use params::{
     TriadParams,
 };
 pub use ranges::{AccelRange, GyroRange};
-pub use sample::{Sample, sample_rate};
+pub use sample::{Sample, mean_interval, rate_over, sample_rate};

@@ -34,7 +34,17 @@ impl Sample {
 /// assert_eq!(sample_rate(&[1.0]), None);
 /// ```
 pub fn sample_rate(t: &[f64]) -> Option<f64> {
-    let (first, last) = (t.first()?, t.last()?);
-    let span = last - first;
-    (t.len() > 1 && span > 0.0 && span.is_finite()).then(|| (t.len() - 1) as f64 / span)
+    rate_over(t.len(), t.last()? - t.first()?)
+}
+
+/// The mean rate of `count` samples spanning `span` seconds, Hz: (count − 1) / span;
+/// `None` for fewer than two samples or a span that is not a positive number.
+pub fn rate_over(count: usize, span: f64) -> Option<f64> {
+    (count > 1 && span > 0.0 && span.is_finite()).then(|| (count - 1) as f64 / span)
+}
+
+/// The mean sample interval of increasing times `t`, s: (t_last − t_first) / (n − 1).
+pub fn mean_interval(t: &[f64]) -> Option<f64> {
+    let span = t.last()? - t.first()?;
+    (t.len() > 1 && span > 0.0 && span.is_finite()).then(|| span / (t.len() - 1) as f64)
 }

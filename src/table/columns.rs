@@ -1,8 +1,9 @@
 //! Whole columns in memory, for the tools that need the whole series (noise, smoothing).
 
-use std::io::{BufRead, BufReader, Cursor, Read};
+use std::io::{BufReader, Cursor, Read};
 
 use super::fastload::{Plan, load_columns};
+use super::header;
 
 use super::reader::{ReadOptions, TableReader};
 use crate::error::{Error, Result};
@@ -58,43 +59,18 @@ pub fn load_selected(
     select: impl FnOnce(&[String]) -> Result<Vec<String>>,
 ) -> Result<(Vec<String>, Vec<Vec<f64>>, u64)> {
     let mut buffered = BufReader::with_capacity(1 << 16, input);
-    let mut consumed: Vec<u8> = Vec::new();
-    let mut header = Vec::new();
-    let mut header_line = 0u64;
-    loop {
-        header.clear();
-        let n = buffered
-            .read_until(b'\n', &mut header)
-            .map_err(|e| Error::io("reading input", e))?;
-        if n == 0 {
-            return Err(Error::input("empty input: expected a CSV header line"));
-        }
-        header_line += 1;
-        consumed.extend_from_slice(&header);
-        let blank = header.iter().all(|b| b.is_ascii_whitespace());
-        if !blank && header.first() != Some(&b'#') {
-            break;
-        }
-    }
+    let Some((header, skipped)) = header::first_line(&mut buffered, false)? else {
+        return Err(Error::input("empty input: expected a CSV header line"));
+    };
+    let header_line = skipped + 1;
     let comma = header.contains(&b',') || !(header.contains(&b';') || header.contains(&b'\t'));
     if !comma || header.contains(&b'"') {
-        let (names, data) = load_streaming(Cursor::new(consumed).chain(buffered), select)?;
+        let replay = Cursor::new(header).chain(buffered);
+        let (names, data) = load_streaming(replay, skipped, select)?;
         return Ok((names, data, header_line));
     }
-    let text = String::from_utf8_lossy(&header);
-    let headers: Vec<String> = text
-        .trim_end_matches(['\n', '\r'])
-        .split(',')
-        .enumerate()
-        .map(|(i, h)| {
-            if i == 0 {
-                h.trim().trim_start_matches('#').trim()
-            } else {
-                h.trim()
-            }
-            .to_string()
-        })
-        .collect();
+    // The line end is trimmed with the last name.
+    let headers = header::names(header.split(|&b| b == b','));
     let names = select(&headers)?;
     let mut slots = vec![None; headers.len()];
     let mut missing = Vec::new();
@@ -151,9 +127,10 @@ fn finish(t: Vec<f64>, names: Vec<String>, data: Vec<Vec<f64>>) -> Result<Series
 /// The same as [`load_selected`] through the streaming reader (any delimiter, quoted headers).
 fn load_streaming(
     input: impl Read,
+    skipped: u64,
     select: impl FnOnce(&[String]) -> Result<Vec<String>>,
 ) -> Result<(Vec<String>, Vec<Vec<f64>>)> {
-    let mut r = TableReader::new(input, &ReadOptions::default())?;
+    let mut r = TableReader::new(input, &ReadOptions::default())?.skipping(skipped);
     let names = select(r.headers())?;
     let wanted: Vec<&str> = names.iter().map(String::as_str).collect();
     let idx = r.require(&wanted)?;
@@ -202,7 +179,7 @@ mod tests {
         let text = big_table(300_000, None);
         let names = vec!["gz".to_string(), "ax".to_string()];
         let fast = load(text.as_bytes(), Some(&names)).unwrap();
-        let (_, slow) = load_streaming(text.as_bytes(), |_| {
+        let (_, slow) = load_streaming(text.as_bytes(), 0, |_| {
             Ok(vec!["t".into(), "gz".into(), "ax".into()])
         })
         .unwrap();

@@ -9,6 +9,7 @@ pub mod fastload;
 pub mod layout;
 pub mod filter;
 pub mod number;
+pub mod header;
 mod reader;
 mod whitespace;
 mod writer;

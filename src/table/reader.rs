@@ -1,9 +1,10 @@
 //! Streaming CSV reader: header lookup by name, typed f64 fields, error positions.
 
-use std::io::{BufRead, BufReader, Cursor, Read};
+use std::io::{BufReader, Cursor, Read};
 
 use csv::ByteRecord;
 
+use super::header;
 use super::number::parse_f64;
 use super::whitespace::WhitespaceToComma;
 use crate::error::{Error, NameList, Result};
@@ -48,26 +49,13 @@ impl<'a> TableReader<'a> {
     /// Empty input is an error naming what was expected.
     pub fn new(input: impl Read + 'a, opts: &ReadOptions) -> Result<Self> {
         let mut buffered = BufReader::with_capacity(1 << 16, input);
-        let mut first = Vec::new();
-        let mut skipped_lines = 0u64;
-        loop {
-            first.clear();
-            let n = buffered
-                .read_until(b'\n', &mut first)
-                .map_err(|e| Error::io("reading input", e))?;
-            if n == 0 {
-                return Err(Error::input(match &opts.names {
-                    None => "empty input: expected a CSV header line".to_string(),
-                    Some(_) => "empty input: no data rows".to_string(),
-                }));
-            }
-            let is_comment = first.first() == Some(&b'#') && !opts.keep_comments;
-            let is_blank = first.iter().all(|b| b.is_ascii_whitespace());
-            if !is_comment && !is_blank {
-                break;
-            }
-            skipped_lines += 1;
-        }
+        let Some((first, skipped_lines)) = header::first_line(&mut buffered, opts.keep_comments)?
+        else {
+            return Err(Error::input(match &opts.names {
+                None => "empty input: expected a CSV header line".to_string(),
+                Some(_) => "empty input: no data rows".to_string(),
+            }));
+        };
         let delimiter = match opts.delimiter {
             Delimiter::Auto => detect_delimiter(&first),
             d => d,
@@ -88,18 +76,7 @@ impl<'a> TableReader<'a> {
                 let h = csv
                     .byte_headers()
                     .map_err(|e| csv_error(e, skipped_lines))?;
-                h.iter()
-                    .enumerate()
-                    .map(|(i, f)| {
-                        let s = String::from_utf8_lossy(f);
-                        let s = s.trim();
-                        if i == 0 {
-                            s.trim_start_matches('#').trim().to_string()
-                        } else {
-                            s.to_string()
-                        }
-                    })
-                    .collect()
+                header::names(h.iter())
             }
         };
         Ok(TableReader {
@@ -109,6 +86,13 @@ impl<'a> TableReader<'a> {
             skipped_lines,
             rows: 0,
         })
+    }
+
+    /// Counts `lines` more before the header than this reader saw (a caller that read
+    /// them itself), so that line numbers in errors stay those of the whole input.
+    pub fn skipping(mut self, lines: u64) -> Self {
+        self.skipped_lines += lines;
+        self
     }
 
     /// Column names in input order.

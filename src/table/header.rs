@@ -1,0 +1,45 @@
+//! Finding and reading a table's header, the same way for every reader.
+
+use std::io::BufRead;
+
+use crate::error::{Error, Result};
+
+/// The first line of `input` that is neither blank nor (unless `keep_comments`) a `#`
+/// comment, with its line end, and the number of lines skipped before it; `None` at
+/// the end of the input.
+pub fn first_line(input: &mut impl BufRead, keep_comments: bool) -> Result<Option<(Vec<u8>, u64)>> {
+    let mut line = Vec::new();
+    let mut skipped = 0u64;
+    loop {
+        line.clear();
+        let n = input
+            .read_until(b'\n', &mut line)
+            .map_err(|e| Error::io("reading input", e))?;
+        if n == 0 {
+            return Ok(None);
+        }
+        let comment = line.first() == Some(&b'#') && !keep_comments;
+        let blank = line.iter().all(|b| b.is_ascii_whitespace());
+        if !comment && !blank {
+            return Ok(Some((line, skipped)));
+        }
+        skipped += 1;
+    }
+}
+
+/// Column names from header fields: trimmed, and a leading `#` removed from the first
+/// (EuRoC writes `#timestamp [ns]`).
+pub fn names<'f>(fields: impl Iterator<Item = &'f [u8]>) -> Vec<String> {
+    fields
+        .enumerate()
+        .map(|(i, f)| {
+            let s = String::from_utf8_lossy(f);
+            let s = s.trim();
+            if i == 0 {
+                s.trim_start_matches('#').trim().to_string()
+            } else {
+                s.to_string()
+            }
+        })
+        .collect()
+}
