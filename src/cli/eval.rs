@@ -28,7 +28,9 @@ Examples:
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
-    /// The truth: t,px,py,pz, and qw,qx,qy,qz when it has them (e.g. imu-sim --truth).
+    // The help text is also this field's rustdoc, where brackets are links.
+    #[allow(rustdoc::broken_intra_doc_links)]
+    /// The truth: t,px,py,pz[,qw,qx,qy,qz] (e.g. imu-sim --truth).
     pub truth: PathBuf,
     /// The estimate (default: standard input).
     pub estimate: Option<PathBuf>,

@@ -47,12 +47,14 @@ pub enum SimFormat {
 /// What `imu-sim` simulates: one sensor on a motion, or an array of them.
 #[derive(Debug, Clone, Subcommand)]
 pub enum SimCommand {
-    /// The Single(MotionArgs), options.
+    /// One sensor on a motion.
     #[command(flatten)]
     Single(MotionArgs),
+    // The help text is also this variant's rustdoc, which reads <k> as a tag.
+    #[allow(rustdoc::invalid_html_tags)]
     /// An IMU array on a rigid body: every sensor of --geometry on the motion that
     /// follows, each with its own error draw; one wide table ax.0…gz.(N−1) (DESIGN's
-    /// `<col>.<k>`), the truth for the body origin. Sampled at the nominal rate (no jitter).
+    /// <col>.<k>), the truth for the body origin. Sampled at the nominal rate (no jitter).
     Array {
         /// The array.
         #[command(flatten)]
