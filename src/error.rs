@@ -48,6 +48,16 @@ pub enum Error {
         /// The columns the input has.
         found: Vec<String>,
     },
+    /// A figure whose columns the table does not have.
+    #[error("a {figure} figure needs column{} {}; the input has {}", if .missing.len() > 1 { "s" } else { "" }, NameList(.missing), NameList(.found))]
+    FigureColumns {
+        /// The figure's kind.
+        figure: String,
+        /// The columns missing.
+        missing: Vec<String>,
+        /// The columns the table has.
+        found: Vec<String>,
+    },
     /// A calibration that cannot be fitted from what was recorded.
     #[error(transparent)]
     Calib(#[from] crate::calib::Error),

@@ -16,6 +16,7 @@ use crate::error::{Error, Result};
 use crate::nav::rest::Rest;
 use crate::schema;
 use crate::sensor::Sample;
+use crate::table::imu::ImuColumns;
 use crate::table::layout::Layout;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
@@ -191,7 +192,7 @@ type Head = Vec<(Sample, ByteRecord)>;
 fn start<P>(
     plan: &Plan,
     r: &mut TableReader,
-    cols: &[usize],
+    cols: &ImuColumns,
 ) -> Result<(Head, Labeller<P>)> {
     let mut head: Vec<(Sample, ByteRecord)> = Vec::new();
     while let Some(s) = read_sample(r, cols)? {
@@ -224,24 +225,18 @@ fn start<P>(
     Ok((head, labeller))
 }
 
-fn read_sample(r: &mut TableReader, cols: &[usize]) -> Result<Option<Sample>> {
+fn read_sample(r: &mut TableReader, cols: &ImuColumns) -> Result<Option<Sample>> {
     if !r.read()? {
         return Ok(None);
     }
-    let mut v = [0.0; 7];
-    for (k, &i) in cols.iter().enumerate() {
-        v[k] = r.f64(i)?;
-    }
-    Ok(Some(Sample::from_row(v[0], [v[1], v[2], v[3], v[4], v[5], v[6]])))
+    cols.sample(r).map(Some)
 }
 
 /// Runs `imu-detect`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
     let plan = Plan::try_from(args)?;
     let mut r = TableReader::new(input, &ReadOptions::default())?;
-    let mut wanted = vec![schema::T];
-    wanted.extend(schema::IMU6);
-    let cols = r.require(&wanted)?;
+    let cols = ImuColumns::locate(&r)?;
     if let Some(truth) = &args.tune {
         let plan = Plan {
             config: Config {
@@ -354,7 +349,7 @@ fn write_event<W: Write>(w: &mut TableWriter<W>, e: &Event) -> Result<()> {
 fn tune(
     plan: &Plan,
     r: &mut TableReader,
-    cols: &[usize],
+    cols: &ImuColumns,
     truth_path: &Path,
     out: &mut dyn Write,
 ) -> Result<()> {

@@ -12,7 +12,8 @@ use crate::calib::file::CalibFile;
 use crate::error::{Error, NameList, Result};
 use crate::est::block::{BlockEstimator, Column, LinearModel};
 use crate::est::crlb::{CrlbReport, column_bound};
-use crate::est::filtering::{KalmanEstimator, Setup, smooth_column};
+use crate::est::Estimator;
+use crate::est::filtering::{KalmanEstimator, RtsEstimator, Setup};
 use crate::est::kalman::SignalModel;
 use crate::schema;
 use crate::table::{ReadOptions, TableReader, TableWriter};
@@ -255,7 +256,13 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         }
         w.end_row()
     };
-    match linear {
+    let setup = Setup {
+        signal: args.signal,
+        q: args.q,
+        fit_window: args.fit_window,
+    };
+    let sigmas: Vec<Option<f64>> = targets.iter().map(|t| t.sigma).collect();
+    let mut est: Box<dyn Estimator<ByteRecord>> = match linear {
         Some(model) => {
             let columns: Vec<Column> = targets
                 .iter()
@@ -264,91 +271,34 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                     sigma: t.sigma,
                 })
                 .collect();
-            let mut est = BlockEstimator::new(model, &columns);
-            while let Some(t) = rows.next(&mut r)? {
-                est.push(t, &rows.values, r.record().clone());
-                drain_block(&mut est, &mut write)?;
-            }
-            est.finish();
-            drain_block(&mut est, &mut write)?;
+            Box::new(BlockEstimator::new(model, &columns))
         }
-        None => {
-            let setup = Setup {
-                signal: args.signal,
-                q: args.q,
-                fit_window: args.fit_window,
-            };
-            let sigmas: Vec<Option<f64>> = targets.iter().map(|t| t.sigma).collect();
-            if args.model == Model::Rts {
-                smooth_all(&setup, &sigmas, &mut rows, &mut r, &mut write)?;
-            } else {
-                let mut kf = KalmanEstimator::new(setup, &sigmas);
-                while let Some(t) = rows.next(&mut r)? {
-                    kf.push(t, &rows.values, r.record().clone());
-                    drain_kalman(&mut kf, &mut write)?;
-                }
-                kf.finish();
-                drain_kalman(&mut kf, &mut write)?;
-            }
-        }
+        None if args.model == Model::Rts => Box::new(RtsEstimator::new(setup, &sigmas)),
+        None => Box::new(KalmanEstimator::new(setup, &sigmas)),
+    };
+    while let Some(t) = rows.next(&mut r)? {
+        est.push(t, &rows.values, r.record().clone());
+        drain(est.as_mut(), &mut write)?;
     }
-    Ok(())
+    est.finish();
+    drain(est.as_mut(), &mut write)
 }
 
-type Write3<'a> = dyn FnMut(ByteRecord, &[f64], &[f64]) -> Result<()> + 'a;
+/// What writes one estimated row.
+type RowWriter<'a> = dyn FnMut(ByteRecord, &[f64], &[f64]) -> Result<()> + 'a;
 
-fn drain_block(est: &mut BlockEstimator<ByteRecord>, write: &mut Write3) -> Result<()> {
-    let mut result = Ok(());
-    est.drain(|p, e, s| {
-        if result.is_ok() {
-            result = write(p, e, s);
-        }
-    });
-    result
-}
-
-fn drain_kalman(kf: &mut KalmanEstimator<ByteRecord>, write: &mut Write3) -> Result<()> {
-    let mut result = Ok(());
-    kf.drain(|p, e, s| {
-        if result.is_ok() {
-            result = write(p, e, s);
-        }
-    });
-    result
-}
-
-/// The RTS smoother over the whole record (held in memory).
-fn smooth_all(
-    setup: &Setup,
-    sigmas: &[Option<f64>],
-    rows: &mut Rows,
-    r: &mut TableReader,
-    write: &mut Write3,
+/// Writes every row the estimator has ready; stops at the first failed write.
+fn drain(
+    est: &mut dyn Estimator<ByteRecord>,
+    write: &mut RowWriter,
 ) -> Result<()> {
-    let mut t = Vec::new();
-    let mut z: Vec<Vec<f64>> = vec![Vec::new(); sigmas.len()];
-    let mut records = Vec::new();
-    while let Some(ti) = rows.next(r)? {
-        t.push(ti);
-        for (k, v) in rows.values.iter().enumerate() {
-            z[k].push(*v);
+    let mut result = Ok(());
+    est.drain(&mut |p, e, s| {
+        if result.is_ok() {
+            result = write(p, e, s);
         }
-        records.push(r.record().clone());
-    }
-    let smoothed: Vec<Vec<(f64, f64)>> = sigmas
-        .iter()
-        .zip(&z)
-        .map(|(s, zk)| smooth_column(setup, *s, &t, zk))
-        .collect();
-    let mut est = vec![0.0; sigmas.len()];
-    let mut sd = vec![0.0; sigmas.len()];
-    for (i, record) in records.into_iter().enumerate() {
-        for k in 0..sigmas.len() {
-            (est[k], sd[k]) = smoothed[k][i];
-        }
-        write(record, &est, &sd)?;
-    }
-    Ok(())
+    });
+    result
 }
 
 /// Reads the rows: time checked to increase, the targets' values, calibrated.

@@ -116,6 +116,16 @@ pub fn describe(e: &Error) -> String {
             "{n} rotations between static intervals: --gyro-model full needs several, about every axis"
         ),
         Error::Capture(c) => capture_message(c),
+        Error::FigureColumns {
+            figure,
+            missing,
+            found,
+        } => format!(
+            "--plot {figure} needs column{} {}; the input has {}",
+            if missing.len() > 1 { "s" } else { "" },
+            crate::error::NameList(missing),
+            crate::error::NameList(found)
+        ),
         other => other.to_string(),
     }
 }
@@ -222,12 +232,7 @@ pub struct NoiseArgs {
 }
 
 /// σ per sample from [`NoiseArgs`]: given values first, then the noise report.
-#[derive(Debug, Clone, Default)]
-pub struct Sigmas {
-    accel: Option<f64>,
-    gyro: Option<f64>,
-    report: Option<crate::noise::NoiseReport>,
-}
+pub type Sigmas = crate::noise::levels::NoiseLevels;
 
 impl NoiseArgs {
     /// Checks the given σ and reads the report, if any.
@@ -242,45 +247,7 @@ impl NoiseArgs {
             }
         }
         let report = self.noise.as_deref().map(read_noise_report).transpose()?;
-        Ok(Sigmas {
-            accel: self.sigma_a,
-            gyro: self.sigma_g,
-            report,
-        })
-    }
-}
-
-impl Sigmas {
-    /// σ of one column (`ax`, `gz_raw`, …): the given accelerometer or gyroscope σ,
-    /// else the report's white density × √rate (its std when it has no density).
-    pub fn column(&self, name: &str) -> Option<f64> {
-        let given = match name.chars().next() {
-            Some('a') => self.accel,
-            Some('g') => self.gyro,
-            _ => None,
-        };
-        given.or_else(|| self.report.as_ref()?.white_sigma(name))
-    }
-
-    /// The mean σ of a triad (`a` for ax, ay, az; `g` for gx, gy, gz), if known.
-    pub fn triad(&self, prefix: char) -> Option<f64> {
-        self.sensor_triad(prefix, None)
-    }
-
-    /// The mean σ of a triad of sensor `k` of an array (`ax.k` …), or of the single
-    /// sensor with `None`.
-    pub fn sensor_triad(&self, prefix: char, k: Option<usize>) -> Option<f64> {
-        let suffix = k.map_or(String::new(), |k| format!(".{k}"));
-        let v: Vec<f64> = ["x", "y", "z"]
-            .iter()
-            .filter_map(|a| self.column(&format!("{prefix}{a}{suffix}")))
-            .collect();
-        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
-    }
-
-    /// True when neither a σ nor a report was given.
-    pub fn is_empty(&self) -> bool {
-        self.accel.is_none() && self.gyro.is_none() && self.report.is_none()
+        Ok(Sigmas::new(self.sigma_a, self.sigma_g, report))
     }
 }
 

@@ -3,12 +3,12 @@
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use clap::{Parser, ValueEnum};
+use clap::Parser;
 
 use super::Tool;
-use crate::error::{Error, NameList, Result};
+use crate::error::{Error, Result};
+use crate::plot::select::{Kind, Selection, columns_for};
 use crate::plot::{self, Column, Figure, Lines, NoiseFigure};
-use crate::schema;
 use crate::table::columns::load_selected;
 
 const NAME: &str = "imu-svg";
@@ -25,30 +25,6 @@ Examples:
   imu-noise hist static.csv | imu-svg --plot hist > hist.svg
   imu-noise acf static.csv | imu-svg --plot acf > acf.svg
   imu-noise allan --fit static.csv | imu-svg --plot allan > allan.svg";
-
-/// The kinds of figure.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Kind {
-    /// Trajectory in the horizontal plane (px, py).
-    Xy,
-    /// Trajectory in the x–z plane (px, pz).
-    Xz,
-    /// Trajectory in the y–z plane (py, pz).
-    Yz,
-    /// Columns against t.
-    Time,
-    /// `imu-noise hist` output: bars and the fitted normal.
-    Hist,
-    /// `imu-noise acf` output, with the ±1.96/√N band.
-    Acf,
-    /// `imu-noise psd` output, log–log.
-    Psd,
-    /// `imu-noise allan` output, log–log, with bounds and fitted lines when present.
-    Allan,
-    /// Any table, log–log: the first column against the others (or --columns), e.g.
-    /// `imu-design --sweep n`.
-    Loglog,
-}
 
 /// Draw any imukit CSV as a clean SVG on stdout.
 ///
@@ -125,128 +101,12 @@ impl Table {
     }
 }
 
-fn need(kind: Kind, wanted: &[&str], headers: &[String]) -> Result<()> {
-    let missing: Vec<String> = wanted
-        .iter()
-        .filter(|w| !headers.iter().any(|h| h == *w))
-        .map(|w| w.to_string())
-        .collect();
-    if missing.is_empty() {
-        return Ok(());
-    }
-    Err(Error::input(format!(
-        "--plot {} needs column{} {}; the input has {}",
-        format!("{kind:?}").to_lowercase(),
-        if missing.len() > 1 { "s" } else { "" },
-        NameList(&missing),
-        NameList(headers)
-    )))
-}
-
-/// The columns a figure reads from a header.
-fn select(args: &Args, kind: Kind, headers: &[String]) -> Result<Vec<String>> {
-    let has = |n: &str| headers.iter().any(|h| h == n);
-    let with_prefix = |p: &str| -> Vec<String> {
-        headers
-            .iter()
-            .filter_map(|h| h.strip_prefix(p))
-            .filter(|c| !c.ends_with("_lo") && !c.ends_with("_hi"))
-            .map(str::to_string)
-            .filter(|c| args.columns.as_ref().is_none_or(|w| w.contains(c)))
-            .collect()
-    };
-    let axes = |a: &str, b: &str| -> Result<Vec<String>> {
-        need(kind, &[a, b], headers)?;
-        Ok(vec![a.into(), b.into()])
-    };
-    let wanted: Vec<String> = match kind {
-        Kind::Xy => axes("px", "py")?,
-        Kind::Xz => axes("px", "pz")?,
-        Kind::Yz => axes("py", "pz")?,
-        Kind::Time => {
-            need(kind, &["t"], headers)?;
-            let cols = match &args.columns {
-                Some(c) => c.clone(),
-                None => {
-                    let imu: Vec<String> = schema::IMU6
-                        .iter()
-                        .filter(|c| has(c))
-                        .map(|c| c.to_string())
-                        .collect();
-                    if imu.is_empty() {
-                        headers.iter().filter(|h| *h != "t").cloned().collect()
-                    } else {
-                        imu
-                    }
-                }
-            };
-            let mut w = vec!["t".to_string()];
-            w.extend(cols);
-            if let Some(s) = &args.shade {
-                w.push(s.clone());
-            }
-            let refs: Vec<&str> = w.iter().map(String::as_str).collect();
-            need(kind, &refs, headers)?;
-            w
-        }
-        Kind::Hist => {
-            let cols = with_prefix("count_");
-            if cols.is_empty() {
-                need(kind, &["x_<col>", "count_<col>", "gauss_<col>"], headers)?;
-            }
-            cols.iter()
-                .flat_map(|c| [format!("x_{c}"), format!("count_{c}"), format!("gauss_{c}")])
-                .collect()
-        }
-        Kind::Loglog => {
-            let first = headers
-                .first()
-                .cloned()
-                .ok_or_else(|| Error::input("a table without columns"))?;
-            let mut w = vec![first.clone()];
-            match &args.columns {
-                Some(c) => w.extend(c.iter().filter(|c| **c != first).cloned()),
-                None => w.extend(headers.iter().skip(1).cloned()),
-            }
-            let refs: Vec<&str> = w.iter().map(String::as_str).collect();
-            need(kind, &refs, headers)?;
-            w
-        }
-        Kind::Acf | Kind::Psd | Kind::Allan => {
-            let (x, prefix) = match kind {
-                Kind::Acf => ("lag", "acf_"),
-                Kind::Psd => ("f", "psd_"),
-                _ => ("tau", "adev_"),
-            };
-            let cols = with_prefix(prefix);
-            if cols.is_empty() {
-                need(kind, &[x, &format!("{prefix}<col>")], headers)?;
-            }
-            need(kind, &[x], headers)?;
-            let mut w = vec![x.to_string()];
-            for c in &cols {
-                w.push(format!("{prefix}{c}"));
-                for extra in [
-                    format!("{prefix}{c}_lo"),
-                    format!("{prefix}{c}_hi"),
-                    format!("fit_{c}"),
-                ] {
-                    if has(&extra) {
-                        w.push(extra);
-                    }
-                }
-            }
-            if kind == Kind::Acf && has("band") {
-                w.push("band".into());
-            }
-            w
-        }
-    };
-    Ok(wanted)
-}
-
 fn read_table(args: &Args, kind: Kind, input: impl Read) -> Result<Table> {
-    let (names, data, _) = load_selected(input, |h| select(args, kind, h))?;
+    let wanted = Selection {
+        columns: args.columns.as_deref(),
+        shade: args.shade.as_deref(),
+    };
+    let (names, data, _) = load_selected(input, |h| columns_for(kind, h, &wanted))?;
     if data.first().is_none_or(Vec::is_empty) {
         return Err(Error::input("no data rows after the header"));
     }

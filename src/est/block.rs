@@ -106,6 +106,20 @@ pub struct BlockEstimator<P> {
     eof: bool,
 }
 
+impl<P> super::Estimator<P> for BlockEstimator<P> {
+    fn push(&mut self, t: f64, values: &[f64], payload: P) {
+        BlockEstimator::push(self, t, values, payload)
+    }
+
+    fn finish(&mut self) {
+        BlockEstimator::finish(self)
+    }
+
+    fn drain(&mut self, f: &mut super::Sink<P>) {
+        BlockEstimator::drain(self, f)
+    }
+}
+
 impl<P> BlockEstimator<P> {
     /// An estimator of `columns` (n at least the model's [`min_samples`](LinearModel::min_samples);
     /// smaller n are raised to it).
@@ -174,7 +188,7 @@ impl<P> BlockEstimator<P> {
         }
     }
 
-    fn row(&mut self, abs: usize) -> &mut Slot<P> {
+    fn row_at(&mut self, abs: usize) -> &mut Slot<P> {
         &mut self.rows[abs - self.base]
     }
 
@@ -186,7 +200,7 @@ impl<P> BlockEstimator<P> {
             match self.model {
                 LinearModel::Point => {
                     for i in self.next.max(self.base)..self.read {
-                        let row = self.row(i);
+                        let row = self.row_at(i);
                         if !row.done[k] {
                             row.est[k] = row.values[k];
                             row.sd[k] = col.sigma.unwrap_or(f64::NAN);
@@ -208,7 +222,7 @@ impl<P> BlockEstimator<P> {
                     let left = (col.n - 1) / 2;
                     let right = col.n - 1 - left;
                     for i in self.next..self.read {
-                        if self.row(i).done[k] {
+                        if self.row_at(i).done[k] {
                             continue;
                         }
                         // The window needs n rows: at the start more than i + right.

@@ -126,6 +126,78 @@ impl<P> KalmanEstimator<P> {
     }
 }
 
+impl<P> super::Estimator<P> for KalmanEstimator<P> {
+    fn push(&mut self, t: f64, values: &[f64], payload: P) {
+        KalmanEstimator::push(self, t, values, payload)
+    }
+
+    fn finish(&mut self) {
+        KalmanEstimator::finish(self)
+    }
+
+    fn drain(&mut self, f: &mut super::Sink<P>) {
+        KalmanEstimator::drain(self, f)
+    }
+}
+
+/// The RTS smoother per column over the whole record: it holds every row, and hands
+/// them out after [`finish`](super::Estimator::finish).
+pub struct RtsEstimator<P> {
+    setup: Setup,
+    sigmas: Vec<Option<f64>>,
+    t: Vec<f64>,
+    z: Vec<Vec<f64>>,
+    payloads: Vec<P>,
+    smoothed: Vec<Vec<(f64, f64)>>,
+}
+
+impl<P> RtsEstimator<P> {
+    /// A smoother per column, with its σ per sample when known.
+    pub fn new(setup: Setup, sigmas: &[Option<f64>]) -> RtsEstimator<P> {
+        RtsEstimator {
+            setup,
+            sigmas: sigmas.to_vec(),
+            t: Vec::new(),
+            z: vec![Vec::new(); sigmas.len()],
+            payloads: Vec::new(),
+            smoothed: Vec::new(),
+        }
+    }
+}
+
+impl<P> super::Estimator<P> for RtsEstimator<P> {
+    fn push(&mut self, t: f64, values: &[f64], payload: P) {
+        self.t.push(t);
+        for (z, v) in self.z.iter_mut().zip(values) {
+            z.push(*v);
+        }
+        self.payloads.push(payload);
+    }
+
+    fn finish(&mut self) {
+        self.smoothed = self
+            .sigmas
+            .iter()
+            .zip(&self.z)
+            .map(|(s, z)| smooth_column(&self.setup, *s, &self.t, z))
+            .collect();
+    }
+
+    fn drain(&mut self, f: &mut super::Sink<P>) {
+        if self.smoothed.len() != self.sigmas.len() {
+            return;
+        }
+        let k = self.sigmas.len();
+        let (mut est, mut sd) = (vec![0.0; k], vec![0.0; k]);
+        for (i, p) in std::mem::take(&mut self.payloads).into_iter().enumerate() {
+            for c in 0..k {
+                (est[c], sd[c]) = self.smoothed[c][i];
+            }
+            f(p, &est, &sd);
+        }
+    }
+}
+
 /// The RTS-smoothed estimates of one column over a whole record: per sample, the
 /// value and its standard deviation.
 pub fn smooth_column(setup: &Setup, sigma: Option<f64>, t: &[f64], z: &[f64]) -> Vec<(f64, f64)> {

@@ -7,3 +7,17 @@ pub mod crlb;
 pub mod filtering;
 pub mod kalman;
 pub mod poly;
+
+/// A streaming estimator of several columns: rows in (time, one value per column, and
+/// the caller's payload), estimates out in the same order once they are known.
+pub trait Estimator<P> {
+    /// Takes the next row (time in s, increasing).
+    fn push(&mut self, t: f64, values: &[f64], payload: P);
+    /// Ends the input.
+    fn finish(&mut self);
+    /// Hands out every row whose estimates are known: payload, estimates, their σ.
+    fn drain(&mut self, f: &mut Sink<P>);
+}
+
+/// What receives an estimator's rows: the payload, the estimates and their σ.
+pub type Sink<'a, P> = dyn FnMut(P, &[f64], &[f64]) + 'a;

@@ -6,6 +6,7 @@ pub mod acf;
 pub mod allan;
 pub mod hist;
 pub mod kalibr;
+pub mod levels;
 pub mod moments;
 pub mod normality;
 pub mod psd;

@@ -4,6 +4,7 @@
 
 pub mod decimate;
 mod lines;
+pub mod select;
 mod series;
 mod trajectory;
 

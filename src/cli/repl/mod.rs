@@ -5,6 +5,7 @@
 //! writes the bytes the same pipeline of binaries writes in a shell.
 
 mod complete;
+mod show;
 pub mod line;
 pub mod tools;
 
@@ -17,7 +18,7 @@ use clap::Parser;
 
 use super::Tool;
 use crate::error::{Error, Result};
-use crate::table::{ReadOptions, TableReader};
+use show::{help, numbers, shape, show};
 
 const NAME: &str = "imu";
 
@@ -385,105 +386,6 @@ impl Session {
         w.flush()?;
         Ok(w.get_mut().clone())
     }
-}
-
-/// The numbers of a result, as written: a JSON object's numeric fields in order, or
-/// the row count.
-fn numbers(out: &[u8]) -> Vec<(String, String)> {
-    match serde_json::from_slice::<serde_json::Value>(out) {
-        Ok(serde_json::Value::Object(map)) => {
-            let mut v: Vec<(String, String)> = map
-                .iter()
-                .filter(|(_, x)| x.is_number())
-                .map(|(k, x)| (k.clone(), x.to_string()))
-                .collect();
-            // imu-eval's headline numbers first.
-            let rank = |k: &str| {
-                ["rmse", "final_error", "max_error", "final_error_pct"]
-                    .iter()
-                    .position(|x| *x == k)
-                    .unwrap_or(99)
-            };
-            v.sort_by_key(|(k, _)| rank(k));
-            v
-        }
-        _ => vec![("rows".to_string(), shape(out).0.to_string())],
-    }
-}
-
-/// Rows (lines after the header) and columns of a CSV table.
-fn shape(data: &[u8]) -> (usize, usize) {
-    let mut lines = data
-        .split(|&b| b == b'\n')
-        .filter(|l| !l.is_empty() && l[0] != b'#');
-    let cols = lines
-        .next()
-        .map_or(0, |h| h.iter().filter(|&&b| b == b',').count() + 1);
-    (lines.count(), cols)
-}
-
-/// The first `n` rows and a per-column summary with units.
-fn show(data: &[u8], n: usize) -> Result<String> {
-    let text = String::from_utf8_lossy(data);
-    let mut s = String::new();
-    for l in text.lines().filter(|l| !l.starts_with('#')).take(n + 1) {
-        s.push_str(l);
-        s.push('\n');
-    }
-    let mut r = TableReader::new(data, &ReadOptions::default())?;
-    let names = r.headers().to_vec();
-    let mut stats = vec![(f64::INFINITY, f64::NEG_INFINITY, 0.0f64, 0usize); names.len()];
-    while r.read()? {
-        for (i, st) in stats.iter_mut().enumerate() {
-            if let Ok(v) = r.f64(i) {
-                st.0 = st.0.min(v);
-                st.1 = st.1.max(v);
-                st.2 += v;
-                st.3 += 1;
-            }
-        }
-    }
-    s.push_str(&format!(
-        "{} rows\n{:<12} {:>8} {:>14} {:>14} {:>14}\n",
-        r.rows(),
-        "column",
-        "unit",
-        "min",
-        "mean",
-        "max"
-    ));
-    for (name, st) in names.iter().zip(&stats) {
-        let unit = crate::schema::unit_of(name).unwrap_or("");
-        if st.3 == 0 {
-            s.push_str(&format!("{name:<12} {unit:>8} {:>14}\n", "(text)"));
-        } else {
-            s.push_str(&format!(
-                "{name:<12} {unit:>8} {:>14.6e} {:>14.6e} {:>14.6e}\n",
-                st.0,
-                st.2 / st.3 as f64,
-                st.1
-            ));
-        }
-    }
-    Ok(s)
-}
-
-fn help(topic: &str) -> Result<String> {
-    if topic.is_empty() {
-        let mut s = String::from("Commands:\n");
-        for (_, text) in COMMANDS {
-            s.push_str(&format!("  {text}\n"));
-        }
-        s.push_str("Tools (help TOOL for its flags):\n ");
-        for t in tools::all() {
-            s.push_str(&format!(" {}", t.name));
-        }
-        s.push('\n');
-        return Ok(s);
-    }
-    let tool = tools::find(topic)
-        .ok_or_else(|| Error::usage(format!("no tool {topic:?} (`help` lists them)")))?;
-    Ok((tool.command)().render_long_help().to_string())
 }
 
 /// Runs commands from `input` without prompts; returns how many failed. Errors go to

@@ -13,12 +13,16 @@ use crate::error::{Error, Result};
 use crate::nav::navigator::{self, Aided, Navigator};
 use crate::nav::rest::Rest;
 use crate::nav::smooth::smooth;
-use crate::nav::strapdown::{Method, State};
+use crate::nav::strapdown::Method;
 use crate::nav::zupt::Sample;
 use crate::schema;
 use crate::sensor::Sample as Reading;
-use crate::table::layout::Layout;
+use crate::table::imu::ImuColumns;
 use crate::table::{ReadOptions, TableReader, TableWriter};
+
+mod output;
+
+use output::Output;
 
 const NAME: &str = "imu-integrate";
 
@@ -138,10 +142,6 @@ impl Tool for Args {
     }
 }
 
-const OUT: [&str; 10] = ["px", "py", "pz", "vx", "vy", "vz", "qw", "qx", "qy", "qz"];
-const SD: [&str; 6] = ["px_sd", "py_sd", "pz_sd", "vx_sd", "vy_sd", "vz_sd"];
-const EULER: [&str; 3] = ["roll", "pitch", "yaw"];
-
 /// The checked configuration, from the flags alone.
 struct Plan {
     nav: navigator::Config,
@@ -216,33 +216,27 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     stream(&plan, TableReader::new(input, &ReadOptions::default())?, output)
 }
 
-/// The numeric columns of a table, located once.
+/// The inertial columns and the optional `still` column, located once.
 struct Columns {
-    idx: Vec<usize>,
+    imu: ImuColumns,
     still: Option<usize>,
 }
 
 impl Columns {
     fn locate(r: &TableReader) -> Result<Columns> {
-        let mut wanted = vec![schema::T];
-        wanted.extend(schema::IMU6);
         Ok(Columns {
-            idx: r.require(&wanted)?,
+            imu: ImuColumns::locate(r)?,
             still: r.column(schema::STILL),
         })
     }
 
     /// The sample of the current row; not still when the table has no `still` column.
     fn read(&self, r: &TableReader) -> Result<Sample> {
-        let mut v = [0.0; 7];
-        for (k, &i) in self.idx.iter().enumerate() {
-            v[k] = r.f64(i)?;
-        }
+        let s = self.imu.sample(r)?;
         let still = match self.still {
             Some(i) => r.f64(i)? > 0.5,
             None => false,
         };
-        let s = Reading::from_row(v[0], [v[1], v[2], v[3], v[4], v[5], v[6]]);
         Ok(Sample {
             t: s.t,
             f: s.f,
@@ -286,74 +280,6 @@ fn not_still(plan: &Plan, e: labeller::Error) -> Error {
              first, or give --sigma-a/--sigma-g (or --noise) and --init-rest for a shorter rest",
             plan.init_rest
         )),
-    }
-}
-
-/// The output columns after the input's (or in place of ones of the same name): with
-/// `labels`, the labeller's `still` and `stat` as imu-detect writes them, then the state.
-struct Output {
-    layout: Layout,
-    values: Vec<f64>,
-    labels: bool,
-    sd: bool,
-    euler: bool,
-}
-
-impl Output {
-    fn new(plan: &Plan, headers: &[String], labels: bool) -> Output {
-        let mut names: Vec<&'static str> = Vec::new();
-        if labels {
-            names.extend([schema::STILL, "stat"]);
-        }
-        names.extend(OUT);
-        if plan.sd {
-            names.extend(SD);
-        }
-        if plan.euler {
-            names.extend(EULER);
-        }
-        Output {
-            values: vec![0.0; names.len()],
-            layout: Layout::new(headers, &names, &[schema::STILL]),
-            labels,
-            sd: plan.sd,
-            euler: plan.euler,
-        }
-    }
-
-    fn header(&self) -> &[String] {
-        self.layout.header()
-    }
-
-    fn write<W: Write>(
-        &mut self,
-        w: &mut TableWriter<W>,
-        record: &ByteRecord,
-        label: Option<(bool, f64)>,
-        s: &State,
-        sd: Option<[f64; 6]>,
-    ) -> Result<()> {
-        let v = &mut self.values;
-        let mut k = 0;
-        if self.labels {
-            let (still, stat) = label.unwrap_or((false, f64::NAN));
-            v[0] = f64::from(u8::from(still));
-            v[1] = stat;
-            k = 2;
-        }
-        v[k..k + 10].copy_from_slice(&[
-            s.p.x, s.p.y, s.p.z, s.v.x, s.v.y, s.v.z, s.q.w, s.q.i, s.q.j, s.q.k,
-        ]);
-        k += 10;
-        if self.sd {
-            v[k..k + 6].copy_from_slice(&sd.unwrap_or([f64::NAN; 6]));
-            k += 6;
-        }
-        if self.euler {
-            let (roll, pitch, yaw) = s.q.euler_angles();
-            v[k..k + 3].copy_from_slice(&[roll.to_degrees(), pitch.to_degrees(), yaw.to_degrees()]);
-        }
-        self.layout.write(w, record, &self.values)
     }
 }
 

@@ -2,15 +2,11 @@
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::path::PathBuf;
-use std::time::{Duration, Instant};
 
 use clap::{Parser, ValueEnum};
 
 use super::{IoArgs, Tool, WARN_LIMIT, warn};
-use crate::capture::arduino::{Decoded, Decoder, Reject};
 use crate::capture::columns::{Layout, UNITS, unit_factor};
-use crate::capture::interrupt;
-use crate::capture::serial::{self, End};
 use crate::capture::sniff::{self, Sniffed};
 use crate::capture::table::{Converter, Mapping, MappingSpec, RowOutcome};
 use crate::capture::timing::Step;
@@ -18,6 +14,10 @@ use crate::error::{Error, Result};
 use crate::schema;
 use crate::sensor::{AccelRange, GyroRange};
 use crate::table::{Delimiter, ReadOptions, TableReader, TableWriter};
+
+mod arduino;
+
+use arduino::{capture_arduino, capture_live};
 
 const NAME: &str = "imu-capture";
 
@@ -266,145 +266,6 @@ fn detect_format(args: &Args, input: &mut BufReader<&mut dyn Read>) -> Result<Fo
             String::from_utf8_lossy(first).trim_end()
         ))),
     }
-}
-
-/// Arduino lines written as rows, shared by the file and the live path.
-struct ArduinoRows<'w> {
-    writer: TableWriter<&'w mut dyn Write>,
-    decoder: Decoder,
-    strict: bool,
-    quiet: bool,
-    flush_each_row: bool,
-    limit: Option<u64>,
-}
-
-impl<'w> ArduinoRows<'w> {
-    fn new(args: &Args, output: &'w mut dyn Write, flush_each_row: bool) -> Result<Self> {
-        let mut writer = TableWriter::new(output, args.precision);
-        let names: Vec<String> = std::iter::once(schema::T.to_string())
-            .chain(schema::IMU6.iter().map(|c| {
-                if args.raw {
-                    format!("{c}{}", schema::RAW_SUFFIX)
-                } else {
-                    c.to_string()
-                }
-            }))
-            .collect();
-        writer.header(&names)?;
-        if flush_each_row {
-            writer.flush()?;
-        }
-        Ok(ArduinoRows {
-            writer,
-            decoder: Decoder::new(args.accel_range, args.gyro_range, args.g, args.raw),
-            strict: args.strict,
-            quiet: args.quiet,
-            flush_each_row,
-            limit: args.samples,
-        })
-    }
-
-    /// Handles one line; `Ok(false)` once the sample limit is reached.
-    fn push(&mut self, text: &[u8]) -> Result<bool> {
-        let (t, values, step) = match self.decoder.decode(text) {
-            Decoded::Blank => return Ok(true),
-            Decoded::Rejected(reason) => {
-                self.reject(reason)?;
-                return Ok(true);
-            }
-            Decoded::Sample { t, values, step } => (t, values, step),
-        };
-        if let Step::Gap(dt) = step
-            && !self.quiet
-            && self.decoder.timing().gaps() <= WARN_LIMIT
-        {
-            warn(
-                NAME,
-                &format!(
-                    "line {}: gap of {:.1} ms before t = {:.3} s",
-                    self.decoder.line(),
-                    dt * 1e3,
-                    t
-                ),
-            );
-        }
-        self.writer.f64(t);
-        for v in values {
-            self.writer.f64(v);
-        }
-        self.writer.end_row()?;
-        if self.flush_each_row {
-            self.writer.flush()?;
-        }
-        let samples = self.decoder.timing().samples();
-        Ok(self.limit.is_none_or(|n| samples < n))
-    }
-
-    fn reject(&mut self, reason: Reject) -> Result<()> {
-        if self.strict {
-            return Err(Error::at_line(self.decoder.line(), reason.to_string()));
-        }
-        if !self.quiet && self.decoder.rejected() <= WARN_LIMIT {
-            warn(
-                NAME,
-                &format!("line {} skipped: {reason}", self.decoder.line()),
-            );
-        }
-        Ok(())
-    }
-
-    fn summary(&mut self, end: Option<&End>) {
-        if self.quiet {
-            return;
-        }
-        let mut s = self.decoder.timing().summary();
-        s.push_str(&format!(", {} lines rejected", self.decoder.rejected()));
-        if let Some(end) = end {
-            s.push_str(&format!("; ended: {end}"));
-        }
-        eprintln!("{NAME}: {s}");
-    }
-}
-
-fn capture_arduino(args: &Args, input: &mut dyn BufRead, output: &mut dyn Write) -> Result<()> {
-    let mut rows = ArduinoRows::new(args, output, false)?;
-    let mut line = Vec::with_capacity(128);
-    loop {
-        line.clear();
-        let n = input
-            .read_until(b'\n', &mut line)
-            .map_err(|e| Error::io("reading input", e))?;
-        if n == 0 || !rows.push(&line)? {
-            break;
-        }
-    }
-    rows.summary(None);
-    if rows.decoder.timing().samples() == 0 {
-        return Err(Error::input(format!(
-            "no valid samples in {} lines of input",
-            rows.decoder.line()
-        )));
-    }
-    Ok(())
-}
-
-fn capture_live(args: &Args, port: &str, output: &mut dyn Write) -> Result<()> {
-    let mut device = serial::open(port, args.baud)?;
-    interrupt::install();
-    let deadline = args
-        .duration
-        .map(|d| Instant::now() + Duration::from_secs_f64(d));
-    let mut rows = ArduinoRows::new(args, output, true)?;
-    let (end, partial) =
-        serial::for_each_line(&mut device, deadline, &interrupt::interrupted, |l| {
-            rows.push(l)
-        })?;
-    if partial > 0 {
-        rows.decoder.incomplete();
-        rows.reject(Reject::Incomplete(partial))?;
-    }
-    rows.summary(Some(&end));
-    Ok(())
 }
 
 fn read_options(args: &Args, names: Option<&str>, keep_comments: bool) -> ReadOptions {

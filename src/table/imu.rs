@@ -1,0 +1,46 @@
+//! The canonical inertial columns of a table, located once and read as samples.
+
+use super::TableReader;
+use crate::error::Result;
+use crate::schema;
+use crate::sensor::Sample;
+
+/// Where `t, ax … gz` are in a table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ImuColumns {
+    t: usize,
+    imu: [usize; 6],
+}
+
+impl ImuColumns {
+    /// Finds the seven columns; the error lists every missing one.
+    pub fn locate(r: &TableReader) -> Result<ImuColumns> {
+        let mut wanted = vec![schema::T];
+        wanted.extend(schema::IMU6);
+        let idx = r.require(&wanted)?;
+        Ok(ImuColumns {
+            t: idx[0],
+            imu: std::array::from_fn(|k| idx[k + 1]),
+        })
+    }
+
+    /// The current row as a sample; the error names the line, column and value.
+    ///
+    /// ```
+    /// use imukit::table::imu::ImuColumns;
+    /// use imukit::table::{ReadOptions, TableReader};
+    /// let text = "gz,t,ax,ay,az,gx,gy\n3,0.5,0,0,9.8,1,2\n";
+    /// let mut r = TableReader::new(text.as_bytes(), &ReadOptions::default()).unwrap();
+    /// let cols = ImuColumns::locate(&r).unwrap();
+    /// r.read().unwrap();
+    /// let s = cols.sample(&r).unwrap();
+    /// assert_eq!((s.t, s.f.z, s.w.z), (0.5, 9.8, 3.0));
+    /// ```
+    pub fn sample(&self, r: &TableReader) -> Result<Sample> {
+        let mut v = [0.0; 6];
+        for (k, &i) in self.imu.iter().enumerate() {
+            v[k] = r.f64(i)?;
+        }
+        Ok(Sample::from_row(r.f64(self.t)?, v))
+    }
+}
