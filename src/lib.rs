@@ -10,6 +10,7 @@
 
 pub mod calib;
 pub mod capture;
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod detect;
 pub mod document;

@@ -12,7 +12,8 @@ use nalgebra::{DMatrix, Matrix3, Vector3};
 use super::lm::{self, Problem, Solution};
 
 /// Which accelerometer model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum AccelModel {
     /// Symmetric S and offset O (thesis eq. 3.3; Frosio 2009).

@@ -3,17 +3,18 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::Error as CalibError;
 use super::accel::{self, AccelModel, Positions};
 use super::file::{CALIB_FORMAT, CalibFile, IntervalRecord, ModelParams, TriadCalib, TriadStats};
 use super::gyro::{self, GyroModel, Rotations};
 use super::intervals::{self, Interval};
 use super::lm;
-use super::Error as CalibError;
 use crate::document::Real;
 use crate::error::{Error, Result};
 
 /// Which solver fits the accelerometer.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Solver {
     /// Levenberg–Marquardt (converges in a handful of iterations).
     Lm,
@@ -139,7 +140,9 @@ pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> 
     if opts.accel_model == AccelModel::Frosio {
         stats.s_sd = Some(real_rows(&s_sd));
     } else {
-        let names = ["a_yx", "a_zx", "a_zy", "k_x", "k_y", "k_z", "b_x", "b_y", "b_z"];
+        let names = [
+            "a_yx", "a_zx", "a_zy", "k_x", "k_y", "k_z", "b_x", "b_y", "b_z",
+        ];
         stats.params = Some(ModelParams {
             names: names.map(String::from).to_vec(),
             sd: sd.iter().map(|v| Real(*v)).collect(),

@@ -9,7 +9,8 @@ use super::intervals::Interval;
 use super::lm::Problem;
 
 /// Which gyroscope model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum GyroModel {
     /// S = I, O = the mean over all static intervals (thesis 3.2.4).

@@ -45,7 +45,9 @@ pub enum Error {
     #[error("{0}")]
     Solver(String),
     /// Raw gyro counts with the offset-only model, which has no scale.
-    #[error("raw gyroscope counts need a scale: fit the full gyroscope model, or capture in SI units")]
+    #[error(
+        "raw gyroscope counts need a scale: fit the full gyroscope model, or capture in SI units"
+    )]
     RawGyroNeedsScale,
     /// Too few rotations between static intervals for the full gyro model.
     #[error(

@@ -9,5 +9,3 @@ pub mod sniff;
 pub mod table;
 pub mod timebase;
 pub mod timing;
-
-

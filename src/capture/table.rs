@@ -45,7 +45,9 @@ pub enum Error {
     #[error("line {0}: the joined file has no row for this line")]
     JoinEnded(u64),
     /// The joined file's time differs from the main input's.
-    #[error("line {line}, column \"t\": {value:?} does not match the joined file's time {other} at its line {other_line}")]
+    #[error(
+        "line {line}, column \"t\": {value:?} does not match the joined file's time {other} at its line {other_line}"
+    )]
     JoinTimeMismatch {
         /// Line of the main input.
         line: u64,
@@ -125,7 +127,11 @@ pub struct Mapping {
 
 impl Mapping {
     /// The mapping of `spec` over the main input and the optional joined file.
-    pub fn new(spec: &MappingSpec, main: &TableReader, join: Option<&TableReader>) -> Result<Mapping> {
+    pub fn new(
+        spec: &MappingSpec,
+        main: &TableReader,
+        join: Option<&TableReader>,
+    ) -> Result<Mapping> {
         let mapped = mapped_columns(spec, main)?;
         let foreign = mapped.is_some() || spec.named_columns;
         let mut wanted: Vec<Mapped> = match mapped {
@@ -309,7 +315,8 @@ impl Converter {
         main: &TableReader,
         mut join: Option<&mut TableReader>,
     ) -> Result<RowOutcome> {
-        if let (Some(j), Some(jt), Some(tc)) = (join.as_deref_mut(), self.mapping.join_t, self.mapping.t)
+        if let (Some(j), Some(jt), Some(tc)) =
+            (join.as_deref_mut(), self.mapping.join_t, self.mapping.t)
         {
             if !j.read()? {
                 return Err(Error::JoinEnded(main.line()).into());

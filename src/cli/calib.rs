@@ -209,6 +209,7 @@ fn run_fit(a: &FitArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     if a.solver == Solver::Nm && a.accel_model != AccelModel::Frosio {
         return Err(Error::usage("--solver nm fits the frosio model only"));
     }
+    options(a, false)?;
     if let Some(path) = &a.positions {
         return fit_positions(a, path, output);
     }

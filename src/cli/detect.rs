@@ -7,9 +7,9 @@ use clap::{Parser, ValueEnum};
 use csv::ByteRecord;
 use nalgebra::Vector3;
 
-use super::{IoArgs, NoiseArgs, Tool};
+use super::{IoArgs, NoiseArgs};
 use crate::detect::events::{Event, Segmenter};
-use crate::detect::labeller::{self, Config, Labelled, Labeller, Threshold, WindowLength};
+use crate::detect::labeller::{Config, Labelled, Labeller, Threshold, WindowLength};
 use crate::detect::roc::roc;
 use crate::detect::stats::Detector;
 use crate::error::{Error, Result};
@@ -120,17 +120,7 @@ pub struct Args {
     pub g: f64,
 }
 
-impl Tool for Args {
-    const NAME: &'static str = NAME;
-
-    fn io(&self) -> Option<&IoArgs> {
-        Some(&self.io)
-    }
-
-    fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-        run(self, input, output)
-    }
-}
+super::io_tool!(Args, NAME);
 
 /// The checked configuration, from the flags alone (no input read yet).
 struct Plan {
@@ -189,11 +179,7 @@ impl TryFrom<&Args> for Plan {
 type Head = Vec<(Sample, ByteRecord)>;
 
 /// The rows of the initial rest, and the labeller set up from it.
-fn start<P>(
-    plan: &Plan,
-    r: &mut TableReader,
-    cols: &ImuColumns,
-) -> Result<(Head, Labeller<P>)> {
+fn start<P>(plan: &Plan, r: &mut TableReader, cols: &ImuColumns) -> Result<(Head, Labeller<P>)> {
     let mut head: Vec<(Sample, ByteRecord)> = Vec::new();
     while let Some(s) = read_sample(r, cols)? {
         let done = head.first().is_some_and(|f| s.t - f.0.t >= plan.init_rest);
@@ -211,17 +197,8 @@ fn start<P>(
     let samples: Vec<Sample> = head.iter().map(|h| h.0).collect();
     let rest = Rest::of(&samples).expect("three samples");
     let bias = plan.bias.unwrap_or(rest.gyro_bias());
-    let labeller = Labeller::new(&plan.config, &rest, bias).map_err(|e| match e {
-        labeller::Error::NotStill {
-            gravity_error,
-            rate_sd,
-            ..
-        } => Error::input(format!(
-            "the first {} s are not still (|a| − g = {gravity_error:.3} m/s², rate σ = {rate_sd:.4} rad/s): record a rest \
-             first, or give --sigma-a/--sigma-g (or --noise) and --init-rest for a shorter rest",
-            plan.init_rest
-        )),
-    })?;
+    let labeller = Labeller::new(&plan.config, &rest, bias)
+        .map_err(|e| super::not_still(plan.init_rest, e))?;
     Ok((head, labeller))
 }
 

@@ -7,12 +7,12 @@ use std::path::PathBuf;
 use clap::{Parser, ValueEnum};
 use csv::ByteRecord;
 
-use super::{IoArgs, NoiseArgs, Tool};
+use super::{IoArgs, NoiseArgs};
 use crate::calib::file::CalibFile;
 use crate::error::{Error, NameList, Result};
+use crate::est::Estimator;
 use crate::est::block::{BlockEstimator, Column, LinearModel};
 use crate::est::crlb::{CrlbReport, column_bound};
-use crate::est::Estimator;
 use crate::est::filtering::{KalmanEstimator, RtsEstimator, Setup};
 use crate::est::kalman::SignalModel;
 use crate::schema;
@@ -123,17 +123,7 @@ pub struct Args {
     pub precision: Option<usize>,
 }
 
-impl Tool for Args {
-    const NAME: &'static str = NAME;
-
-    fn io(&self) -> Option<&IoArgs> {
-        Some(&self.io)
-    }
-
-    fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-        run(self, input, output)
-    }
-}
+super::io_tool!(Args, NAME);
 
 impl Model {
     /// The linear model, for the estimators that are one.
@@ -288,10 +278,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
 type RowWriter<'a> = dyn FnMut(ByteRecord, &[f64], &[f64]) -> Result<()> + 'a;
 
 /// Writes every row the estimator has ready; stops at the first failed write.
-fn drain(
-    est: &mut dyn Estimator<ByteRecord>,
-    write: &mut RowWriter,
-) -> Result<()> {
+fn drain(est: &mut dyn Estimator<ByteRecord>, write: &mut RowWriter) -> Result<()> {
     let mut result = Ok(());
     est.drain(&mut |p, e, s| {
         if result.is_ok() {

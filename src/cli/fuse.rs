@@ -5,11 +5,11 @@ use std::io::{Read, Write};
 use clap::Parser;
 use nalgebra::Vector3;
 
-use super::{GeometryArgs, IoArgs, NoiseArgs, Tool, warn};
+use super::{GeometryArgs, IoArgs, NoiseArgs, warn};
 use crate::error::{Error, Result};
 use crate::network::fuse::{Noise, Readings, fuse};
-use crate::sensor::geometry::Geometry;
 use crate::schema;
+use crate::sensor::geometry::Geometry;
 use crate::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
@@ -66,17 +66,7 @@ pub struct Args {
     pub precision: Option<usize>,
 }
 
-impl Tool for Args {
-    const NAME: &'static str = NAME;
-
-    fn io(&self) -> Option<&IoArgs> {
-        Some(&self.io)
-    }
-
-    fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-        run(self, input, output)
-    }
-}
+super::io_tool!(Args, NAME);
 
 const FUSED: [&str; 9] = ["ax", "ay", "az", "gx", "gy", "gz", "dgx", "dgy", "dgz"];
 

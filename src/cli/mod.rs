@@ -58,6 +58,29 @@ pub trait Tool: clap::Parser {
     fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()>;
 }
 
+/// Implements [`Tool`] for a tool's `Args` with an `io: IoArgs` field and a
+/// `run(args, input, output)` function in the same module.
+macro_rules! io_tool {
+    ($args:ty, $name:expr) => {
+        impl $crate::cli::Tool for $args {
+            const NAME: &'static str = $name;
+
+            fn io(&self) -> Option<&$crate::cli::IoArgs> {
+                Some(&self.io)
+            }
+
+            fn run(
+                &self,
+                input: &mut dyn std::io::Read,
+                output: &mut dyn std::io::Write,
+            ) -> $crate::error::Result<()> {
+                run(self, input, output)
+            }
+        }
+    };
+}
+pub(crate) use io_tool;
+
 /// Parses the command line, runs tool `T`, and maps the result to an exit code:
 /// 0 on success or a closed output pipe, 1 for bad data or I/O, 2 for usage errors.
 pub fn main<T: Tool>() -> ExitCode {
@@ -248,6 +271,22 @@ impl NoiseArgs {
         }
         let report = self.noise.as_deref().map(read_noise_report).transpose()?;
         Ok(Sigmas::new(self.sigma_a, self.sigma_g, report))
+    }
+}
+
+/// The labeller's refusal of an initial rest of `init_rest` s, in terms of the flags
+/// that get around it.
+pub fn not_still(init_rest: f64, e: crate::detect::labeller::Error) -> Error {
+    match e {
+        crate::detect::labeller::Error::NotStill {
+            gravity_error,
+            rate_sd,
+            ..
+        } => Error::input(format!(
+            "the first {init_rest} s are not still (|a| − g = {gravity_error:.3} m/s², rate σ = \
+             {rate_sd:.4} rad/s): record a rest first, or give --sigma-a/--sigma-g (or --noise) \
+             and --init-rest for a shorter rest"
+        )),
     }
 }
 

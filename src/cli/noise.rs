@@ -180,14 +180,14 @@ impl Tool for Args {
 }
 
 fn load_series(common: &Common, input: &mut dyn Read) -> Result<(Series, Timing)> {
-    let series = load(input, common.columns.as_deref())?;
-    if series.t.len() < 2 {
-        return Err(Error::input("need at least 2 samples"));
-    }
     if let Some(r) = common.rate
         && !(r.is_finite() && r > 0.0)
     {
         return Err(Error::usage("--rate must be a positive number of Hz"));
+    }
+    let series = load(input, common.columns.as_deref())?;
+    if series.t.len() < 2 {
+        return Err(Error::input("need at least 2 samples"));
     }
     let timing = Timing::of(&series.t, common.rate);
     Ok((series, timing))

@@ -34,7 +34,9 @@ pub fn non_negative(v: f64, flag: &str) -> Result<f64> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
     } else {
-        Err(Error::usage(format!("{flag} must be zero or positive, not {v}")))
+        Err(Error::usage(format!(
+            "{flag} must be zero or positive, not {v}"
+        )))
     }
 }
 
@@ -60,7 +62,10 @@ mod tests {
         let p = pairs("ax=AccX, t=Time", "--map").unwrap();
         assert_eq!(p[1], ("t".to_string(), "Time".to_string()));
         assert!(pairs("ax", "--map").is_err());
-        assert_eq!(vec3("1, -2,3e-1", "--x", "x,y,z").unwrap(), [1.0, -2.0, 0.3]);
+        assert_eq!(
+            vec3("1, -2,3e-1", "--x", "x,y,z").unwrap(),
+            [1.0, -2.0, 0.3]
+        );
         let e = vec3("1,2", "--x", "x,y,z").unwrap_err().to_string();
         assert_eq!(e, "--x takes x,y,z, not \"1,2\"");
         assert!(numbers("1,nan", "--x", "n").is_err());

@@ -7,7 +7,8 @@ use nalgebra::{UnitQuaternion, Vector3};
 use crate::noise::special::chi2_quantile;
 
 /// The test statistics.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum Detector {
     /// SHOE: T = (1/W) Σ [‖yᵃ − g ȳᵃ/‖ȳᵃ‖‖²/σₐ² + ‖yᵍ‖²/σ_g²].

@@ -5,7 +5,8 @@
 use nalgebra::{Matrix2, Vector2};
 
 /// The signal's state-space model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 #[serde(rename_all = "lowercase")]
 pub enum SignalModel {
     /// x_{k+1} = x_k + w, Var w = q·Δt (q in units²/s).

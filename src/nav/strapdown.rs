@@ -4,7 +4,8 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 /// The integration scheme.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Method {
     /// Third order: rate and navigation-frame acceleration follow the quadratic through
     /// the last three samples (Adams–Moulton, any spacing), attitude by the exponential

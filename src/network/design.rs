@@ -297,7 +297,10 @@ impl Design {
     pub fn row(&self, n: usize, t: f64) -> (f64, [f64; 6]) {
         let (lines, _, total) = budget(&self.model, n, self.term_sd(t));
         let scale = self.quantity.scale();
-        (total * scale, std::array::from_fn(|k| lines[k].array * scale))
+        (
+            total * scale,
+            std::array::from_fn(|k| lines[k].array * scale),
+        )
     }
 }
 

@@ -49,7 +49,10 @@ impl Readings {
         full_scale: (Option<f64>, Option<f64>),
     ) -> u32 {
         let saturated = |v: &Vector3<f64>, fs: Option<f64>| fs.is_some_and(|fs| v.amax() >= fs);
-        let (sa, sg) = (saturated(&accel, full_scale.0), saturated(&gyro, full_scale.1));
+        let (sa, sg) = (
+            saturated(&accel, full_scale.0),
+            saturated(&gyro, full_scale.1),
+        );
         self.accel[k] = (!sa).then(|| c * accel);
         self.gyro[k] = (!sg).then(|| c * gyro);
         u32::from(sa) + u32::from(sg)

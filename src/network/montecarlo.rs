@@ -8,9 +8,9 @@ use rand_distr::StandardNormal;
 
 use super::budget::NoiseModel;
 use super::fuse::{Noise, Readings, fuse};
+use crate::nav::strapdown::{Method, Strapdown};
 use crate::sensor::Geometry;
 use crate::sensor::{AccelRange, GyroRange};
-use crate::nav::strapdown::{Method, Strapdown};
 use crate::sim::array::ArraySimulator;
 use crate::sim::motions::StaticPose;
 use crate::sim::rng;

@@ -179,7 +179,10 @@ pub fn noise_lines(kind: NoiseFigure, columns: &[Column], fig: &Figure) -> Resul
             .iter()
             .map(|c| get(&format!("{}_lo", c.name)).zip(get(&format!("{}_hi", c.name))))
             .collect(),
-        fits: ys.iter().map(|c| get(&format!("fit_{}", base(c)))).collect(),
+        fits: ys
+            .iter()
+            .map(|c| get(&format!("fit_{}", base(c))))
+            .collect(),
         y: ys,
         plus_minus: get("band").and_then(|b| b.values.first().copied()),
         log,

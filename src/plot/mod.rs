@@ -166,4 +166,3 @@ pub(crate) fn render(
     }
     Ok(svg)
 }
-

@@ -4,7 +4,8 @@ use crate::error::{Error, Result};
 use crate::schema;
 
 /// The kinds of figure.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Kind {
     /// Trajectory in the horizontal plane (px, py).
     Xy,
@@ -161,4 +162,3 @@ pub fn columns_for(kind: Kind, headers: &[String], asked: &Selection) -> Result<
     };
     Ok(wanted)
 }
-

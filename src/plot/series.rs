@@ -155,4 +155,3 @@ fn spans(x: &[f64], flag: &[f64]) -> Vec<(f64, f64)> {
     }
     out
 }
-

@@ -84,4 +84,3 @@ pub fn trajectory(paths: &[Path], axes: (&str, &str), fig: &Figure) -> Result<St
         Ok(())
     })
 }
-

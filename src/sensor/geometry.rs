@@ -327,7 +327,8 @@ mod tests {
     #[test]
     fn the_file_round_trips() {
         let g = Geometry::preset("grid4x4x2", None).unwrap();
-        let back = Geometry::from_json(&serde_json::to_string(&g.to_document()).unwrap(), "test").unwrap();
+        let back =
+            Geometry::from_json(&serde_json::to_string(&g.to_document()).unwrap(), "test").unwrap();
         for (a, b) in g.sensors.iter().zip(&back.sensors) {
             assert!((a.r - b.r).norm() < 1e-15);
             assert!((a.c.matrix() - b.c.matrix()).abs().max() < 1e-12);

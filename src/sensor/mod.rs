@@ -13,8 +13,7 @@ pub mod sample;
 
 pub use geometry::{Geometry, Mount};
 pub use params::{
-    MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY, Preset, SENSOR_FORMAT, SensorParams,
-    TriadParams,
+    MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY, Preset, SENSOR_FORMAT, SensorParams, TriadParams,
 };
 pub use ranges::{AccelRange, GyroRange};
 pub use sample::{Sample, mean_interval, rate_over, sample_rate};

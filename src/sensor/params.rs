@@ -68,7 +68,8 @@ impl Document for SensorParams {
 }
 
 /// The built-in sensors.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "cli", derive(clap::ValueEnum))]
 pub enum Preset {
     /// No errors at all: exact specific force and rate, no quantisation.
     Ideal,
@@ -76,7 +77,7 @@ pub enum Preset {
     /// (S and O of its Table 3.2, gyro offsets of its Table 3.3).
     Mpu9250,
     /// MPU-9250 noise with only what a good calibration leaves (mg, 0.01 °/s, 0.1 %).
-    #[value(name = "mpu9250-calibrated")]
+    #[cfg_attr(feature = "cli", value(name = "mpu9250-calibrated"))]
     Mpu9250Calibrated,
 }
 
@@ -240,4 +241,3 @@ impl SensorParams {
         Ok(p)
     }
 }
-

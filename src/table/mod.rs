@@ -6,13 +6,13 @@
 
 pub mod columns;
 pub mod fastload;
-pub mod layout;
 pub mod filter;
-pub mod number;
-pub mod summary;
 pub mod header;
 pub mod imu;
+pub mod layout;
+pub mod number;
 mod reader;
+pub mod summary;
 mod whitespace;
 mod writer;
 

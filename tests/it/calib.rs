@@ -12,8 +12,8 @@ use imukit::calib::accel::{AccelModel, Positions};
 use imukit::calib::fit::{self, FitOptions, Solver};
 use imukit::calib::gyro::GyroModel;
 use imukit::calib::{accel, lm};
-use imukit::sensor::{AccelRange, GyroRange};
 use imukit::cli::sim::{Args as SimArgs, build_motion};
+use imukit::sensor::{AccelRange, GyroRange};
 use imukit::sim::Simulator;
 use imukit::sim::sensor::{Preset, SensorParams};
 

@@ -1,6 +1,5 @@
 //! Helpers shared by the integration tests (each test crate uses some of them).
 
-
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};

@@ -8,7 +8,6 @@ mod detect;
 mod est;
 mod integrate;
 mod live_capture;
-mod man_pages;
 mod network;
 mod noise;
 mod real_data;

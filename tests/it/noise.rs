@@ -3,10 +3,10 @@
 
 use std::process::Command;
 
-use imukit::sensor::{AccelRange, GyroRange};
 use imukit::noise::moments::Moments;
 use imukit::noise::normality::{anderson_darling, jarque_bera};
 use imukit::noise::report::{Options, analyze};
+use imukit::sensor::{AccelRange, GyroRange};
 use imukit::sim::Simulator;
 use imukit::sim::motions::StaticPose;
 use imukit::sim::sensor::{Preset, SensorParams};

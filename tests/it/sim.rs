@@ -4,9 +4,9 @@
 use std::process::Command;
 
 use clap::Parser;
-use imukit::sensor::{AccelRange, GyroRange};
 use imukit::cli::sim::{Args, build_motion};
 use imukit::nav::strapdown::{Knot, State, advance};
+use imukit::sensor::{AccelRange, GyroRange};
 use imukit::sim::Simulator;
 use imukit::sim::kinematics::Kinematics;
 use imukit::sim::motions::Motion;

@@ -12,7 +12,7 @@ fn main() -> ExitCode {
                 eprintln!("xtask: cannot create {}: {e}", dir.display());
                 return ExitCode::FAILURE;
             }
-            for (name, roff) in imukit::cli::man::pages() {
+            for (name, roff) in xtask::pages() {
                 let path = dir.join(&name);
                 if let Err(e) = std::fs::write(&path, roff) {
                     eprintln!("xtask: cannot write {}: {e}", path.display());

@@ -111,7 +111,11 @@ impl<'w> ArduinoRows<'w> {
     }
 }
 
-pub(super) fn capture_arduino(args: &Args, input: &mut dyn BufRead, output: &mut dyn Write) -> Result<()> {
+pub(super) fn capture_arduino(
+    args: &Args,
+    input: &mut dyn BufRead,
+    output: &mut dyn Write,
+) -> Result<()> {
     let mut rows = ArduinoRows::new(args, output, false)?;
     let mut line = Vec::with_capacity(128);
     loop {
@@ -151,4 +155,3 @@ pub(super) fn capture_live(args: &Args, port: &str, output: &mut dyn Write) -> R
     rows.summary(Some(&end));
     Ok(())
 }
-

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
 
-use super::{IoArgs, Tool, WARN_LIMIT, warn};
+use super::{IoArgs, WARN_LIMIT, warn};
 use crate::capture::columns::{Layout, UNITS, unit_factor};
 use crate::capture::sniff::{self, Sniffed};
 use crate::capture::table::{Converter, Mapping, MappingSpec, RowOutcome};
@@ -154,17 +154,7 @@ pub struct Args {
     pub duration: Option<f64>,
 }
 
-impl Tool for Args {
-    const NAME: &'static str = NAME;
-
-    fn io(&self) -> Option<&IoArgs> {
-        Some(&self.io)
-    }
-
-    fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-        run(self, input, output)
-    }
-}
+crate::cli::io_tool!(Args, NAME);
 
 /// Runs `imu-capture` on `input` (ignored with `--port`), writing the canonical table to `output`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {

@@ -7,7 +7,7 @@ use clap::Parser;
 use csv::ByteRecord;
 use nalgebra::UnitQuaternion;
 
-use super::{IoArgs, NoiseArgs, Tool};
+use super::{IoArgs, NoiseArgs};
 use crate::detect::labeller::{self, Labeller};
 use crate::error::{Error, Result};
 use crate::nav::navigator::{self, Aided, Navigator};
@@ -130,17 +130,7 @@ pub struct Args {
     pub precision: Option<usize>,
 }
 
-impl Tool for Args {
-    const NAME: &'static str = NAME;
-
-    fn io(&self) -> Option<&IoArgs> {
-        Some(&self.io)
-    }
-
-    fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-        run(self, input, output)
-    }
-}
+crate::cli::io_tool!(Args, NAME);
 
 /// The checked configuration, from the flags alone.
 struct Plan {
@@ -190,11 +180,13 @@ impl TryFrom<&Args> for Plan {
                 .as_deref()
                 .map(|t| super::parse::vec3(t, "--init-rpy", "roll,pitch,yaw in degrees"))
                 .transpose()?
-                .map(|v| UnitQuaternion::from_euler_angles(
-                    v[0].to_radians(),
-                    v[1].to_radians(),
-                    v[2].to_radians(),
-                )),
+                .map(|v| {
+                    UnitQuaternion::from_euler_angles(
+                        v[0].to_radians(),
+                        v[1].to_radians(),
+                        v[2].to_radians(),
+                    )
+                }),
             smooth: args.smooth,
             sd: args.sd,
             euler: args.euler,
@@ -213,7 +205,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             .map_err(|e| Error::io("reading input", e))?;
         return smoothed(&plan, &data, output);
     }
-    stream(&plan, TableReader::new(input, &ReadOptions::default())?, output)
+    stream(
+        &plan,
+        TableReader::new(input, &ReadOptions::default())?,
+        output,
+    )
 }
 
 /// The inertial columns and the optional `still` column, located once.
@@ -257,30 +253,12 @@ fn reading(s: &Sample) -> Reading {
 /// The initial rest: the samples up to the first at or past `--init-rest`.
 fn initial_rest(samples: &[Sample]) -> Result<Rest> {
     let readings: Vec<Reading> = samples.iter().map(reading).collect();
-    Rest::of(&readings).ok_or_else(|| {
-        Error::input(format!(
-            "{} rows: too few to integrate",
-            samples.len()
-        ))
-    })
+    Rest::of(&readings)
+        .ok_or_else(|| Error::input(format!("{} rows: too few to integrate", samples.len())))
 }
 
 fn is_past_rest(plan: &Plan, first: Option<&Sample>, s: &Sample) -> bool {
     first.is_some_and(|f| s.t - f.t >= plan.init_rest)
-}
-
-fn not_still(plan: &Plan, e: labeller::Error) -> Error {
-    match e {
-        labeller::Error::NotStill {
-            gravity_error,
-            rate_sd,
-            ..
-        } => Error::input(format!(
-            "the first {} s are not still (|a| − g = {gravity_error:.3} m/s², rate σ = {rate_sd:.4} rad/s): record a rest \
-             first, or give --sigma-a/--sigma-g (or --noise) and --init-rest for a shorter rest",
-            plan.init_rest
-        )),
-    }
 }
 
 /// Integrates row by row after buffering the initial rest; without a `still` column
@@ -314,8 +292,8 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
         }
         return w.flush();
     }
-    let mut labeller: Labeller<ByteRecord> =
-        Labeller::new(&plan.labels, &rest, rest.gyro_bias()).map_err(|e| not_still(plan, e))?;
+    let mut labeller: Labeller<ByteRecord> = Labeller::new(&plan.labels, &rest, rest.gyro_bias())
+        .map_err(|e| super::not_still(plan.init_rest, e))?;
     let bias = rest.gyro_bias();
     let mut emit = |labeller: &mut Labeller<ByteRecord>| -> Result<()> {
         while let Some(l) = labeller.pop() {
@@ -362,8 +340,8 @@ fn smoothed(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
     let label = cols.still.is_none();
     let mut labels = Vec::new();
     if label {
-        let mut labeller: Labeller<()> =
-            Labeller::new(&plan.labels, &rest, rest.gyro_bias()).map_err(|e| not_still(plan, e))?;
+        let mut labeller: Labeller<()> = Labeller::new(&plan.labels, &rest, rest.gyro_bias())
+            .map_err(|e| super::not_still(plan.init_rest, e))?;
         for s in &samples {
             labeller.push(reading(s), ());
             labels.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
@@ -376,7 +354,11 @@ fn smoothed(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
     }
     let aided = plan.nav.aided.as_ref().expect("--smooth requires --zupt");
     let q0 = plan.q0.unwrap_or(rest.level());
-    let out = smooth(navigator::tracker(aided, plan.nav.g, &rest, q0), &samples, plan.sd);
+    let out = smooth(
+        navigator::tracker(aided, plan.nav.g, &rest, q0),
+        &samples,
+        plan.sd,
+    );
     let mut r = TableReader::new(data, &ReadOptions::default())?;
     let mut writer = Output::new(plan, r.headers(), label);
     let mut w = TableWriter::new(output, plan.precision);

@@ -82,4 +82,3 @@ impl Output {
         self.layout.write(w, record, &self.values)
     }
 }
-

@@ -5,8 +5,8 @@
 //! writes the bytes the same pipeline of binaries writes in a shell.
 
 mod complete;
-mod show;
 pub mod line;
+mod show;
 pub mod tools;
 
 use std::collections::BTreeMap;

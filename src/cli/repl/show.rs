@@ -85,4 +85,3 @@ pub(super) fn help(topic: &str) -> Result<String> {
         .ok_or_else(|| Error::usage(format!("no tool {topic:?} (`help` lists them)")))?;
     Ok((tool.command)().render_long_help().to_string())
 }
-

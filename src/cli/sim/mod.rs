@@ -8,9 +8,9 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 use super::{Tool, progress};
 use crate::capture::arduino;
-use crate::sensor::{AccelRange, GyroRange};
 use crate::error::{Error, Result};
 use crate::schema;
+use crate::sensor::{AccelRange, GyroRange};
 use crate::sim::array::ArraySimulator;
 use crate::sim::motions::Motion;
 use crate::sim::sensor::{Preset, SensorParams};

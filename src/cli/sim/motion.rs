@@ -258,4 +258,3 @@ fn read_waypoints(path: &Path) -> Result<Vec<Waypoint>> {
     }
     Ok(out)
 }
-

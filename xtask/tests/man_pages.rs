@@ -4,8 +4,8 @@ use std::path::Path;
 
 #[test]
 fn committed_man_pages_are_current() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("man");
-    for (name, roff) in imukit::cli::man::pages() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../man");
+    for (name, roff) in xtask::pages() {
         let committed = std::fs::read(dir.join(&name))
             .unwrap_or_else(|_| panic!("man/{name} is missing: run `cargo xtask man`"));
         assert!(
@@ -17,11 +17,8 @@ fn committed_man_pages_are_current() {
 
 #[test]
 fn every_binary_has_a_page() {
-    let names: Vec<String> = imukit::cli::man::pages()
-        .into_iter()
-        .map(|(n, _)| n)
-        .collect();
-    let bins = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/bin");
+    let names: Vec<String> = xtask::pages().into_iter().map(|(n, _)| n).collect();
+    let bins = Path::new(env!("CARGO_MANIFEST_DIR")).join("../src/bin");
     for entry in std::fs::read_dir(bins).unwrap() {
         let file = entry.unwrap().file_name().into_string().unwrap();
         let page = file.replace(".rs", ".1");
