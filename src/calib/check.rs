@@ -4,7 +4,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::file::CalibFile;
+use super::file::{CalibFile, InputUnits};
 use crate::document::Document;
 
 /// Mean and RMS of |a| − g over the samples, m/s².
@@ -51,12 +51,12 @@ impl Document for CheckReport {
 ///
 /// ```
 /// use imukit::calib::check::check;
-/// use imukit::calib::file::{CalibFile, TriadCalib};
+/// use imukit::calib::file::{CalibFile, InputUnits, TriadCalib};
 ///
 /// let calib = CalibFile {
 ///     format: "imukit.calib.v1".into(),
 ///     g: 9.8,
-///     input: "si".into(),
+///     input: InputUnits::Si,
 ///     accel: TriadCalib { o: [0.1, 0.0, 0.0], ..TriadCalib::none() },
 ///     gyro: TriadCalib::none(),
 ///     intervals: None,
@@ -78,7 +78,7 @@ pub fn check(calib: &CalibFile, accel: [&[f64]; 3]) -> CheckReport {
         format: <CheckReport as Document>::FORMAT.to_string(),
         g: calib.g,
         norm_error_after: NormError::of(&after),
-        norm_error_before: (calib.input == "si").then(|| NormError::of(&before)),
+        norm_error_before: (calib.input == InputUnits::Si).then(|| NormError::of(&before)),
         samples: n,
         units: "m/s^2 (|a| - g per sample)".to_string(),
     }

@@ -9,11 +9,35 @@ use crate::error::{Error, Result};
 /// The `format` field of a calibration file.
 pub const CALIB_FORMAT: &str = "imukit.calib.v1";
 
+/// The model a triad's correction was fitted with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TriadModel {
+    /// Frosio's symmetric S and O (thesis 3.2.2–3.2.3).
+    Frosio,
+    /// A general S (imu_tk's T·K for the accelerometer; gravity matching for the gyro).
+    Full,
+    /// Offsets only, S = I (thesis 3.2.4).
+    Offset,
+    /// Not calibrated: the identity.
+    None,
+}
+
+/// What the calibrated columns held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InputUnits {
+    /// SI columns (`ax` …): S dimensionless, O in m/s² and rad/s.
+    Si,
+    /// Raw counts (`ax_raw` …): S in SI units per count, O in counts.
+    Counts,
+}
+
 /// One sensor's correction, x = S(v − O), with what the fit says about it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TriadCalib {
-    /// Model name (`frosio`, `full`, `offset`).
-    pub model: String,
+    /// The model.
+    pub model: TriadModel,
     /// 3×3 matrix from input units to SI.
     #[serde(rename = "S")]
     pub s: [[f64; 3]; 3],
@@ -102,7 +126,7 @@ impl TriadCalib {
     /// The identity correction (a sensor that was not calibrated).
     pub fn none() -> TriadCalib {
         TriadCalib {
-            model: "none".into(),
+            model: TriadModel::None,
             s: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
             o: [0.0; 3],
             stats: TriadStats::default(),
@@ -132,8 +156,8 @@ pub struct CalibFile {
     pub format: String,
     /// Gravity used, m/s².
     pub g: f64,
-    /// `si` when fitted on SI columns (ax …), `counts` when on raw columns (ax_raw …).
-    pub input: String,
+    /// SI when fitted on SI columns (ax …), counts when on raw columns (ax_raw …).
+    pub input: InputUnits,
     /// Accelerometer: A = S(V − O).
     pub accel: TriadCalib,
     /// Gyroscope: ω = S(V − O).
@@ -157,12 +181,6 @@ impl CalibFile {
     /// Reads and checks a calibration file.
     pub fn from_json(text: &str, what: &str) -> Result<Self> {
         let c: CalibFile = document::parse(text, what)?;
-        if c.input != "si" && c.input != "counts" {
-            return Err(Error::input(format!(
-                "{what}: input must be \"si\" or \"counts\", not {:?}",
-                c.input
-            )));
-        }
         for (name, t) in [("accel", &c.accel), ("gyro", &c.gyro)] {
             if !t
                 .s
@@ -181,7 +199,7 @@ impl CalibFile {
 
     /// The input column names this file applies to (`ax` … or `ax_raw` …).
     pub fn input_columns(&self) -> [String; 6] {
-        let suffix = if self.input == "counts" {
+        let suffix = if self.input == InputUnits::Counts {
             crate::schema::RAW_SUFFIX
         } else {
             ""

@@ -5,7 +5,10 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::Error as CalibError;
 use super::accel::{self, AccelModel, Positions};
-use super::file::{CALIB_FORMAT, CalibFile, IntervalRecord, ModelParams, TriadCalib, TriadStats};
+use super::file::{
+    CALIB_FORMAT, CalibFile, InputUnits, IntervalRecord, ModelParams, TriadCalib, TriadModel,
+    TriadStats,
+};
 use super::gyro::{self, GyroModel, Rotations};
 use super::intervals::{self, Interval};
 use super::lm;
@@ -158,7 +161,10 @@ pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> 
     stats.iterations = Some(iterations);
     Ok(AccelFit {
         calib: TriadCalib {
-            model: format!("{:?}", opts.accel_model).to_lowercase(),
+            model: match opts.accel_model {
+                AccelModel::Frosio => TriadModel::Frosio,
+                AccelModel::Full => TriadModel::Full,
+            },
             s: rows(&s),
             o: [o[0], o[1], o[2]],
             stats,
@@ -173,7 +179,11 @@ pub fn from_positions(v: &[[f64; 3]], opts: &FitOptions) -> Result<CalibFile> {
     Ok(CalibFile {
         format: CALIB_FORMAT.into(),
         g: opts.g,
-        input: if opts.raw { "counts" } else { "si" }.into(),
+        input: if opts.raw {
+            InputUnits::Counts
+        } else {
+            InputUnits::Si
+        },
         accel: accel.calib,
         gyro: TriadCalib::none(),
         intervals: None,
@@ -271,7 +281,11 @@ pub fn fit(
         file: CalibFile {
             format: CALIB_FORMAT.into(),
             g: opts.g,
-            input: if opts.raw { "counts" } else { "si" }.into(),
+            input: if opts.raw {
+                InputUnits::Counts
+            } else {
+                InputUnits::Si
+            },
             accel: accel_fit.calib,
             gyro: gyro_calib,
             intervals: Some(intervals),
@@ -325,7 +339,7 @@ fn fit_gyro(
             let errs = problem.angle_errors(&identity);
             stats.gravity_direction_rms_deg = Some(rms(&errs));
             Ok(TriadCalib {
-                model: "offset".into(),
+                model: TriadModel::Offset,
                 s: rows(&identity),
                 o: [offset[0], offset[1], offset[2]],
                 stats,
@@ -357,7 +371,7 @@ fn fit_gyro(
             stats.iterations = Some(sol.iterations);
             stats.condition_number = Some(sol.condition_number());
             Ok(TriadCalib {
-                model: "full".into(),
+                model: TriadModel::Full,
                 s: rows(&s),
                 o: [offset[0], offset[1], offset[2]],
                 stats,

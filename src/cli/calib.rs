@@ -9,6 +9,7 @@ use nalgebra::Vector3;
 use super::{IoArgs, Tool, warn};
 use crate::calib::accel::AccelModel;
 use crate::calib::check::check;
+use crate::calib::file::{InputUnits, TriadModel};
 use crate::calib::fit::{self, FitOptions, Solver};
 use crate::calib::gyro::GyroModel;
 use crate::error::{Error, Result};
@@ -283,12 +284,16 @@ fn run_apply(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Res
             .collect::<Option<Vec<usize>>>()
     };
     let accel = find(&cols[..3]);
-    let gyro = find(&cols[3..]).filter(|_| calib.gyro.model != "none");
+    let gyro = find(&cols[3..]).filter(|_| calib.gyro.model != TriadModel::None);
     if accel.is_none() && gyro.is_none() {
         return Err(Error::input(format!(
             "{} corrects {} columns ({} …), and the input has none of them: it has {}",
             a.calib.display(),
-            if calib.input == "counts" { "raw" } else { "SI" },
+            if calib.input == InputUnits::Counts {
+                "raw"
+            } else {
+                "SI"
+            },
             cols[0],
             crate::error::NameList(r.headers())
         )));

@@ -157,6 +157,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             LinearModel::MAX_DEGREE
         )));
     }
+    if args.crlb && args.model.linear(args.degree).is_none() {
+        return Err(Error::usage(
+            "--crlb covers the linear models: point, const, line, quad and sg",
+        ));
+    }
     let calib = match &args.calib {
         Some(p) => Some(super::read_calib(p)?),
         None => None,

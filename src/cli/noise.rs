@@ -195,6 +195,9 @@ fn load_series(common: &Common, input: &mut dyn Read) -> Result<(Series, Timing)
 
 /// Runs `imu-noise`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    if let Some(Mode::Hist { bins: 0, .. }) = &args.mode {
+        return Err(Error::usage("--bins must be at least 1"));
+    }
     let (mut series, timing) = load_series(args.common(), input)?;
     match &args.mode {
         None => report_mode(&args.report, &series, &timing, output),
