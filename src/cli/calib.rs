@@ -241,7 +241,7 @@ fn run_fit(a: &FitArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     let f = &fitted.file;
     let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
     let mut summary = format!(
-        "{NAME}: {} static intervals (threshold {} × initial level); |a| − g RMS {:.4} → {:.4} m/s²",
+        "{} static intervals (threshold {} × initial level); |a| − g RMS {:.4} → {:.4} m/s²",
         fitted.intervals.len(),
         fitted.threshold,
         nan(f.accel.stats.residual_rms_before),
@@ -250,7 +250,7 @@ fn run_fit(a: &FitArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     if let Some(d) = f.gyro.stats.gravity_direction_rms_deg {
         summary.push_str(&format!("; gravity direction across rotations RMS {d:.3}°"));
     }
-    eprintln!("{summary}");
+    super::note(NAME, &summary);
     crate::document::write(f, output)
 }
 

@@ -7,13 +7,13 @@ use clap::{Parser, ValueEnum};
 use csv::ByteRecord;
 use nalgebra::Vector3;
 
+use super::rest::Head;
 use super::{IoArgs, NoiseArgs};
 use crate::detect::events::{Event, Segmenter};
 use crate::detect::labeller::{Config, Labelled, Labeller, Threshold, WindowLength};
 use crate::detect::roc::roc;
 use crate::detect::stats::Detector;
 use crate::error::{Error, Result};
-use crate::nav::rest::Rest;
 use crate::schema;
 use crate::sensor::Sample;
 use crate::table::imu::ImuColumns;
@@ -97,9 +97,10 @@ pub struct Args {
     /// A calibration (imukit.calib.v1) whose gyro offset is removed first.
     #[arg(long, value_name = "FILE")]
     pub calib: Option<PathBuf>,
-    /// Initial rest, s: σ, gyro bias and the first gravity direction come from it.
-    #[arg(long, default_value_t = 1.0, value_name = "SECONDS")]
-    pub init_rest: f64,
+    /// Initial rest, s: σ, gyro bias and the first gravity direction come from it
+    /// (default: the longest still stretch starting in the first 10 s, found in the data).
+    #[arg(long, value_name = "SECONDS")]
+    pub init_rest: Option<f64>,
     /// Still runs shorter than this are called moving, s.
     #[arg(long, default_value_t = 0.0, value_name = "SECONDS")]
     pub min_still: f64,
@@ -125,7 +126,7 @@ super::io_tool!(Args, NAME);
 /// The checked configuration, from the flags alone (no input read yet).
 struct Plan {
     config: Config,
-    init_rest: f64,
+    init_rest: Option<f64>,
     /// The calibration's gyro offset, when given; else the rest's mean rate.
     bias: Option<Vector3<f64>>,
 }
@@ -136,6 +137,9 @@ impl TryFrom<&Args> for Plan {
     fn try_from(args: &Args) -> Result<Plan> {
         if !(args.pfa > 0.0 && args.pfa < 1.0) {
             return Err(Error::usage("--pfa must be between 0 and 1"));
+        }
+        if let Some(s) = args.init_rest {
+            super::parse::positive(s, "--init-rest")?;
         }
         let sigmas = args.noise.load()?;
         let bias = match &args.calib {
@@ -175,30 +179,19 @@ impl TryFrom<&Args> for Plan {
     }
 }
 
-/// The rows of the initial rest with their records.
-type Head = Vec<(Sample, ByteRecord)>;
-
-/// The rows of the initial rest, and the labeller set up from it.
-fn start<P>(plan: &Plan, r: &mut TableReader, cols: &ImuColumns) -> Result<(Head, Labeller<P>)> {
-    let mut head: Vec<(Sample, ByteRecord)> = Vec::new();
-    while let Some(s) = read_sample(r, cols)? {
-        let done = head.first().is_some_and(|f| s.t - f.0.t >= plan.init_rest);
-        head.push((s, r.record().clone()));
-        if done {
-            break;
-        }
-    }
-    if head.len() < 3 {
-        return Err(Error::input(format!(
-            "{} rows are too few to detect anything",
-            head.len()
-        )));
-    }
-    let samples: Vec<Sample> = head.iter().map(|h| h.0).collect();
-    let rest = Rest::of(&samples).expect("three samples");
+/// The rows read while finding the initial rest, and the labeller set up from it.
+fn start<P>(
+    plan: &Plan,
+    r: &mut TableReader,
+    cols: &ImuColumns,
+) -> Result<(Head<()>, Labeller<P>)> {
+    let config = super::rest::config(plan.init_rest, plan.config.g);
+    let head = super::rest::read_head(r, config, 3, |r| Ok((cols.sample(r)?, ())))?;
+    super::rest::report(NAME, &head.found);
+    let rest = head.rest();
     let bias = plan.bias.unwrap_or(rest.gyro_bias());
-    let labeller = Labeller::new(&plan.config, &rest, bias)
-        .map_err(|e| super::not_still(plan.init_rest, e))?;
+    let labeller = Labeller::new(&plan.config, rest, bias)
+        .map_err(|e| super::not_still(plan.init_rest.unwrap_or(rest.duration()), e))?;
     Ok((head, labeller))
 }
 
@@ -227,7 +220,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     }
     let (head, mut labeller) = start(&plan, &mut r, &cols)?;
     let mut sink = Sink::new(args, &r, output)?;
-    for (s, record) in head {
+    for (s, (record, ())) in head.samples.into_iter().zip(head.rows) {
         labeller.push(s, record);
         sink.drain(&mut labeller)?;
     }
@@ -332,7 +325,7 @@ fn tune(
 ) -> Result<()> {
     let (head, mut labeller) = start(plan, r, cols)?;
     let mut stats = Vec::new();
-    for (s, _) in head {
+    for s in head.samples {
         labeller.push(s, ());
         stats.extend(std::iter::from_fn(|| labeller.pop()).map(|l| l.decision_stat));
     }

@@ -17,6 +17,7 @@ pub mod noise;
 pub mod parse;
 pub mod progress;
 pub mod repl;
+pub mod rest;
 pub mod sim;
 pub mod svg;
 
@@ -94,7 +95,7 @@ pub fn main<T: Tool>() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.is_broken_pipe() => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("{}: {}", T::NAME, describe(&e));
+            note(T::NAME, &describe(&e));
             ExitCode::from(e.exit_code())
         }
     }
@@ -290,9 +291,15 @@ pub fn not_still(init_rest: f64, e: crate::detect::labeller::Error) -> Error {
     }
 }
 
-/// Prints a warning on stderr, prefixed with the tool's name.
+/// Prints a warning on stderr, prefixed with the tool's name (nothing when stderr is
+/// closed: a warning is never worth a panic).
 pub fn warn(tool: &str, msg: &str) {
-    eprintln!("{tool}: warning: {msg}");
+    let _ = writeln!(io::stderr(), "{tool}: warning: {msg}");
+}
+
+/// Prints a line of information on stderr, prefixed with the tool's name.
+pub fn note(tool: &str, msg: &str) {
+    let _ = writeln!(io::stderr(), "{tool}: {msg}");
 }
 
 /// True when stderr is a terminal (progress bars are shown only then).

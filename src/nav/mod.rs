@@ -2,6 +2,7 @@
 //! zero-velocity updates, and its smoother.
 
 pub mod eskf;
+pub mod finder;
 pub mod navigator;
 pub mod rest;
 pub mod smooth;

@@ -119,7 +119,7 @@ impl Navigator {
             None => Navigator::Free {
                 strapdown: Box::new(Strapdown::new(config.method, config.g, q0, config.planar)),
                 bias_a: rest.accel_offset(config.g),
-                bias_g: rest.gyro_bias(),
+                bias_g: rest.gyro_bias_at_end(),
             },
         }
     }
@@ -171,7 +171,7 @@ pub fn tracker(a: &Aided, g: f64, rest: &Rest, q0: UnitQuaternion<f64>) -> Track
     let x = Nominal {
         nav: State::at_rest(q0),
         ba: rest.accel_offset(g),
-        bg: rest.gyro_bias(),
+        bg: rest.gyro_bias_at_end(),
     };
     let aiding = Aiding {
         zupt_sd: a.zupt_sd,

@@ -45,6 +45,12 @@ pub struct Rest {
     pub var_f: Vector3<f64>,
     /// Per-axis sample variance of the angular rate, (rad/s)².
     pub var_w: Vector3<f64>,
+    /// Mean time of its samples, s.
+    pub t_mean: f64,
+    /// Per-axis drift of the rate over the rest (least-squares slope), rad/s².
+    pub drift_w: Vector3<f64>,
+    /// Standard deviation of that slope under white noise, rad/s².
+    pub drift_w_sd: Vector3<f64>,
 }
 
 impl Rest {
@@ -63,6 +69,20 @@ impl Rest {
                 .sum::<Vector3<f64>>()
                 / (n - 1.0)
         };
+        // The rate's trend: ŵ(t) = w̄ + d (t − t̄), d = Σ(t − t̄)(w − w̄) / Σ(t − t̄)².
+        let t_mean = samples.iter().map(|s| s.t).sum::<f64>() / n;
+        let stt: f64 = samples.iter().map(|s| (s.t - t_mean).powi(2)).sum();
+        let stw = samples
+            .iter()
+            .map(|s| (s.w - mean_w) * (s.t - t_mean))
+            .sum::<Vector3<f64>>();
+        let drift_w = if stt > 0.0 { stw / stt } else { Vector3::zeros() };
+        let var_w = var(&|s| s.w, mean_w);
+        let drift_w_sd = if stt > 0.0 {
+            var_w.map(|v| (v / stt).sqrt())
+        } else {
+            Vector3::repeat(f64::INFINITY)
+        };
         Some(Rest {
             start: samples[0].t,
             end: samples[samples.len() - 1].t,
@@ -70,7 +90,10 @@ impl Rest {
             mean_f,
             mean_w,
             var_f: var(&|s| s.f, mean_f),
-            var_w: var(&|s| s.w, mean_w),
+            var_w,
+            t_mean,
+            drift_w,
+            drift_w_sd,
         })
     }
 
@@ -97,6 +120,18 @@ impl Rest {
     /// The gyro bias: the mean rate at rest, rad/s.
     pub fn gyro_bias(&self) -> Vector3<f64> {
         self.mean_w
+    }
+
+    /// The gyro bias at the rest's end, rad/s: the mean carried along the rate's trend
+    /// when the trend is significant (more than 3σ on an axis, a sensor still warming
+    /// up), else the mean. What follows the rest is closer to its end than to its middle.
+    pub fn gyro_bias_at_end(&self) -> Vector3<f64> {
+        let significant = (0..3).any(|i| self.drift_w[i].abs() > 3.0 * self.drift_w_sd[i]);
+        if significant {
+            self.mean_w + self.drift_w * (self.end - self.t_mean)
+        } else {
+            self.mean_w
+        }
     }
 
     /// The accelerometer's offset along gravity, m/s²: f̄ − g·f̄/‖f̄‖ (the part of the

@@ -12,6 +12,7 @@ mod network;
 mod noise;
 mod real_data;
 mod repl;
+mod rest;
 mod robustness;
 mod sim;
 mod svg;

@@ -107,7 +107,7 @@ impl<'w> ArduinoRows<'w> {
         if let Some(end) = end {
             s.push_str(&format!("; ended: {end}"));
         }
-        eprintln!("{NAME}: {s}");
+        crate::cli::note(NAME, &s);
     }
 }
 

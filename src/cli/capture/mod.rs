@@ -353,7 +353,7 @@ fn capture_table(
                 s.push_str(" (kept; --dedup drops them)");
             }
         }
-        eprintln!("{NAME}: {s}");
+        super::note(NAME, &s);
     }
     Ok(())
 }

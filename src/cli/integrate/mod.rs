@@ -11,6 +11,7 @@ use super::{IoArgs, NoiseArgs};
 use crate::detect::labeller::{self, Labeller};
 use crate::error::{Error, Result};
 use crate::nav::navigator::{self, Aided, Navigator};
+use crate::nav::finder::{self, Found};
 use crate::nav::rest::Rest;
 use crate::nav::smooth::smooth;
 use crate::nav::strapdown::Method;
@@ -77,9 +78,10 @@ pub struct Args {
     /// Integration scheme.
     #[arg(long, value_enum, default_value_t = Method::Quadratic)]
     pub method: Method,
-    /// Initial rest, s (levelling, gyro bias, accelerometer offset, σ).
-    #[arg(long, default_value_t = 1.0, value_name = "SECONDS")]
-    pub init_rest: f64,
+    /// Initial rest, s (levelling, gyro bias, accelerometer offset, σ); default: the
+    /// longest still stretch starting in the first 10 s, found in the data.
+    #[arg(long, value_name = "SECONDS")]
+    pub init_rest: Option<f64>,
     /// Initial roll,pitch,yaw in degrees instead of levelling.
     #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true)]
     pub init_rpy: Option<String>,
@@ -137,7 +139,7 @@ struct Plan {
     nav: navigator::Config,
     /// How rests are labelled when the input has no `still` column.
     labels: labeller::Config,
-    init_rest: f64,
+    init_rest: Option<f64>,
     q0: Option<UnitQuaternion<f64>>,
     smooth: bool,
     sd: bool,
@@ -250,32 +252,25 @@ fn reading(s: &Sample) -> Reading {
     }
 }
 
-/// The initial rest: the samples up to the first at or past `--init-rest`.
-fn initial_rest(samples: &[Sample]) -> Result<Rest> {
-    let readings: Vec<Reading> = samples.iter().map(reading).collect();
-    Rest::of(&readings)
-        .ok_or_else(|| Error::input(format!("{} rows: too few to integrate", samples.len())))
-}
-
-fn is_past_rest(plan: &Plan, first: Option<&Sample>, s: &Sample) -> bool {
-    first.is_some_and(|f| s.t - f.t >= plan.init_rest)
+fn found_rest(found: &Found) -> Result<&Rest> {
+    found
+        .rest
+        .as_ref()
+        .ok_or_else(|| Error::input("fewer than 2 rows: too few to integrate"))
 }
 
 /// Integrates row by row after buffering the initial rest; without a `still` column
 /// under `--zupt`, the built-in labeller marks the rests on the way (a delay of its window).
 fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> {
     let cols = Columns::locate(&r)?;
-    let mut held: Vec<(ByteRecord, Sample)> = Vec::new();
-    while r.read()? {
-        let s = cols.read(&r)?;
-        let done = is_past_rest(plan, held.first().map(|h| &h.1), &s);
-        held.push((r.record().clone(), s));
-        if done {
-            break;
-        }
-    }
-    let samples: Vec<Sample> = held.iter().map(|h| h.1).collect();
-    let rest = initial_rest(&samples)?;
+    let config = super::rest::config(plan.init_rest, plan.nav.g);
+    let head = super::rest::read_head(&mut r, config, 2, |r| {
+        let s = cols.read(r)?;
+        Ok((reading(&s), s))
+    })?;
+    super::rest::report(NAME, &head.found);
+    let rest = *head.rest();
+    let held = head.rows;
     let mut nav = Navigator::new(&plan.nav, &rest, plan.q0.unwrap_or(rest.level()));
     let label = plan.nav.aided.is_some() && cols.still.is_none();
     let mut out = Output::new(plan, r.headers(), label);
@@ -293,7 +288,7 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
         return w.flush();
     }
     let mut labeller: Labeller<ByteRecord> = Labeller::new(&plan.labels, &rest, rest.gyro_bias())
-        .map_err(|e| super::not_still(plan.init_rest, e))?;
+        .map_err(|e| super::not_still(plan.init_rest.unwrap_or(rest.duration()), e))?;
     let bias = rest.gyro_bias();
     let mut emit = |labeller: &mut Labeller<ByteRecord>| -> Result<()> {
         while let Some(l) = labeller.pop() {
@@ -327,21 +322,18 @@ fn smoothed(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
     let mut r = TableReader::new(data, &ReadOptions::default())?;
     let cols = Columns::locate(&r)?;
     let mut samples: Vec<Sample> = Vec::new();
-    let mut rest_len = None;
     while r.read()? {
-        let s = cols.read(&r)?;
-        // As in `stream`: the rest ends with the first row at or past --init-rest.
-        if rest_len.is_none() && is_past_rest(plan, samples.first(), &s) {
-            rest_len = Some(samples.len() + 1);
-        }
-        samples.push(s);
+        samples.push(cols.read(&r)?);
     }
-    let rest = initial_rest(&samples[..rest_len.unwrap_or(samples.len())])?;
+    let readings: Vec<Reading> = samples.iter().map(reading).collect();
+    let found = finder::find(&readings, super::rest::config(plan.init_rest, plan.nav.g));
+    let rest = *found_rest(&found)?;
+    super::rest::report(NAME, &found);
     let label = cols.still.is_none();
     let mut labels = Vec::new();
     if label {
         let mut labeller: Labeller<()> = Labeller::new(&plan.labels, &rest, rest.gyro_bias())
-            .map_err(|e| super::not_still(plan.init_rest, e))?;
+            .map_err(|e| super::not_still(plan.init_rest.unwrap_or(rest.duration()), e))?;
         for s in &samples {
             labeller.push(reading(s), ());
             labels.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
@@ -380,7 +372,9 @@ fn check(args: &Args) -> Result<()> {
     positive(args.g, "--g")?;
     non_negative(args.accel_bias_rw, "--accel-bias-rw")?;
     non_negative(args.gyro_bias_rw, "--gyro-bias-rw")?;
-    non_negative(args.init_rest, "--init-rest")?;
+    if let Some(s) = args.init_rest {
+        positive(s, "--init-rest")?;
+    }
     if args.zupt && (args.planar || args.method != Method::Quadratic) {
         return Err(Error::usage(
             "--zupt runs the third-order scheme in 3-D: it takes neither --2d nor --method",

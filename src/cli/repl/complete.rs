@@ -158,7 +158,7 @@ pub fn interactive(session: &mut Session, out: &mut dyn Write) -> Result<()> {
                 match session.execute(&text, out) {
                     Ok(Flow::Quit) => break,
                     Ok(Flow::Continue) => {}
-                    Err(e) => eprintln!("{NAME}: {}", crate::cli::describe(&e)),
+                    Err(e) => crate::cli::note(NAME, &crate::cli::describe(&e)),
                 }
                 let _ = out.flush();
                 *tables.borrow_mut() = session.names();

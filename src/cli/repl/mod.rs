@@ -394,7 +394,7 @@ pub fn run_script(session: &mut Session, input: &mut dyn BufRead, out: &mut dyn 
     let mut failed = 0;
     for (k, text) in input.lines().enumerate() {
         let Ok(text) = text else {
-            eprintln!("{NAME}: line {}: not text", k + 1);
+            super::note(NAME, &format!("line {}: not text", k + 1));
             failed += 1;
             break;
         };
@@ -405,7 +405,10 @@ pub fn run_script(session: &mut Session, input: &mut dyn BufRead, out: &mut dyn 
                 if e.is_broken_pipe() {
                     break;
                 }
-                eprintln!("{NAME}: line {}: {}", k + 1, crate::cli::describe(&e));
+                super::note(
+                    NAME,
+                    &format!("line {}: {}", k + 1, crate::cli::describe(&e)),
+                );
                 failed += 1;
             }
         }
