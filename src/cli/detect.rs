@@ -35,7 +35,7 @@ Examples:
   imu-detect --events circle.csv
   imu-detect --tune truth.csv walk.csv > roc.csv";
 
-/// Settings tuned for a use.
+/// Settings tuned for a use; flags given with a preset override its values.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Preset {
     /// Foot-mounted walking: glrt, 0.025 s window, σₐ = 0.01 m/s², σ_g = 0.1 °/s,
@@ -76,21 +76,21 @@ pub struct Args {
     /// Input and output files.
     #[command(flatten)]
     pub io: IoArgs,
-    /// The detector.
-    #[arg(long, value_enum, default_value_t = Detector::Glrt)]
-    pub detector: Detector,
-    /// Window, s.
-    #[arg(long, default_value_t = 0.05, value_name = "SECONDS")]
-    pub window: f64,
+    /// The detector (default glrt).
+    #[arg(long, value_enum)]
+    pub detector: Option<Detector>,
+    /// Window, s (default 0.05).
+    #[arg(long, value_name = "SECONDS")]
+    pub window: Option<f64>,
     /// Window in samples (instead of --window).
     #[arg(short = 'w', long = "samples", value_name = "N")]
     pub samples: Option<usize>,
     /// Threshold γ on T.
     #[arg(long)]
     pub threshold: Option<f64>,
-    /// False-alarm probability that sets γ (calling a still sensor moving).
-    #[arg(long, default_value_t = 1e-3)]
-    pub pfa: f64,
+    /// False-alarm probability that sets γ (calling a still sensor moving; default 10⁻³).
+    #[arg(long)]
+    pub pfa: Option<f64>,
     /// The white-noise σ options.
     #[command(flatten)]
     pub noise: NoiseArgs,
@@ -107,7 +107,8 @@ pub struct Args {
     /// Moving runs shorter than this are called still, s.
     #[arg(long, default_value_t = 0.0, value_name = "SECONDS")]
     pub min_move: f64,
-    /// Settings for a use (overrides detector, window, σ and threshold).
+    /// Settings for a use: its detector, window, σ and threshold, each replaced by the
+    /// flag that gives it.
     #[arg(long, value_enum)]
     pub preset: Option<Preset>,
     /// Write one row per event instead of the labelled rows.
@@ -135,42 +136,44 @@ impl TryFrom<&Args> for Plan {
     type Error = Error;
 
     fn try_from(args: &Args) -> Result<Plan> {
-        if !(args.pfa > 0.0 && args.pfa < 1.0) {
+        if let Some(p) = args.pfa
+            && !(p > 0.0 && p < 1.0)
+        {
             return Err(Error::usage("--pfa must be between 0 and 1"));
         }
         if let Some(s) = args.init_rest {
             super::parse::positive(s, "--init-rest")?;
+        }
+        if let Some(w) = args.window {
+            super::parse::positive(w, "--window")?;
         }
         let sigmas = args.noise.load()?;
         let bias = match &args.calib {
             Some(p) => Some(Vector3::from(super::read_calib(p)?.gyro.o)),
             None => None,
         };
-        let mut config = Config {
-            detector: args.detector,
-            window: match args.samples {
-                Some(n) => WindowLength::Samples(n),
-                None => WindowLength::Seconds(args.window),
+        let base = match args.preset {
+            Some(Preset::Foot) => Config::foot(),
+            None => Config::default(),
+        };
+        let config = Config {
+            detector: args.detector.unwrap_or(base.detector),
+            window: match (args.samples, args.window) {
+                (Some(n), _) => WindowLength::Samples(n),
+                (None, Some(s)) => WindowLength::Seconds(s),
+                (None, None) => base.window,
             },
-            threshold: match args.threshold {
-                Some(g) => Threshold::Gamma(g),
-                None => Threshold::FalseAlarm(args.pfa),
+            threshold: match (args.threshold, args.pfa) {
+                (Some(g), _) => Threshold::Gamma(g),
+                (None, Some(p)) => Threshold::FalseAlarm(p),
+                (None, None) => base.threshold,
             },
-            sigma_a: sigmas.triad('a'),
-            sigma_g: sigmas.triad('g'),
+            sigma_a: sigmas.triad('a').or(base.sigma_a),
+            sigma_g: sigmas.triad('g').or(base.sigma_g),
             g: args.g,
             min_still: args.min_still,
             min_move: args.min_move,
         };
-        if let Some(Preset::Foot) = args.preset {
-            config.detector = Detector::Glrt;
-            if args.samples.is_none() {
-                config.window = WindowLength::Seconds(0.025);
-            }
-            config.threshold = Threshold::Gamma(3e5);
-            config.sigma_a = Some(0.01);
-            config.sigma_g = Some(0.1f64.to_radians());
-        }
         Ok(Plan {
             config,
             init_rest: args.init_rest,

@@ -118,6 +118,21 @@ impl Default for Config {
     }
 }
 
+impl Config {
+    /// Foot-mounted walking: the glrt over 0.025 s with σₐ = 0.01 m/s², σ_g = 0.1 °/s and
+    /// γ = 3·10⁵ (OpenShoe's values, γ raised for the micro-motion of real stances).
+    pub fn foot() -> Config {
+        Config {
+            detector: Detector::Glrt,
+            window: WindowLength::Seconds(0.025),
+            threshold: Threshold::Gamma(3e5),
+            sigma_a: Some(0.01),
+            sigma_g: Some(0.1f64.to_radians()),
+            ..Config::default()
+        }
+    }
+}
+
 /// Why a labeller cannot start.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 pub enum Error {

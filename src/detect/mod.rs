@@ -2,6 +2,7 @@
 //! a false-alarm rate, the streaming labeller with hysteresis, detector tuning against
 //! a truth, and event segmentation with measured parameters.
 
+pub mod auto;
 pub mod events;
 pub mod labeller;
 pub mod roc;

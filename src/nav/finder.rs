@@ -335,11 +335,10 @@ impl RestFinder {
         }
         match best {
             Some((a, b)) => {
-                // A first second that is not quite still is ordinary; later is not.
-                let late = (self.samples[a].t - t0 > 1.0)
-                    .then_some(RestWarning::StartsLate {
-                        start: self.samples[a].t - t0,
-                    });
+                // A first second or two that are not quite still are ordinary; later is not.
+                let late = (self.samples[a].t - t0 > 2.0).then_some(RestWarning::StartsLate {
+                    start: self.samples[a].t - t0,
+                });
                 self.found(a..b, floor, late)
             }
             None => {
@@ -398,12 +397,21 @@ impl RestFinder {
 
     fn mean_rate(&self, i: usize, j: usize) -> Vector3<f64> {
         let n = (j - i + 1) as f64;
-        self.windows[i..=j].iter().map(|w| w.mean_w).sum::<Vector3<f64>>() / n
+        self.windows[i..=j]
+            .iter()
+            .map(|w| w.mean_w)
+            .sum::<Vector3<f64>>()
+            / n
     }
 
     fn mean_norm(&self, i: usize, j: usize) -> f64 {
         let n = (j - i + 1) as f64;
-        (self.windows[i..=j].iter().map(|w| w.mean_f).sum::<Vector3<f64>>() / n).norm()
+        (self.windows[i..=j]
+            .iter()
+            .map(|w| w.mean_f)
+            .sum::<Vector3<f64>>()
+            / n)
+            .norm()
     }
 
     /// The number of samples in the first `seconds` (the first at or past it included).
@@ -468,11 +476,7 @@ fn floor(windows: &[Window]) -> Option<Floor> {
     } else {
         Vector3::from_fn(|i, _| percentile(quiet.iter().map(|w| w.mean_w[i]).collect(), 0.5))
     };
-    Some(Floor {
-        var_a,
-        var_g,
-        bias,
-    })
+    Some(Floor { var_a, var_g, bias })
 }
 
 fn window(s: &[Sample], start: usize) -> Window {

@@ -76,7 +76,11 @@ impl Rest {
             .iter()
             .map(|s| (s.w - mean_w) * (s.t - t_mean))
             .sum::<Vector3<f64>>();
-        let drift_w = if stt > 0.0 { stw / stt } else { Vector3::zeros() };
+        let drift_w = if stt > 0.0 {
+            stw / stt
+        } else {
+            Vector3::zeros()
+        };
         let var_w = var(&|s| s.w, mean_w);
         let drift_w_sd = if stt > 0.0 {
             var_w.map(|v| (v / stt).sqrt())

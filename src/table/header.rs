@@ -43,3 +43,18 @@ pub fn names<'f>(fields: impl Iterator<Item = &'f [u8]>) -> Vec<String> {
         })
         .collect()
 }
+
+/// The column names of a table whose start is `buf`, when `buf` holds its whole
+/// header line (for a tool that chooses how to read before reading).
+pub fn peek_names(buf: &[u8]) -> Option<Vec<String>> {
+    let mut cursor = std::io::Cursor::new(buf);
+    let (line, _) = first_line(&mut cursor, false).ok()??;
+    if !line.ends_with(b"\n") {
+        return None;
+    }
+    let delimiter = [b',', b';', b'\t']
+        .into_iter()
+        .find(|d| line.contains(d))
+        .unwrap_or(b',');
+    Some(names(line.split(|&b| b == delimiter)))
+}

@@ -244,3 +244,25 @@ fn the_foot_preset_gives_every_stance_of_the_real_walk_a_rest() {
         "a motion of {longest} s: a stance was missed"
     );
 }
+
+#[test]
+fn flags_given_with_a_preset_replace_its_values() {
+    let data = sim(&["walk", "--steps", "8", "--sensor", "mpu9250-calibrated"]);
+    let plain = detect(&["--preset", "foot"], &data);
+    for extra in [
+        vec!["--window", "0.1"],
+        vec!["-w", "3"],
+        vec!["--threshold", "1e4"],
+        vec!["--pfa", "0.01"],
+        vec!["--detector", "mv"],
+        vec!["--sigma-a", "0.05"],
+        vec!["--sigma-g", "0.01"],
+    ] {
+        let mut args = vec!["--preset", "foot"];
+        args.extend(&extra);
+        let out = detect(&args, &data);
+        let changed = column(&out, "stat") != column(&plain, "stat")
+            || column(&out, "still") != column(&plain, "still");
+        assert!(changed, "--preset foot {extra:?} changed nothing");
+    }
+}

@@ -343,3 +343,112 @@ fn aiding_options_are_checked() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(err.lines().count(), 1, "{err}");
 }
+
+#[test]
+fn the_readme_pipeline_runs_as_written_and_lands_near_the_truth() {
+    // The README's first pipeline on the files `make -C examples demo` writes: the
+    // thesis's Arduino log of the square, captured, calibrated, smoothed by the quadratic
+    // block estimator, integrated with the built-in rest labelling.
+    let truth = temp("square-truth.csv");
+    let log = run(
+        SIM,
+        &[
+            "square",
+            "--sensor",
+            "mpu9250",
+            "--format",
+            "arduino7",
+            "--jitter",
+            "0.5",
+            "--truth",
+            truth.to_str().unwrap(),
+        ],
+        None,
+    );
+    let multipos = run(
+        SIM,
+        &[
+            "multipos",
+            "--positions",
+            "20",
+            "--hold",
+            "2",
+            "--sensor",
+            "mpu9250",
+            "--seed",
+            "2",
+        ],
+        None,
+    );
+    let calib = temp("calib.json");
+    let fitted = run(
+        env!("CARGO_BIN_EXE_imu-calib"),
+        &["fit", "--gyro-model", "full"],
+        Some(&multipos),
+    );
+    std::fs::write(&calib, fitted).unwrap();
+    let captured = run(
+        env!("CARGO_BIN_EXE_imu-capture"),
+        &[
+            "--format",
+            "arduino7",
+            "--accel-range",
+            "2g",
+            "--gyro-range",
+            "250",
+        ],
+        Some(&log),
+    );
+    let calibrated = run(
+        env!("CARGO_BIN_EXE_imu-calib"),
+        &["apply", calib.to_str().unwrap()],
+        Some(&captured),
+    );
+    let smoothed = run(
+        env!("CARGO_BIN_EXE_imu-est"),
+        &["--model", "quad", "-n", "5"],
+        Some(&calibrated),
+    );
+    let traj = run(INTEGRATE, &["--zupt"], Some(&smoothed));
+    let svg = run(
+        env!("CARGO_BIN_EXE_imu-svg"),
+        &["--plot", "xy"],
+        Some(&traj),
+    );
+    assert!(svg.starts_with(b"<svg"));
+    let r = eval(&truth, &traj, &[]);
+    eprintln!(
+        "README pipeline: RMSE {:.4} m, final {:.4} m",
+        num(&r, "rmse"),
+        num(&r, "final_error")
+    );
+    assert!(num(&r, "rmse") < 0.03, "{r}");
+    assert!(num(&r, "final_error") < 0.05, "{r}");
+}
+
+#[test]
+fn without_a_still_column_the_square_and_a_walk_both_get_their_rests() {
+    // The same command on a rotation-free translation and on a foot-mounted walk.
+    for seed in ["1", "2"] {
+        let mut motion = vec!["--seed", seed];
+        motion.extend(CALIBRATED);
+        motion.push("square");
+        let (truth, data) = simulate(&motion);
+        let r = eval(
+            &truth,
+            &run(INTEGRATE, &["--zupt", "--smooth"], Some(&data)),
+            &[],
+        );
+        assert!(num(&r, "rmse") < 0.02, "square seed {seed}: {r}");
+    }
+    let mut motion = vec!["--seed", "3"];
+    motion.extend(CALIBRATED);
+    motion.extend(["walk", "--steps", "40"]);
+    let (truth, data) = simulate(&motion);
+    let r = eval(
+        &truth,
+        &run(INTEGRATE, &["--zupt", "--smooth"], Some(&data)),
+        &[],
+    );
+    assert!(num(&r, "final_error_pct") < 1.0, "walk: {r}");
+}

@@ -33,7 +33,12 @@ fn record(rest: f64, fidget: bool, seed: u64) -> (Vec<Sample>, f64, f64) {
         let x = if k % 2 == 0 { 0.3 } else { 0.0 };
         points.push(wp(end + 1.0 + k as f64, x, 10.0 * (k % 2) as f64));
     }
-    let params = SensorParams::preset(Preset::Mpu9250Calibrated, AccelRange::G2, GyroRange::Dps250, G);
+    let params = SensorParams::preset(
+        Preset::Mpu9250Calibrated,
+        AccelRange::G2,
+        GyroRange::Dps250,
+        G,
+    );
     let motion = Waypoints::new(points).unwrap();
     let samples = Simulator::new(motion, params, 200.0, seed)
         .map(|s| Sample::from_row(s.t, s.reading.si))
@@ -44,7 +49,10 @@ fn record(rest: f64, fidget: bool, seed: u64) -> (Vec<Sample>, f64, f64) {
 #[test]
 fn finds_rests_of_half_a_second_to_a_minute_within_one_window() {
     let window = FinderConfig::default().window;
-    for (k, rest) in [0.5, 1.0, 2.0, 5.0, 12.0, 30.0, 60.0].into_iter().enumerate() {
+    for (k, rest) in [0.5, 1.0, 2.0, 5.0, 12.0, 30.0, 60.0]
+        .into_iter()
+        .enumerate()
+    {
         for fidget in [false, true] {
             let (samples, start, end) = record(rest, fidget, 1 + k as u64);
             let mut finder = RestFinder::new(FinderConfig::default());
@@ -55,7 +63,11 @@ fn finds_rests_of_half_a_second_to_a_minute_within_one_window() {
             }
             let found = finder.finish();
             let r = found.rest.expect("a rest");
-            assert!(found.warning.is_none(), "{rest} s, fidget {fidget}: {:?}", found.warning);
+            assert!(
+                found.warning.is_none(),
+                "{rest} s, fidget {fidget}: {:?}",
+                found.warning
+            );
             assert!(
                 (r.start - start).abs() <= window && (r.end - end).abs() <= window,
                 "{rest} s rest, fidget {fidget}: true {start:.3}–{end:.3} s, found {:.3}–{:.3} s",
@@ -84,7 +96,10 @@ fn a_forced_rest_that_moves_is_flagged_where_it_moves() {
     assert!((r.end - 4.0).abs() < 0.01, "forced length kept: {}", r.end);
     match found.warning {
         Some(imukit::nav::finder::RestWarning::NotStill { from, ratio }) => {
-            assert!((from - end).abs() <= 0.1, "moves from {from} s, truth {end} s");
+            assert!(
+                (from - end).abs() <= 0.1,
+                "moves from {from} s, truth {end} s"
+            );
             assert!(ratio > 10.0, "{ratio}");
         }
         other => panic!("expected a warning, got {other:?}"),

@@ -1,23 +1,25 @@
 //! `imu-integrate`: strapdown trajectory from a 6-axis recording, optionally aided by
 //! zero-velocity updates and smoothed.
 
-use std::io::{Read, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 
 use clap::Parser;
-use csv::ByteRecord;
 use nalgebra::UnitQuaternion;
 
 use super::{IoArgs, NoiseArgs};
-use crate::detect::labeller::{self, Labeller};
+use crate::detect::auto;
+use crate::detect::labeller::{self, Labeller, Threshold, WindowLength};
+use crate::detect::stats::Detector;
 use crate::error::{Error, Result};
-use crate::nav::navigator::{self, Aided, Navigator};
 use crate::nav::finder::{self, Found};
+use crate::nav::navigator::{self, Aided, Navigator};
 use crate::nav::rest::Rest;
 use crate::nav::smooth::smooth;
-use crate::nav::strapdown::Method;
+use crate::nav::strapdown::{Method, State};
 use crate::nav::zupt::Sample;
 use crate::schema;
 use crate::sensor::Sample as Reading;
+use crate::table::header;
 use crate::table::imu::ImuColumns;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
@@ -171,6 +173,9 @@ impl TryFrom<&Args> for Plan {
                 aided,
             },
             labels: labeller::Config {
+                detector: Detector::Aided,
+                window: WindowLength::Seconds(0.2),
+                threshold: Threshold::FalseAlarm(1e-3),
                 sigma_a: sigmas.triad('a'),
                 sigma_g: sigmas.triad('g'),
                 g: args.g,
@@ -197,15 +202,103 @@ impl TryFrom<&Args> for Plan {
     }
 }
 
+/// Labels the rests of a whole record: foot-mounted records with OpenShoe's foot
+/// settings, others with the attitude-aided test over 0.2 s at the noise floor, whose
+/// stretches that are not at rest are then called moving (detect::auto).
+fn auto_labels(plan: &Plan, rest: &Rest, samples: &[Reading]) -> Result<Vec<(bool, f64)>> {
+    let g = plan.nav.g;
+    let kind = auto::kind_of(samples, g);
+    let config = match kind {
+        auto::Kind::FootMounted => labeller::Config {
+            g,
+            ..labeller::Config::foot()
+        },
+        auto::Kind::Other => plan.labels,
+    };
+    let mut labeller: Labeller<()> = Labeller::new(&config, rest, rest.gyro_bias())
+        .map_err(|e| super::not_still(plan.init_rest.unwrap_or(rest.duration()), e))?;
+    let mut out = Vec::with_capacity(samples.len());
+    for s in samples {
+        labeller.push(*s, ());
+        out.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
+    }
+    labeller.finish();
+    out.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
+    let mut still: Vec<bool> = out.iter().map(|x| x.0).collect();
+    let dropped = match kind {
+        auto::Kind::FootMounted => 0,
+        auto::Kind::Other => auto::verify(samples, &mut still, g, rest.gyro_bias()),
+    };
+    let share = still.iter().filter(|&&s| s).count() as f64 / still.len().max(1) as f64;
+    let what = match kind {
+        auto::Kind::FootMounted => {
+            "for a foot-mounted sensor (glrt over 0.025 s, OpenShoe's threshold)"
+        }
+        auto::Kind::Other => "by the attitude-aided test over 0.2 s at the noise floor",
+    };
+    let mut line = format!(
+        "rests labelled {what}: {:.1} % of the samples still",
+        100.0 * share
+    );
+    if dropped > 0 {
+        line.push_str(&format!(" ({dropped} stretches that were moving left out)"));
+    }
+    super::note(NAME, &line);
+    if let Some(why) = implausible(samples, &still, rest, g) {
+        super::warn(
+            NAME,
+            &format!("{why}: label the rests with imu-detect and check them"),
+        );
+    }
+    Ok(still
+        .into_iter()
+        .zip(out)
+        .map(|(s, (_, stat))| (s, stat))
+        .collect())
+}
+
+/// Why a labelling cannot be right, if it cannot: no rest after the initial one, or
+/// nearly everything still while the accelerometer shows motion.
+fn implausible(samples: &[Reading], still: &[bool], rest: &Rest, g: f64) -> Option<String> {
+    let share = still.iter().filter(|&&s| s).count() as f64 / still.len().max(1) as f64;
+    let moving = samples
+        .iter()
+        .any(|s| (s.f.norm() - g).abs() > 10.0 * rest.sd_a().max(0.01));
+    let after: usize = samples
+        .iter()
+        .zip(still)
+        .filter(|(s, st)| **st && s.t > rest.end + 1.0)
+        .count();
+    if share > 0.9 && moving {
+        Some(format!(
+            "{:.0} % of the samples are called still while the accelerometer shows motion",
+            100.0 * share
+        ))
+    } else if after == 0 && samples.last().is_some_and(|s| s.t > rest.end + 5.0) {
+        Some("no rest after the initial one: the trajectory drifts freely".to_string())
+    } else {
+        None
+    }
+}
+
 /// Runs `imu-integrate`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
     let plan = Plan::try_from(args)?;
-    if plan.smooth {
+    let mut input = BufReader::with_capacity(1 << 16, input);
+    // The filter streams when the input says where the rests are; the built-in
+    // labelling and the smoother need the whole record.
+    let labelled = {
+        let buf = input
+            .fill_buf()
+            .map_err(|e| Error::io("reading input", e))?;
+        header::peek_names(buf).map(|h| h.iter().any(|c| c == schema::STILL))
+    };
+    if plan.smooth || (plan.nav.aided.is_some() && labelled != Some(true)) {
         let mut data = Vec::new();
         input
             .read_to_end(&mut data)
             .map_err(|e| Error::io("reading input", e))?;
-        return smoothed(&plan, &data, output);
+        return whole(&plan, &data, output);
     }
     stream(
         &plan,
@@ -272,53 +365,23 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
     let rest = *head.rest();
     let held = head.rows;
     let mut nav = Navigator::new(&plan.nav, &rest, plan.q0.unwrap_or(rest.level()));
-    let label = plan.nav.aided.is_some() && cols.still.is_none();
-    let mut out = Output::new(plan, r.headers(), label);
+    let mut out = Output::new(plan, r.headers(), false);
     let mut w = TableWriter::new(output, plan.precision);
     w.header(out.header())?;
-    if !label {
-        for (record, s) in &held {
-            let (state, sd) = nav.step(s);
-            out.write(&mut w, record, None, &state, sd)?;
-        }
-        while r.read()? {
-            let (state, sd) = nav.step(&cols.read(&r)?);
-            out.write(&mut w, r.record(), None, &state, sd)?;
-        }
-        return w.flush();
-    }
-    let mut labeller: Labeller<ByteRecord> = Labeller::new(&plan.labels, &rest, rest.gyro_bias())
-        .map_err(|e| super::not_still(plan.init_rest.unwrap_or(rest.duration()), e))?;
-    let bias = rest.gyro_bias();
-    let mut emit = |labeller: &mut Labeller<ByteRecord>| -> Result<()> {
-        while let Some(l) = labeller.pop() {
-            // The labeller returns the rate without the bias: the navigator wants it raw.
-            let s = Sample {
-                t: l.sample.t,
-                f: l.sample.f,
-                w: l.sample.w + bias,
-                still: l.still,
-            };
-            let (state, sd) = nav.step(&s);
-            out.write(&mut w, &l.payload, Some((l.still, l.stat)), &state, sd)?;
-        }
-        Ok(())
-    };
-    for (record, s) in held {
-        labeller.push(reading(&s), record);
-        emit(&mut labeller)?;
+    for (record, s) in &held {
+        let (state, sd) = nav.step(s);
+        out.write(&mut w, record, None, &state, sd)?;
     }
     while r.read()? {
-        labeller.push(reading(&cols.read(&r)?), r.record().clone());
-        emit(&mut labeller)?;
+        let (state, sd) = nav.step(&cols.read(&r)?);
+        out.write(&mut w, r.record(), None, &state, sd)?;
     }
-    labeller.finish();
-    emit(&mut labeller)?;
     w.flush()
 }
 
-/// Filters and smooths the whole record, then writes it.
-fn smoothed(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
+/// Labels (when the input has no `still` column), filters and smooths the whole
+/// record, then writes it.
+fn whole(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
     let mut r = TableReader::new(data, &ReadOptions::default())?;
     let cols = Columns::locate(&r)?;
     let mut samples: Vec<Sample> = Vec::new();
@@ -329,28 +392,29 @@ fn smoothed(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
     let found = finder::find(&readings, super::rest::config(plan.init_rest, plan.nav.g));
     let rest = *found_rest(&found)?;
     super::rest::report(NAME, &found);
-    let label = cols.still.is_none();
+    let label = cols.still.is_none() && plan.nav.aided.is_some();
     let mut labels = Vec::new();
     if label {
-        let mut labeller: Labeller<()> = Labeller::new(&plan.labels, &rest, rest.gyro_bias())
-            .map_err(|e| super::not_still(plan.init_rest.unwrap_or(rest.duration()), e))?;
-        for s in &samples {
-            labeller.push(reading(s), ());
-            labels.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
-        }
-        labeller.finish();
-        labels.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
+        labels = auto_labels(plan, &rest, &readings)?;
         for (s, (still, _)) in samples.iter_mut().zip(&labels) {
             s.still = *still;
         }
     }
-    let aided = plan.nav.aided.as_ref().expect("--smooth requires --zupt");
     let q0 = plan.q0.unwrap_or(rest.level());
-    let out = smooth(
-        navigator::tracker(aided, plan.nav.g, &rest, q0),
-        &samples,
-        plan.sd,
-    );
+    let out: Vec<(State, Option<[f64; 6]>)> = match (&plan.nav.aided, plan.smooth) {
+        (Some(aided), true) => smooth(
+            navigator::tracker(aided, plan.nav.g, &rest, q0),
+            &samples,
+            plan.sd,
+        )
+        .into_iter()
+        .map(|s| (s.x.nav, s.sd))
+        .collect(),
+        _ => {
+            let mut nav = Navigator::new(&plan.nav, &rest, q0);
+            samples.iter().map(|s| nav.step(s)).collect()
+        }
+    };
     let mut r = TableReader::new(data, &ReadOptions::default())?;
     let mut writer = Output::new(plan, r.headers(), label);
     let mut w = TableWriter::new(output, plan.precision);
@@ -359,7 +423,7 @@ fn smoothed(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
         if !r.read()? {
             break;
         }
-        writer.write(&mut w, r.record(), labels.get(k).copied(), &s.x.nav, s.sd)?;
+        writer.write(&mut w, r.record(), labels.get(k).copied(), &s.0, s.1)?;
     }
     w.flush()
 }
