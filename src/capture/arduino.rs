@@ -23,7 +23,7 @@ pub enum Reject {
     NotInteger(usize),
     /// A count outside −32768..32767.
     OutOfRange(usize),
-    /// dt that is not a positive finite number.
+    /// dt that is not a number of milliseconds from 0 to [`MAX_DT_MS`].
     BadDt,
     /// The stream ended inside the line (this many bytes of it were read).
     Incomplete(usize),
@@ -45,7 +45,10 @@ impl std::fmt::Display for Reject {
                 i + 1,
                 NAMES[i]
             ),
-            Reject::BadDt => write!(f, "field 7 (dt) is not a positive number of milliseconds"),
+            Reject::BadDt => write!(
+                f,
+                "field 7 (dt) is not a number of milliseconds from 0 to {MAX_DT_MS}"
+            ),
             Reject::Incomplete(n) => write!(
                 f,
                 "the stream ended inside this line ({n} bytes of it were read)"
@@ -53,6 +56,10 @@ impl std::fmt::Display for Reject {
         }
     }
 }
+
+/// The longest interval a logger line may give, ms (an hour): a longer one is a
+/// corrupted field, not a pause.
+pub const MAX_DT_MS: f64 = 3.6e6;
 
 /// True for an empty line or one holding only blanks (skipped, not counted as garbled).
 pub fn is_blank(line: &[u8]) -> bool {
@@ -83,7 +90,7 @@ pub fn parse_line(line: &[u8]) -> Result<ArduinoSample, Reject> {
     let dt_ms = std::str::from_utf8(fields[6])
         .ok()
         .and_then(|s| s.parse::<f64>().ok())
-        .filter(|d| d.is_finite() && *d > 0.0)
+        .filter(|d| (0.0..=MAX_DT_MS).contains(d))
         .ok_or(Reject::BadDt)?;
     Ok(ArduinoSample {
         counts,

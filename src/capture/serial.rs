@@ -37,10 +37,14 @@ pub fn open(path: &str, baud: u32) -> Result<Box<dyn serialport::SerialPort>> {
         .map_err(|e| Error::input(format!("cannot open serial port {path}: {}", e.description)))
 }
 
-/// Reads `port` and calls `on_line` with each complete line (without its `\n`),
-/// until the stream ends, `stop` says so, `deadline` passes, or `on_line` returns
-/// `Ok(false)`. Returns how it ended and how many bytes of an unfinished last line
-/// were dropped.
+/// The longest line kept, bytes: a device that never ends a line is not buffered
+/// without limit (the first [`MAX_LINE`] bytes are handed on, as a line to reject).
+pub const MAX_LINE: usize = 4096;
+
+/// Reads `port` and calls `on_line` with each complete line (without its end: `\n`,
+/// `\r\n` or a lone `\r`), until the stream ends, `stop` says so, `deadline` passes, or
+/// `on_line` returns `Ok(false)`. Returns how it ended and how many bytes of an
+/// unfinished last line were dropped.
 pub fn for_each_line(
     port: &mut dyn Read,
     deadline: Option<Instant>,
@@ -49,6 +53,8 @@ pub fn for_each_line(
 ) -> Result<(End, usize)> {
     let mut chunk = [0u8; 4096];
     let mut pending: Vec<u8> = Vec::with_capacity(256);
+    // Inside a line past MAX_LINE: its rest is dropped up to its end.
+    let mut overlong = false;
     let end = loop {
         if stop() {
             break End::Interrupted;
@@ -72,10 +78,16 @@ pub fn for_each_line(
         };
         let mut rest = &chunk[..n];
         let mut keep_going = true;
-        while let Some(pos) = rest.iter().position(|&b| b == b'\n') {
+        while let Some(pos) = rest.iter().position(|&b| b == b'\n' || b == b'\r') {
             pending.extend_from_slice(&rest[..pos]);
             rest = &rest[pos + 1..];
-            keep_going = on_line(&pending)?;
+            // The \n of a \r\n gives an empty line, which consumers skip as blank; the
+            // end of an overlong line only ends its dropping.
+            if overlong {
+                overlong = false;
+            } else {
+                keep_going = on_line(&pending)?;
+            }
             pending.clear();
             if !keep_going {
                 break;
@@ -84,7 +96,17 @@ pub fn for_each_line(
         if !keep_going {
             return Ok((End::Done, 0));
         }
-        pending.extend_from_slice(rest);
+        if !overlong {
+            pending.extend_from_slice(rest);
+            if pending.len() > MAX_LINE {
+                keep_going = on_line(&pending[..MAX_LINE])?;
+                pending.clear();
+                overlong = true;
+                if !keep_going {
+                    return Ok((End::Done, 0));
+                }
+            }
+        }
     };
     Ok((end, pending.len()))
 }
@@ -105,5 +127,20 @@ mod tests {
         assert_eq!(lines, ["a b", "c d"]);
         assert_eq!(end, End::EndOfStream);
         assert_eq!(partial, 7);
+    }
+
+    #[test]
+    fn carriage_returns_end_lines_and_a_line_without_end_is_bounded() {
+        let mut data = b"a\rb\r\nc\n".to_vec();
+        data.extend(std::iter::repeat_n(b'x', 3 * MAX_LINE));
+        data.extend(b"\nd\n");
+        let mut lines = Vec::new();
+        for_each_line(&mut &data[..], None, &|| false, |l| {
+            lines.push(l.len().min(9));
+            Ok(true)
+        })
+        .unwrap();
+        // a, b, (the empty line of \r\n), c, the first MAX_LINE bytes, d.
+        assert_eq!(lines, [1, 1, 0, 1, 9, 1]);
     }
 }

@@ -5,9 +5,68 @@ const REFERENCE_INTERVALS: usize = 255;
 /// An interval longer than this many reference dts is reported as a gap.
 pub const GAP_FACTOR: f64 = 5.0;
 
+/// Counts of the intervals, exact to a quantum that coarsens (×10) whenever more than
+/// [`DISTINCT`] different values are held: the median of a whole capture in bounded
+/// memory, exact for the few distinct intervals a logger loop produces.
+#[derive(Debug, Clone, Default)]
+pub struct Intervals {
+    counts: std::collections::HashMap<i64, u64>,
+    /// Quantum, ns.
+    quantum: i64,
+    total: u64,
+}
+
+/// Distinct interval values held before the quantum coarsens.
+pub const DISTINCT: usize = 4096;
+
+impl Intervals {
+    /// Counts one interval (s, positive).
+    pub fn push(&mut self, dt: f64) {
+        if self.quantum == 0 {
+            self.quantum = 1;
+        }
+        let ns = (dt * 1e9).round() as i64;
+        *self.counts.entry(ns / self.quantum).or_default() += 1;
+        self.total += 1;
+        while self.counts.len() > DISTINCT {
+            self.quantum *= 10;
+            let old = std::mem::take(&mut self.counts);
+            for (k, c) in old {
+                *self.counts.entry(k / 10).or_default() += c;
+            }
+        }
+    }
+
+    /// The median interval, s (the mean of the two middle ones for an even count).
+    pub fn median(&self) -> Option<f64> {
+        if self.total == 0 {
+            return None;
+        }
+        let mut keys: Vec<(&i64, &u64)> = self.counts.iter().collect();
+        keys.sort_unstable();
+        let value = |k: i64| ((k * self.quantum) as f64 + (self.quantum - 1) as f64 / 2.0) * 1e-9;
+        // The (total + 1)/2-th and (total + 2)/2-th smallest, counting from 1.
+        let (lo, hi) = ((self.total + 1) / 2, (self.total + 2) / 2);
+        let (mut at_lo, mut at_hi) = (None, None);
+        let mut seen = 0;
+        for (k, c) in keys {
+            seen += c;
+            if at_lo.is_none() && seen >= lo {
+                at_lo = Some(value(*k));
+            }
+            if seen >= hi {
+                at_hi = Some(value(*k));
+                break;
+            }
+        }
+        Some((at_lo? + at_hi?) / 2.0)
+    }
+}
+
 /// Running statistics of the sample times of one capture (constant memory).
 #[derive(Debug, Clone, Default)]
 pub struct Timing {
+    intervals: Intervals,
     samples: u64,
     first_t: f64,
     last_t: f64,
@@ -53,6 +112,7 @@ impl Timing {
             return Step::Backwards;
         }
         self.last_t = t;
+        self.intervals.push(dt);
         if dt > self.longest_gap {
             self.longest_gap = dt;
             self.longest_gap_at = t - dt;
@@ -123,8 +183,8 @@ impl Timing {
         if let Some(rate) = self.mean_rate() {
             s.push_str(&format!(", mean rate {rate:.2} Hz"));
         }
-        if let Some(r) = self.reference_dt() {
-            s.push_str(&format!(", median dt {:.3} ms", r * 1e3));
+        if let Some(m) = self.intervals.median() {
+            s.push_str(&format!(", median dt {:.3} ms", m * 1e3));
         }
         if self.samples > 1 {
             s.push_str(&format!(
@@ -154,6 +214,28 @@ fn median(v: &mut [f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_median_covers_the_whole_capture() {
+        let mut t = Timing::default();
+        // 300 intervals of 5 ms, then 1000 of 10 ms: the first 255 alone say 5 ms.
+        let mut now = 0.0;
+        for k in 0..1300 {
+            t.push(now);
+            now += if k < 300 { 0.005 } else { 0.010 };
+        }
+        assert!(
+            t.summary().contains("median dt 10.000 ms"),
+            "{}",
+            t.summary()
+        );
+        let mut i = Intervals::default();
+        for k in 0..20_000 {
+            i.push(0.005 + k as f64 * 1e-9);
+        }
+        let m = i.median().unwrap();
+        assert!((m - 0.00501).abs() < 2e-6, "{m}");
+    }
 
     #[test]
     fn classifies_steps() {

@@ -183,3 +183,83 @@ fn a_missing_device_is_one_line_and_exit_1() {
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.starts_with("imu-capture: cannot open serial port /dev/imukit-no-such-device"));
 }
+
+fn spawn_with(path: &str, args: &[&str]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_imu-capture"))
+        .args(["--port", path])
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("imu-capture starts")
+}
+
+#[test]
+fn a_sketch_that_prints_floats_in_g_and_degrees_per_second() {
+    // A header, then samples without time (the computer's clock gives it), CR LF line
+    // ends, and a garbled line among them.
+    let mut pty = open_pty();
+    pty.master
+        .write_all(b"ax,ay,az,gx,gy,gz\r\n0.0,0.0,1.0,0.0,0.0,0.0\r\ngar,bage\r\n0.5,0.0,1.0,90.0,0.0,0.0\r\n")
+        .unwrap();
+    let scale = "ax=g,ay=g,az=g,gx=deg/s,gy=deg/s,gz=deg/s";
+    let mut child = spawn_with(&pty.path, &["--format", "csv", "--scale", scale]);
+    let rx = line_channel(&mut child);
+    let lines = wait_for_lines(&rx, 3);
+    assert_eq!(lines[0], "t,ax,ay,az,gx,gy,gz");
+    let row: Vec<f64> = lines[2].split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(row[1], 0.5 * 9.80665);
+    assert!((row[4] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    drop(pty);
+    assert!(child.wait().unwrap().success());
+    let err = stderr_of(&mut child);
+    assert!(err.contains("2 samples"), "{err}");
+    assert!(err.contains("1 lines rejected"), "{err}");
+    assert!(err.contains("computer's clock"), "{err}");
+}
+
+#[test]
+fn an_x_io_stream_is_recognised_by_its_header() {
+    let mut pty = open_pty();
+    pty.master
+        .write_all(
+            b"Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),\
+Accelerometer X (g),Accelerometer Y (g),Accelerometer Z (g)\n\
+10.000,0,0,0,0,0,1\n10.010,0,0,180,0,0,1\n",
+        )
+        .unwrap();
+    let mut child = spawn_with(&pty.path, &[]);
+    let rx = line_channel(&mut child);
+    let lines = wait_for_lines(&rx, 3);
+    assert_eq!(lines[0], "t,ax,ay,az,gx,gy,gz");
+    assert_eq!(lines[1], "0.0,0.0,0.0,9.80665,0.0,0.0,0.0");
+    assert!(lines[2].starts_with("0.01"), "{}", lines[2]);
+    assert!(
+        lines[2].ends_with(&format!(",{}", std::f64::consts::PI)),
+        "{}",
+        lines[2]
+    );
+    drop(pty);
+    assert!(child.wait().unwrap().success());
+}
+
+#[test]
+fn arduino_counts_whose_first_interval_is_zero_keep_every_sample() {
+    let mut pty = open_pty();
+    pty.master
+        .write_all(b"0 0 16384 0 0 0 0\n0 0 16384 0 0 0 5\n0 0 16384 0 0 0 0\n0 0 16384 0 0 0 5\n")
+        .unwrap();
+    let mut child = spawn_capture(&pty.path, &[]);
+    let rx = line_channel(&mut child);
+    let lines = wait_for_lines(&rx, 5);
+    let t: Vec<&str> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(t, ["0.0", "0.005", "0.005", "0.01"]);
+    drop(pty);
+    child.wait().unwrap();
+    let err = stderr_of(&mut child);
+    assert!(err.contains("1 duplicated timestamps (kept"), "{err}");
+}

@@ -1,12 +1,10 @@
 //! Arduino logs, from a file or live from the serial port, written as rows.
 
 use std::io::{BufRead, Write};
-use std::time::{Duration, Instant};
 
 use super::{Args, NAME};
 use crate::capture::arduino::{Decoded, Decoder, Reject};
-use crate::capture::interrupt;
-use crate::capture::serial::{self, End};
+use crate::capture::serial::End;
 use crate::capture::timing::Step;
 use crate::cli::{WARN_LIMIT, warn};
 use crate::error::{Error, Result};
@@ -14,17 +12,23 @@ use crate::schema;
 use crate::table::TableWriter;
 
 /// Arduino lines written as rows, shared by the file and the live path.
-struct ArduinoRows<'w> {
+pub(super) struct ArduinoRows<'w> {
     writer: TableWriter<&'w mut dyn Write>,
     decoder: Decoder,
     strict: bool,
     quiet: bool,
+    dedup: bool,
+    dropped: u64,
     flush_each_row: bool,
     limit: Option<u64>,
 }
 
 impl<'w> ArduinoRows<'w> {
-    fn new(args: &Args, output: &'w mut dyn Write, flush_each_row: bool) -> Result<Self> {
+    pub(super) fn new(
+        args: &Args,
+        output: &'w mut dyn Write,
+        flush_each_row: bool,
+    ) -> Result<Self> {
         let mut writer = TableWriter::new(output, args.precision);
         let names: Vec<String> = std::iter::once(schema::T.to_string())
             .chain(schema::IMU6.iter().map(|c| {
@@ -44,13 +48,20 @@ impl<'w> ArduinoRows<'w> {
             decoder: Decoder::new(args.accel_range, args.gyro_range, args.g, args.raw),
             strict: args.strict,
             quiet: args.quiet,
+            dedup: args.dedup,
+            dropped: 0,
             flush_each_row,
             limit: args.samples,
         })
     }
 
+    /// The decoder's bookkeeping.
+    pub(super) fn decoder(&mut self) -> &mut Decoder {
+        &mut self.decoder
+    }
+
     /// Handles one line; `Ok(false)` once the sample limit is reached.
-    fn push(&mut self, text: &[u8]) -> Result<bool> {
+    pub(super) fn push(&mut self, text: &[u8]) -> Result<bool> {
         let (t, values, step) = match self.decoder.decode(text) {
             Decoded::Blank => return Ok(true),
             Decoded::Rejected(reason) => {
@@ -59,6 +70,12 @@ impl<'w> ArduinoRows<'w> {
             }
             Decoded::Sample { t, values, step } => (t, values, step),
         };
+        if step == Step::Duplicate && self.dedup {
+            // A dt of 0: the same time as the sample before.
+            self.decoder.timing().unpush();
+            self.dropped += 1;
+            return Ok(true);
+        }
         if let Step::Gap(dt) = step
             && !self.quiet
             && self.decoder.timing().gaps() <= WARN_LIMIT
@@ -85,7 +102,7 @@ impl<'w> ArduinoRows<'w> {
         Ok(self.limit.is_none_or(|n| samples < n))
     }
 
-    fn reject(&mut self, reason: Reject) -> Result<()> {
+    pub(super) fn reject(&mut self, reason: Reject) -> Result<()> {
         if self.strict {
             return Err(Error::at_line(self.decoder.line(), reason.to_string()));
         }
@@ -98,11 +115,15 @@ impl<'w> ArduinoRows<'w> {
         Ok(())
     }
 
-    fn summary(&mut self, end: Option<&End>) {
+    pub(super) fn summary(&mut self, end: Option<&End>) {
         if self.quiet {
             return;
         }
-        let mut s = self.decoder.timing().summary();
+        let timing = self.decoder.timing();
+        let mut s = timing.summary();
+        if timing.duplicates() > 0 {
+            s.push_str(&super::duplicates_note(self.dedup, self.dropped));
+        }
         s.push_str(&format!(", {} lines rejected", self.decoder.rejected()));
         if let Some(end) = end {
             s.push_str(&format!("; ended: {end}"));
@@ -134,24 +155,5 @@ pub(super) fn capture_arduino(
             rows.decoder.line()
         )));
     }
-    Ok(())
-}
-
-pub(super) fn capture_live(args: &Args, port: &str, output: &mut dyn Write) -> Result<()> {
-    let mut device = serial::open(port, args.baud)?;
-    interrupt::install();
-    let deadline = args
-        .duration
-        .map(|d| Instant::now() + Duration::from_secs_f64(d));
-    let mut rows = ArduinoRows::new(args, output, true)?;
-    let (end, partial) =
-        serial::for_each_line(&mut device, deadline, &interrupt::interrupted, |l| {
-            rows.push(l)
-        })?;
-    if partial > 0 {
-        rows.decoder.incomplete();
-        rows.reject(Reject::Incomplete(partial))?;
-    }
-    rows.summary(Some(&end));
     Ok(())
 }

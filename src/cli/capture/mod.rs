@@ -16,8 +16,10 @@ use crate::sensor::{AccelRange, GyroRange};
 use crate::table::{Delimiter, ReadOptions, TableReader, TableWriter};
 
 mod arduino;
+mod live;
 
-use arduino::{capture_arduino, capture_live};
+use arduino::capture_arduino;
+use live::capture_live;
 
 const NAME: &str = "imu-capture";
 
@@ -160,7 +162,7 @@ crate::cli::io_tool!(Args, NAME);
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
     let spec = validate(args)?;
     if let Some(port) = &args.port {
-        return capture_live(args, port, output);
+        return capture_live(args, spec, port, output);
     }
     let mut input = BufReader::with_capacity(1 << 16, input);
     let format = match args.format {
@@ -181,11 +183,6 @@ fn validate(args: &Args) -> Result<MappingSpec> {
             args.g
         ))
     })?;
-    if args.port.is_some() && !matches!(args.format, Format::Auto | Format::Arduino7) {
-        return Err(Error::usage(
-            "--port reads the Arduino format only (--format arduino7)",
-        ));
-    }
     if args.no_header && args.columns.is_none() {
         return Err(Error::usage(
             "--no-header needs --columns to name the columns",
@@ -258,7 +255,16 @@ fn detect_format(args: &Args, input: &mut BufReader<&mut dyn Read>) -> Result<Fo
     }
 }
 
-fn read_options(args: &Args, names: Option<&str>, keep_comments: bool) -> ReadOptions {
+/// What became of the duplicated time stamps, for the summary.
+pub(super) fn duplicates_note(dedup: bool, dropped: u64) -> String {
+    if dedup {
+        format!(" ({dropped} dropped by --dedup)")
+    } else {
+        " (kept; --dedup drops them)".to_string()
+    }
+}
+
+pub(super) fn read_options(args: &Args, names: Option<&str>, keep_comments: bool) -> ReadOptions {
     ReadOptions {
         delimiter: match args.delimiter {
             DelimiterArg::Auto => Delimiter::Auto,
@@ -272,6 +278,7 @@ fn read_options(args: &Args, names: Option<&str>, keep_comments: bool) -> ReadOp
     }
 }
 
+/// A CSV table, mapped, scaled and converted.
 fn capture_table(
     args: &Args,
     mut spec: MappingSpec,
@@ -347,11 +354,7 @@ fn capture_table(
         let timing = conv.timing();
         let mut s = timing.summary();
         if timing.duplicates() > 0 {
-            if args.dedup {
-                s.push_str(&format!(" ({dropped} dropped by --dedup)"));
-            } else {
-                s.push_str(" (kept; --dedup drops them)");
-            }
+            s.push_str(&duplicates_note(args.dedup, dropped));
         }
         super::note(NAME, &s);
     }
