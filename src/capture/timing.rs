@@ -46,7 +46,7 @@ impl Intervals {
         keys.sort_unstable();
         let value = |k: i64| ((k * self.quantum) as f64 + (self.quantum - 1) as f64 / 2.0) * 1e-9;
         // The (total + 1)/2-th and (total + 2)/2-th smallest, counting from 1.
-        let (lo, hi) = ((self.total + 1) / 2, (self.total + 2) / 2);
+        let (lo, hi) = (self.total.div_ceil(2), (self.total + 2) / 2);
         let (mut at_lo, mut at_hi) = (None, None);
         let mut seen = 0;
         for (k, c) in keys {

@@ -233,12 +233,20 @@ fn parse_omega(text: &str) -> Result<Vector3<f64>> {
 
 /// Runs `imu-design`.
 pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
-    let design = design(args)?;
+    let mut design = design(args)?;
+    let geometry = args.geometry.load()?;
+    if let Some((g, _)) = &geometry
+        && design.n.is_none()
+        && design.target.is_none()
+    {
+        // The array given is the N the budget shows.
+        design.n = Some(g.len());
+    }
     if let Some(kind) = args.sweep {
-        return sweep(args, &design, kind, output);
+        return sweep(&design, kind, output);
     }
     let mut report = design.report();
-    if let Some((geometry, _)) = args.geometry.load()? {
+    if let Some((geometry, _)) = geometry {
         let w = parse_omega(&args.omega)?;
         report.crlb = Some(crlb_summary(&geometry, &design.model, w, args.rate));
     }
@@ -278,7 +286,7 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
 }
 
 /// The budget as a table over N or the horizon.
-fn sweep(args: &Args, design: &Design, kind: Sweep, output: &mut dyn Write) -> Result<()> {
+fn sweep(design: &Design, kind: Sweep, output: &mut dyn Write) -> Result<()> {
     let mut w = TableWriter::new(output, None);
     let mut header = vec![
         match kind {
@@ -304,7 +312,7 @@ fn sweep(args: &Args, design: &Design, kind: Sweep, output: &mut dyn Write) -> R
     for x in points {
         let (n, t) = match kind {
             Sweep::N => (x as usize, design.horizon),
-            Sweep::Horizon => (args.n.unwrap_or(1), x),
+            Sweep::Horizon => (design.n.unwrap_or(1), x),
         };
         let (total, terms) = design.row(n, t);
         w.f64(x);

@@ -12,7 +12,7 @@ use crate::calib::file::CalibFile;
 use crate::error::{Error, NameList, Result};
 use crate::est::Estimator;
 use crate::est::block::{BlockEstimator, Column, LinearModel};
-use crate::est::crlb::{CrlbReport, column_bound};
+use crate::est::crlb::{CrlbReport, SigmaSource, column_bound};
 use crate::est::filtering::{KalmanEstimator, RtsEstimator, Setup};
 use crate::est::kalman::SignalModel;
 use crate::schema;
@@ -31,7 +31,8 @@ Examples:
   # Offline smoothing of the whole record, process noise fitted by maximum likelihood:
   imu-est --model rts --noise noise.json run.csv
 
-  # What a quadratic over 5 samples buys before running it (CRLB, JSON):
+  # What a quadratic over 5 samples buys before running it (CRLB, JSON; σ from the
+  # data's second differences where not given):
   imu-est --model quad -n 5 --sigma-a 0.04 --crlb run.csv";
 
 /// The estimators.
@@ -138,6 +139,9 @@ impl Model {
         })
     }
 }
+
+/// Rows read by `--crlb` to estimate the σ not given, from second differences.
+const NOISE_ROWS: usize = 2000;
 
 /// One estimated column: where it is, what it is called on output, its block size and σ.
 #[derive(Debug, Clone)]
@@ -341,9 +345,13 @@ fn write_crlb(
         ));
     };
     let n_max = targets.iter().map(|t| t.n).max().unwrap_or(1);
-    let mut times = Vec::new();
-    while times.len() < n_max && r.read()? {
+    // The first block's times, and enough rows to estimate the σ not given.
+    let (mut times, mut values) = (Vec::new(), vec![Vec::new(); targets.len()]);
+    while times.len() < n_max.max(NOISE_ROWS) && r.read()? {
         times.push(r.f64(t_col)?);
+        for (v, tg) in values.iter_mut().zip(targets) {
+            v.push(r.f64(tg.input)?);
+        }
     }
     if times.is_empty() {
         return Err(Error::input(
@@ -351,17 +359,23 @@ fn write_crlb(
         ));
     }
     let mut columns = BTreeMap::new();
-    for tg in targets {
-        let Some(sigma) = tg.sigma else {
-            return Err(Error::usage(format!(
-                "--crlb needs σ of {}: give --sigma-a/--sigma-g or --noise",
-                tg.output_name
-            )));
+    for (tg, v) in targets.iter().zip(&values) {
+        let (sigma, from) = match tg.sigma {
+            Some(s) => (s, SigmaSource::Given),
+            None if v.len() >= 3 => (
+                crate::est::kalman::noise_variance_from_data(v).sqrt(),
+                SigmaSource::Data,
+            ),
+            None => {
+                return Err(Error::usage(format!(
+                    "--crlb needs σ of {}: give --sigma-a/--sigma-g or --noise, or 3 rows",
+                    tg.output_name
+                )));
+            }
         };
-        columns.insert(
-            tg.output_name.clone(),
-            column_bound(model, &times, tg.n, sigma),
-        );
+        let mut bound = column_bound(model, &times, tg.n, sigma);
+        bound.sigma_from = from;
+        columns.insert(tg.output_name.clone(), bound);
     }
     let name = format!("{:?}", args.model).to_lowercase();
     crate::document::write(&CrlbReport::new(&name, columns), output)

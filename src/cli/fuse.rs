@@ -6,11 +6,12 @@ use clap::Parser;
 use nalgebra::Vector3;
 
 use super::{GeometryArgs, IoArgs, NoiseArgs, warn};
-use crate::error::{Error, Result};
+use crate::error::Result;
+use crate::nav::rest::Rest;
 use crate::network::fuse::{Noise, Readings, fuse};
 use crate::schema;
 use crate::sensor::geometry::Geometry;
-use crate::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY};
+use crate::sensor::{MPU9250_ACCEL_DENSITY, MPU9250_GYRO_DENSITY, Sample};
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-fuse";
@@ -34,8 +35,10 @@ Examples:
 /// collinear sensors the unobservable components are 0 and their bound infinite.
 ///
 /// σ per sensor: `--sigma-a/--sigma-g`, the noise report's σ of ax.k… (imu-noise on
-/// the array's table), else the MPU-9250's datasheet densities at the data's rate. A
-/// reading at or beyond `--full-scale-a/-g` drops that sensor's triad for that sample.
+/// the array's table), else each sensor's own scatter over the initial rest (found in
+/// the data, or `--init-rest`), else the MPU-9250's datasheet densities at the data's
+/// rate. A reading at or beyond `--full-scale-a/-g` drops that sensor's triad for that
+/// sample.
 ///
 /// Output: the input's other columns (t first), then ax,ay,az (s, m/s²), gx,gy,gz (ω,
 /// rad/s) and dgx,dgy,dgz (ω̇, rad/s²); with `--sd` their σ from the Cramér–Rao bound
@@ -61,6 +64,9 @@ pub struct Args {
     /// Gyroscope full scale, rad/s.
     #[arg(long, value_name = "RAD/S")]
     pub full_scale_g: Option<f64>,
+    /// Initial rest, s, whose scatter gives each sensor's σ (default: found in the data).
+    #[arg(long, value_name = "SECONDS")]
+    pub init_rest: Option<f64>,
     /// Write floats with this many decimals.
     #[arg(long, value_name = "N")]
     pub precision: Option<usize>,
@@ -106,43 +112,39 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     }
     let mut w = TableWriter::new(output, args.precision);
     w.header(&header)?;
-    let mut noise: Option<Noise> = None;
-    let mut first_t: Option<f64> = None;
-    let mut held: Vec<csv::ByteRecord> = Vec::new();
+    // The rest (found on the first sensor) gives each sensor's σ when none is given.
+    let config = super::rest::config(args.init_rest, crate::schema::STANDARD_GRAVITY);
+    let head = super::rest::read_head(&mut r, config, 1, |r| {
+        let values = read_triads(r, &cols)?;
+        let (a, g) = values[0];
+        Ok((
+            Sample {
+                t: r.f64(t_col)?,
+                f: a,
+                w: g,
+            },
+            values,
+        ))
+    })?;
+    if sigmas.is_empty() {
+        super::rest::report(NAME, &head.found);
+    }
+    let noise = sensor_noise(&sigmas, &ids, &head);
     let mut dropped = 0u64;
     let mut y = Readings::new(ids.len());
-    while r.read()? {
-        let t = r.f64(t_col)?;
-        if noise.is_none() {
-            // The default σ needs the rate: decide it at the second row.
-            match first_t {
-                None => {
-                    first_t = Some(t);
-                    held.push(r.record().clone());
-                    continue;
-                }
-                Some(t0) => {
-                    let rate = crate::sensor::sample_rate(&[t0, t]).unwrap_or(1e9);
-                    noise = Some(sensor_noise(&sigmas, &ids, rate));
-                }
-            }
+    let fs = (args.full_scale_a, args.full_scale_g);
+    let mut fuse_row = |w: &mut TableWriter<_>, record: &csv::ByteRecord, v: &[(V3, V3)]| {
+        for (k, (a, g)) in v.iter().enumerate() {
+            dropped += u64::from(y.set(k, &geometry.sensors[k].c, *a, *g, fs));
         }
-        let noise = noise.as_ref().expect("set above");
-        for record in held.drain(..) {
-            let row = read_sensors(&r, &record, &cols, args, &geometry, &mut y, &mut dropped)?;
-            write_fused(&mut w, &record, &keep, &geometry, noise, row, args.sd)?;
-        }
-        let record = r.record().clone();
-        let row = read_sensors(&r, &record, &cols, args, &geometry, &mut y, &mut dropped)?;
-        write_fused(&mut w, &record, &keep, &geometry, noise, row, args.sd)?;
+        write_fused(w, record, &keep, &geometry, &noise, &y, args.sd)
+    };
+    for (record, values) in &head.rows {
+        fuse_row(&mut w, record, values)?;
     }
-    if !held.is_empty() {
-        // A single row: the datasheet σ at 200 Hz.
-        let noise = sensor_noise(&sigmas, &ids, 200.0);
-        for record in held.drain(..) {
-            let row = read_sensors(&r, &record, &cols, args, &geometry, &mut y, &mut dropped)?;
-            write_fused(&mut w, &record, &keep, &geometry, &noise, row, args.sd)?;
-        }
+    while r.read()? {
+        let values = read_triads(&r, &cols)?;
+        fuse_row(&mut w, r.record(), &values)?;
     }
     if dropped > 0 {
         warn(
@@ -153,54 +155,64 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     w.flush()
 }
 
-/// σ per sensor: given, from the report's columns ax.k…, or the datasheet's at `rate`.
-fn sensor_noise(sigmas: &super::Sigmas, ids: &[usize], rate: f64) -> Noise {
-    let root = rate.sqrt();
-    let per = |prefix: char, density: f64| -> Vec<f64> {
-        ids.iter()
-            .map(|&k| {
-                sigmas
-                    .sensor_triad(prefix, Some(k))
-                    .or(sigmas.triad(prefix))
-                    .unwrap_or(density * root)
-            })
-            .collect()
-    };
-    Noise {
-        accel: per('a', MPU9250_ACCEL_DENSITY),
-        gyro: per('g', MPU9250_GYRO_DENSITY),
-    }
+type V3 = Vector3<f64>;
+
+/// Every sensor's specific force and rate (sensor frame) of the current row.
+fn read_triads(r: &TableReader, cols: &[[usize; 6]]) -> Result<Vec<(V3, V3)>> {
+    cols.iter()
+        .map(|c| {
+            let v = |i: usize| r.f64(c[i]);
+            Ok((V3::new(v(0)?, v(1)?, v(2)?), V3::new(v(3)?, v(4)?, v(5)?)))
+        })
+        .collect()
 }
 
-/// Parses one record's sensors into `y` (body frame), leaving out saturated triads.
-fn read_sensors<'y>(
-    r: &TableReader,
-    record: &csv::ByteRecord,
-    cols: &[[usize; 6]],
-    args: &Args,
-    geometry: &Geometry,
-    y: &'y mut Readings,
-    dropped: &mut u64,
-) -> Result<&'y Readings> {
-    let value = |i: usize| -> Result<f64> {
-        let raw = record.get(i).unwrap_or_default();
-        match crate::table::number::parse_f64(raw) {
-            Some(v) if v.is_finite() => Ok(v),
-            _ => Err(Error::input(format!(
-                "line {}, column {:?}: {:?} is not a finite number",
-                r.line(),
-                r.headers()[i],
-                String::from_utf8_lossy(raw)
-            ))),
-        }
+/// σ per sensor: given, from the report's columns ax.k…, from each sensor's own
+/// samples over the initial rest, or (no rest found) the datasheet's at the rest's rate.
+fn sensor_noise(
+    sigmas: &super::Sigmas,
+    ids: &[usize],
+    head: &super::rest::Head<Vec<(V3, V3)>>,
+) -> Noise {
+    let range = head.found.range.clone();
+    let found = head.found.warning.is_none()
+        || !matches!(
+            head.found.warning,
+            Some(crate::nav::finder::RestWarning::NoneFound { .. })
+        );
+    let rest_of = |k: usize| -> Option<Rest> {
+        let samples: Vec<Sample> = head.rows[range.clone()]
+            .iter()
+            .zip(&head.samples[range.clone()])
+            .map(|((_, v), s)| Sample {
+                t: s.t,
+                f: v[k].0,
+                w: v[k].1,
+            })
+            .collect();
+        Rest::of(&samples).filter(|_| found && samples.len() >= 20)
     };
-    for (k, c) in cols.iter().enumerate() {
-        let a = Vector3::new(value(c[0])?, value(c[1])?, value(c[2])?);
-        let g = Vector3::new(value(c[3])?, value(c[4])?, value(c[5])?);
-        let fs = (args.full_scale_a, args.full_scale_g);
-        *dropped += u64::from(y.set(k, &geometry.sensors[k].c, a, g, fs));
+    let root = head.rest().rate().unwrap_or(200.0).sqrt();
+    let mut accel = Vec::with_capacity(ids.len());
+    let mut gyro = Vec::with_capacity(ids.len());
+    for (slot, &k) in ids.iter().enumerate() {
+        let rest = rest_of(slot);
+        accel.push(
+            sigmas
+                .sensor_triad('a', Some(k))
+                .or(sigmas.triad('a'))
+                .or(rest.map(|r| r.sd_a()))
+                .unwrap_or(MPU9250_ACCEL_DENSITY * root),
+        );
+        gyro.push(
+            sigmas
+                .sensor_triad('g', Some(k))
+                .or(sigmas.triad('g'))
+                .or(rest.map(|r| r.sd_g()))
+                .unwrap_or(MPU9250_GYRO_DENSITY * root),
+        );
     }
-    Ok(y)
+    Noise { accel, gyro }
 }
 
 fn write_fused<W: Write>(

@@ -36,6 +36,17 @@ impl Document for CrlbReport {
     const FORMAT: &'static str = "imukit.crlb.v1";
 }
 
+/// Where a column's σ came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SigmaSource {
+    /// Given (flags or a noise report).
+    #[default]
+    Given,
+    /// Estimated from the data's second differences, Var(x″) = 6σ².
+    Data,
+}
+
 /// The bound of one column over the first block's times.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ColumnBound {
@@ -49,6 +60,9 @@ pub struct ColumnBound {
     pub n: usize,
     /// Measurement σ per sample, units.
     pub sigma: f64,
+    /// Where σ came from.
+    #[serde(default)]
+    pub sigma_from: SigmaSource,
     /// The block's sample times, s.
     pub times: Vec<f64>,
     /// σ of the fitted value at each time, units.
@@ -95,6 +109,7 @@ pub fn column_bound(model: LinearModel, times: &[f64], n: usize, sigma: f64) -> 
         degree: d.degree(),
         n,
         sigma,
+        sigma_from: SigmaSource::Given,
         times: times[..n].to_vec(),
         value_sd: var.iter().map(|v| v.sqrt()).collect(),
         value_variance: var,

@@ -52,17 +52,32 @@ struct Record {
     cov: Mat15,
 }
 
-/// (P⁻)⁻¹ applied to `v`, by Cholesky, or by LU when rounding has made P⁻ indefinite.
-fn solve(prior: &Mat15, chol: Option<&Cholesky<f64, nalgebra::Const<15>>>, v: &Vec15) -> Vec15 {
+/// (P⁻)⁻¹ applied to `v`, by Cholesky, or by LU when rounding has made P⁻ indefinite;
+/// `None` when P⁻ is singular.
+fn solve(
+    prior: &Mat15,
+    chol: Option<&Cholesky<f64, nalgebra::Const<15>>>,
+    v: &Vec15,
+) -> Option<Vec15> {
     match chol {
-        Some(c) => c.solve(v),
-        None => prior.lu().solve(v).unwrap_or_else(Vec15::zeros),
+        Some(c) => Some(c.solve(v)),
+        None => prior.lu().solve(v),
     }
+}
+
+/// The smoothed record, and where the smoother had to fall back to the filter.
+#[derive(Debug, Clone)]
+pub struct Smoothing {
+    /// Per sample, the smoothed state.
+    pub states: Vec<Smoothed>,
+    /// Samples at which the predicted covariance could not be inverted: there the
+    /// filter's estimate is kept (no smoothing correction crosses them).
+    pub fallbacks: usize,
 }
 
 /// Runs `tracker` over `samples` and smooths; `covariance` also smooths P (three
 /// 15×15 products per sample more). Memory: the output, √N checkpoints and one block.
-pub fn smooth(tracker: Tracker, samples: &[Sample], covariance: bool) -> Vec<Smoothed> {
+pub fn smooth(tracker: Tracker, samples: &[Sample], covariance: bool) -> Smoothing {
     let block = ((samples.len() as f64).sqrt().ceil() as usize).max(1);
     smooth_in_blocks(tracker, samples, covariance, block)
 }
@@ -73,10 +88,14 @@ fn smooth_in_blocks(
     samples: &[Sample],
     covariance: bool,
     block: usize,
-) -> Vec<Smoothed> {
+) -> Smoothing {
     let n = samples.len();
+    let mut fallbacks = 0;
     if n == 0 {
-        return Vec::new();
+        return Smoothing {
+            states: Vec::new(),
+            fallbacks,
+        };
     }
     let mut checkpoints = Vec::with_capacity(n.div_ceil(block));
     let mut t = tracker;
@@ -111,7 +130,10 @@ fn smooth_in_blocks(
         for (k, r) in records.iter().enumerate().rev() {
             let (error, cov) = match &later {
                 None => (Vec15::zeros(), covariance.then_some(r.cov)),
-                Some(l) => back_step(r, l, covariance),
+                Some(l) => back_step(r, l, covariance).unwrap_or_else(|| {
+                    fallbacks += 1;
+                    (Vec15::zeros(), covariance.then_some(r.cov))
+                }),
             };
             let mut x = r.x;
             x.inject(&error);
@@ -128,13 +150,17 @@ fn smooth_in_blocks(
             });
         }
     }
-    out
+    Smoothing {
+        states: out,
+        fallbacks,
+    }
 }
 
-/// The smoothed error (and covariance) at sample k from sample k+1's.
-fn back_step(r: &Record, l: &Later, covariance: bool) -> (Vec15, Option<Mat15>) {
+/// The smoothed error (and covariance) at sample k from sample k+1's; `None` when the
+/// predicted covariance cannot be inverted.
+fn back_step(r: &Record, l: &Later, covariance: bool) -> Option<(Vec15, Option<Mat15>)> {
     let chol = Cholesky::new(l.prior);
-    let y = solve(&l.prior, chol.as_ref(), &(l.error + l.correction));
+    let y = solve(&l.prior, chol.as_ref(), &(l.error + l.correction))?;
     let error = r.cov * l.transition.transpose_times(&y);
     let cov = match (covariance, l.cov) {
         (true, Some(next)) => {
@@ -142,7 +168,7 @@ fn back_step(r: &Record, l: &Later, covariance: bool) -> (Vec15, Option<Mat15>) 
             let phi_p = l.transition.times(&r.cov);
             let mut at = Mat15::zeros();
             for c in 0..15 {
-                let col = solve(&l.prior, chol.as_ref(), &phi_p.column(c).into_owned());
+                let col = solve(&l.prior, chol.as_ref(), &phi_p.column(c).into_owned())?;
                 at.set_column(c, &col);
             }
             let a = at.transpose();
@@ -151,7 +177,7 @@ fn back_step(r: &Record, l: &Later, covariance: bool) -> (Vec15, Option<Mat15>) 
         }
         _ => None,
     };
-    (error, cov)
+    Some((error, cov))
 }
 
 #[cfg(test)]
@@ -227,14 +253,14 @@ mod tests {
     fn checkpointing_gives_the_stored_smoother_to_rounding() {
         let s = samples(500);
         let full = stored(tracker(), &s);
-        let ours = smooth(tracker(), &s, false);
+        let ours = smooth(tracker(), &s, false).states;
         for (a, b) in full.iter().zip(&ours) {
             assert!((a.nav.p - b.x.nav.p).norm() < 1e-9);
             assert!((a.nav.v - b.x.nav.v).norm() < 1e-9);
         }
         // Bit for bit what one block (no re-run from a checkpoint) gives.
-        let whole = smooth_in_blocks(tracker(), &s, true, s.len());
-        let blocks = smooth_in_blocks(tracker(), &s, true, 23);
+        let whole = smooth_in_blocks(tracker(), &s, true, s.len()).states;
+        let blocks = smooth_in_blocks(tracker(), &s, true, 23).states;
         for (a, b) in whole.iter().zip(&blocks) {
             assert_eq!(a.x, b.x);
             assert_eq!(a.sd, b.sd);
@@ -250,7 +276,7 @@ mod tests {
             t.step(x);
             filtered.push(*t.covariance());
         }
-        let ours = smooth(tracker(), &s, true);
+        let ours = smooth(tracker(), &s, true).states;
         let last = ours.last().unwrap();
         assert_eq!(last.x, *t.state());
         assert_eq!(last.sd.unwrap(), position_velocity_sd(t.covariance()));

@@ -168,6 +168,10 @@ pub struct ColumnReport {
     pub adev_1s: Option<f64>,
     /// The fitted IEEE 952 terms.
     pub allan: AllanFit,
+    /// When no rate random walk shows: the largest K the curve allows, σ(τ)·√(3/τ) at its
+    /// longest τ, units/s/√Hz (a longer record lowers it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rate_random_walk_bound: Option<f64>,
     /// One sentence: consistent with white Gaussian noise, or which tests reject it.
     pub verdict: String,
 }
@@ -196,6 +200,7 @@ pub fn analyze(x: &[f64], rate: f64, opts: &Options, scratch: &mut Vec<f64>) -> 
             white_density_psd: None,
             adev_1s: None,
             allan: AllanFit::default(),
+            rate_random_walk_bound: None,
             verdict: if moments.std == 0.0 {
                 "constant column (no variance): no noise to test".to_string()
             } else {
@@ -246,6 +251,11 @@ pub fn analyze(x: &[f64], rate: f64, opts: &Options, scratch: &mut Vec<f64>) -> 
         acf_outside_share: Some(share),
         white_density_psd: Some(psd_density),
         adev_1s: adev_at(&curve, 1.0),
+        rate_random_walk_bound: fit
+            .rate_random_walk
+            .is_none()
+            .then(|| curve.last().map(|p| p.adev * (3.0 / p.tau).sqrt()))
+            .flatten(),
         allan: fit,
         verdict,
     }

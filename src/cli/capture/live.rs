@@ -67,7 +67,7 @@ pub(super) fn capture_live(
 
 /// Where the lines go, decided by the first one.
 enum Sink<'w> {
-    Arduino(ArduinoRows<'w>),
+    Arduino(Box<ArduinoRows<'w>>),
     Csv(Box<CsvRows<'w>>),
 }
 
@@ -88,7 +88,7 @@ impl<'w> Sink<'w> {
             _ => false,
         };
         if arduino {
-            return Ok(Sink::Arduino(ArduinoRows::new(args, output, true)?));
+            return Ok(Sink::Arduino(Box::new(ArduinoRows::new(args, output, true)?)));
         }
         let layout = match (args.format, sniff::sniff(line)) {
             (Format::Xio, _) | (Format::Auto, Some(Sniffed::Xio)) => Some(Layout::Xio),

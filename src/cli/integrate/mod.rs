@@ -402,14 +402,28 @@ fn whole(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
     }
     let q0 = plan.q0.unwrap_or(rest.level());
     let out: Vec<(State, Option<[f64; 6]>)> = match (&plan.nav.aided, plan.smooth) {
-        (Some(aided), true) => smooth(
-            navigator::tracker(aided, plan.nav.g, &rest, q0),
-            &samples,
-            plan.sd,
-        )
-        .into_iter()
-        .map(|s| (s.x.nav, s.sd))
-        .collect(),
+        (Some(aided), true) => {
+            let smoothed = smooth(
+                navigator::tracker(aided, plan.nav.g, &rest, q0),
+                &samples,
+                plan.sd,
+            );
+            if smoothed.fallbacks > 0 {
+                super::warn(
+                    NAME,
+                    &format!(
+                        "the smoother could not invert the predicted covariance at {} samples: \
+                         the filter's estimate is kept there",
+                        smoothed.fallbacks
+                    ),
+                );
+            }
+            smoothed
+                .states
+                .into_iter()
+                .map(|s| (s.x.nav, s.sd))
+                .collect()
+        }
         _ => {
             let mut nav = Navigator::new(&plan.nav, &rest, q0);
             samples.iter().map(|s| nav.step(s)).collect()
