@@ -88,7 +88,9 @@ impl<'w> Sink<'w> {
             _ => false,
         };
         if arduino {
-            return Ok(Sink::Arduino(Box::new(ArduinoRows::new(args, output, true)?)));
+            return Ok(Sink::Arduino(Box::new(ArduinoRows::new(
+                args, output, true,
+            )?)));
         }
         let layout = match (args.format, sniff::sniff(line)) {
             (Format::Xio, _) | (Format::Auto, Some(Sniffed::Xio)) => Some(Layout::Xio),
