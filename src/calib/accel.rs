@@ -20,6 +20,9 @@ pub enum AccelModel {
     Frosio,
     /// Lower-triangular misalignment × diagonal scale, and bias (imu_tk).
     Full,
+    /// Per-axis scale and offset (S diagonal): six parameters, which six orientations
+    /// (each axis up and down) determine.
+    Diagonal,
 }
 
 /// Parameter vector of the Frosio model, in the thesis's order
@@ -66,6 +69,10 @@ impl Positions<'_> {
         match self.model {
             AccelModel::Frosio => frosio_matrix(p),
             AccelModel::Full => full_matrix(p),
+            AccelModel::Diagonal => (
+                Matrix3::from_diagonal(&Vector3::new(p[0], p[1], p[2])),
+                Vector3::new(p[3], p[4], p[5]),
+            ),
         }
     }
 
@@ -89,7 +96,7 @@ impl Problem for Positions<'_> {
     }
 
     fn jacobian(&self, p: &[f64], r_len: usize) -> DMatrix<f64> {
-        if self.model == AccelModel::Full {
+        if self.model != AccelModel::Frosio {
             return numeric(self, p, r_len);
         }
         let (s, o) = frosio_matrix(p);
@@ -148,6 +155,7 @@ pub fn initial(v: &[[f64; 3]], g: f64, model: AccelModel, raw: bool) -> Vec<f64>
             vec![scale, scale, scale, cross, cross, cross, o[0], o[1], o[2]]
         }
         AccelModel::Full => vec![0.0, 0.0, 0.0, scale, scale, scale, o[0], o[1], o[2]],
+        AccelModel::Diagonal => vec![scale, scale, scale, o[0], o[1], o[2]],
     }
 }
 

@@ -4,7 +4,9 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::file::{CalibFile, InputUnits};
+use super::file::{CalibFile, InputUnits, TurnRecord};
+use super::statics::{StaticConfig, Windows};
+use super::{fit, orient};
 use crate::document::Document;
 
 /// Mean and RMS of |a| − g over the samples, m/s².
@@ -39,6 +41,9 @@ pub struct CheckReport {
     pub norm_error_before: Option<NormError>,
     /// Samples checked.
     pub samples: usize,
+    /// The turns between holds of one orientation, integrated after calibration.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub turns: Vec<TurnRecord>,
     /// What the numbers are.
     pub units: String,
 }
@@ -47,26 +52,25 @@ impl Document for CheckReport {
     const FORMAT: &'static str = "imukit.calib-check.v1";
 }
 
-/// The report of `calib` on accelerometer samples `ax, ay, az` (input units).
+/// The report of `calib` on samples at times `t` (s): the accelerometer's |a| − g and,
+/// with the gyroscope, what each turn between two holds of one orientation integrates
+/// to after calibration.
 ///
 /// ```
 /// use imukit::calib::check::check;
 /// use imukit::calib::file::{CalibFile, InputUnits, TriadCalib};
 ///
-/// let calib = CalibFile {
-///     format: "imukit.calib.v1".into(),
-///     g: 9.8,
-///     input: InputUnits::Si,
-///     accel: TriadCalib { o: [0.1, 0.0, 0.0], ..TriadCalib::none() },
-///     gyro: TriadCalib::none(),
-///     intervals: None,
-///     positions: None,
-///     threshold_multiplier: None,
-/// };
-/// let r = check(&calib, [&[0.1], &[0.0], &[9.8]]);
+/// let accel = TriadCalib { o: [0.1, 0.0, 0.0], ..TriadCalib::none() };
+/// let calib = CalibFile::new(9.8, InputUnits::Si, accel, TriadCalib::none());
+/// let r = check(&calib, &[0.0], [&[0.1], &[0.0], &[9.8]], None);
 /// assert!(r.norm_error_after.rms < 1e-12);
 /// ```
-pub fn check(calib: &CalibFile, accel: [&[f64]; 3]) -> CheckReport {
+pub fn check(
+    calib: &CalibFile,
+    t: &[f64],
+    accel: [&[f64]; 3],
+    gyro: Option<[&[f64]; 3]>,
+) -> CheckReport {
     let n = accel[0].len();
     let (mut before, mut after) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for ((&x, &y), &z) in accel[0].iter().zip(accel[1]).zip(accel[2]) {
@@ -80,6 +84,34 @@ pub fn check(calib: &CalibFile, accel: [&[f64]; 3]) -> CheckReport {
         norm_error_after: NormError::of(&after),
         norm_error_before: (calib.input == InputUnits::Si).then(|| NormError::of(&before)),
         samples: n,
+        turns: gyro.map_or_else(Vec::new, |g| turns_after(calib, t, accel, g)),
         units: "m/s^2 (|a| - g per sample)".to_string(),
     }
+}
+
+/// The turns of a recording, integrated after calibration.
+fn turns_after(
+    calib: &CalibFile,
+    t: &[f64],
+    accel: [&[f64]; 3],
+    gyro: [&[f64]; 3],
+) -> Vec<TurnRecord> {
+    if t.len() < 10 {
+        return Vec::new();
+    }
+    let raw = calib.input == InputUnits::Counts;
+    let config = StaticConfig {
+        raw,
+        ..StaticConfig::default()
+    };
+    let windows = Windows::new(t, accel, Some(gyro), &config);
+    let intervals = windows.intervals(t, accel, Some(gyro), fit::THRESHOLD, &config);
+    let orientations = orient::orientations(&intervals, orient::centre(&intervals, raw));
+    let search = orient::TurnSearch {
+        bias: super::gyro::static_offset(&intervals),
+        sd: windows.sd_g(),
+        angle: None,
+    };
+    let turns = orient::turns(t, gyro, &intervals, &orientations, &search);
+    fit::turn_records(calib, t, accel, gyro, &turns, raw)
 }

@@ -19,6 +19,10 @@ pub enum TriadModel {
     Full,
     /// Offsets only, S = I (thesis 3.2.4).
     Offset,
+    /// Per-axis scale and offset: S diagonal (what six orientations determine).
+    Diagonal,
+    /// Ferraris's six faces and three turns (Ferraris et al. 1995, as imucal computes it).
+    Ferraris,
     /// Not calibrated: the identity.
     None,
 }
@@ -44,6 +48,10 @@ pub struct TriadCalib {
     /// Offset, input units.
     #[serde(rename = "O")]
     pub o: [f64; 3],
+    /// The gyroscope's acceleration sensitivity (Ferraris's K_ga): input units per m/s²
+    /// of calibrated specific force, removed with the offset.
+    #[serde(rename = "G", default, skip_serializing_if = "Option::is_none")]
+    pub g_sensitivity: Option<[[f64; 3]; 3]>,
     /// What the fit says about it.
     #[serde(flatten)]
     pub stats: TriadStats,
@@ -59,6 +67,12 @@ pub struct TriadStats {
     /// σ of S's elements.
     #[serde(rename = "S_sd", default, skip_serializing_if = "Option::is_none")]
     pub s_sd: Option<[[Real; 3]; 3]>,
+    /// The scales K of S⁻¹ = K·R (Ferraris): output per input unit, per axis.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<[f64; 3]>,
+    /// The misalignment R of S⁻¹ = K·R (Ferraris): rows of unit length.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub misalignment: Option<[[f64; 3]; 3]>,
     /// Scaled condition number of the fit's Jacobian.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub condition_number: Option<f64>,
@@ -111,6 +125,61 @@ pub struct ModelParams {
     pub values: Vec<f64>,
 }
 
+/// How the recording was made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Protocol {
+    /// Static orientations joined by rotations (imu_tk; the thesis's 20 positions).
+    Multipos,
+    /// Six faces and three turns (Ferraris et al. 1995).
+    Ferraris,
+    /// Averaged positions given by hand.
+    Positions,
+}
+
+/// An orientation the recording held.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OrientationRecord {
+    /// Gravity direction, sensor frame (unit).
+    pub gravity: [f64; 3],
+    /// The face it is (`+x` … `-z`), when it is one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub face: Option<String>,
+    /// Static intervals in it.
+    pub intervals: usize,
+    /// Samples.
+    pub samples: usize,
+}
+
+/// A turn between two holds of one orientation, and what it integrates to.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TurnRecord {
+    /// The axis turned about (`x`, `y`, `z`).
+    pub axis: String,
+    /// Start, s.
+    pub t_start: f64,
+    /// End, s.
+    pub t_end: f64,
+    /// The angle about that axis from the gyro less its offset, degrees (SI input only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle_before_deg: Option<f64>,
+    /// The angle about that axis after calibration, degrees.
+    pub angle_after_deg: f64,
+    /// The rate about that axis sat at this magnitude (input units) for several samples:
+    /// the gyroscope's range clipped the turn.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clipped_at: Option<f64>,
+}
+
+/// The noise floor of the recording, per sample, input units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct NoiseFloorRecord {
+    /// Accelerometer σ.
+    pub accel_sd: f64,
+    /// Gyroscope σ.
+    pub gyro_sd: f64,
+}
+
 /// A static interval of the recording.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct IntervalRecord {
@@ -129,6 +198,7 @@ impl TriadCalib {
             model: TriadModel::None,
             s: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
             o: [0.0; 3],
+            g_sensitivity: None,
             stats: TriadStats::default(),
         }
     }
@@ -160,12 +230,24 @@ pub struct CalibFile {
     pub input: InputUnits,
     /// Accelerometer: A = S(V − O).
     pub accel: TriadCalib,
-    /// Gyroscope: ω = S(V − O).
+    /// Gyroscope: ω = S(V − O − G·A).
     pub gyro: TriadCalib,
+    /// How the recording was made.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub protocol: Option<Protocol>,
+    /// The distinct orientations held.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub orientations: Option<Vec<OrientationRecord>>,
+    /// The turns between holds of one orientation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub turns: Option<Vec<TurnRecord>>,
+    /// The recording's noise floor, by which its static intervals were found.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise_floor: Option<NoiseFloorRecord>,
     /// The static intervals used (a recording's fit).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub intervals: Option<Vec<IntervalRecord>>,
-    /// Positions (orientations) used.
+    /// Distinct orientations (positions) used.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub positions: Option<usize>,
     /// Threshold multiplier of the static detector.
@@ -178,6 +260,25 @@ impl Document for CalibFile {
 }
 
 impl CalibFile {
+    /// A file of the two corrections alone (no protocol, intervals or turns), for
+    /// gravity `g` (m/s²) and input in `input` units.
+    pub fn new(g: f64, input: InputUnits, accel: TriadCalib, gyro: TriadCalib) -> CalibFile {
+        CalibFile {
+            format: CALIB_FORMAT.into(),
+            g,
+            input,
+            accel,
+            gyro,
+            protocol: None,
+            orientations: None,
+            turns: None,
+            noise_floor: None,
+            intervals: None,
+            positions: None,
+            threshold_multiplier: None,
+        }
+    }
+
     /// Reads and checks a calibration file.
     pub fn from_json(text: &str, what: &str) -> Result<Self> {
         let c: CalibFile = document::parse(text, what)?;
@@ -222,15 +323,34 @@ impl CalibFile {
         [find(&cols[..3]), find(&cols[3..])]
     }
 
+    /// Corrects one sample: A = S_a(V_a − O_a), then ω = S_g(V_g − O_g − G·A).
+    pub fn correct_pair(&self, a: Vector3<f64>, w: Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let a = self.accel.correct(a);
+        let w = match &self.gyro.g_sensitivity {
+            Some(g) => w - Matrix3::from_fn(|i, j| g[i][j]) * a,
+            None => w,
+        };
+        (a, self.gyro.correct(w))
+    }
+
     /// Applies x = S(v − O) to the triads at `at` (from [`triads_in`](Self::triads_in)) in `values`.
     pub fn correct_values(&self, at: &[Option<[usize; 3]>; 2], values: &mut [f64]) {
-        for (triad, pos) in [&self.accel, &self.gyro].into_iter().zip(at) {
-            if let Some(p) = pos {
-                let v = triad.correct(Vector3::new(values[p[0]], values[p[1]], values[p[2]]));
-                for (k, &i) in p.iter().enumerate() {
-                    values[i] = v[k];
-                }
+        let get =
+            |p: &[usize; 3], values: &[f64]| Vector3::new(values[p[0]], values[p[1]], values[p[2]]);
+        let put = |p: &[usize; 3], v: Vector3<f64>, values: &mut [f64]| {
+            for (k, &i) in p.iter().enumerate() {
+                values[i] = v[k];
             }
+        };
+        match at {
+            [Some(a), Some(g)] => {
+                let (ca, cg) = self.correct_pair(get(a, values), get(g, values));
+                put(a, ca, values);
+                put(g, cg, values);
+            }
+            [Some(a), None] => put(a, self.accel.correct(get(a, values)), values),
+            [None, Some(g)] => put(g, self.gyro.correct(get(g, values)), values),
+            [None, None] => {}
         }
     }
 }

@@ -21,10 +21,10 @@ pub enum GyroModel {
 
 /// The mean gyroscope output over static intervals, weighted by their length.
 pub fn static_offset(intervals: &[Interval]) -> Vector3<f64> {
-    let total: usize = intervals.iter().map(|i| i.end - i.start).sum();
+    let total: usize = intervals.iter().map(|i| i.samples).sum();
     let mut o = Vector3::zeros();
     for i in intervals {
-        o += Vector3::from(i.gyro) * ((i.end - i.start) as f64 / total.max(1) as f64);
+        o += Vector3::from(i.gyro) * (i.samples as f64 / total.max(1) as f64);
     }
     o
 }

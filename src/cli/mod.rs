@@ -125,9 +125,11 @@ pub fn describe(e: &Error) -> String {
             crate::error::NameList(found)
         ),
         Error::Calib(Calib::TooFewPositions { found, needed }) => format!(
-            "{found} static positions found, at least {needed} are needed: record at least \
-             {needed} different orientations (20 in the thesis), each held still for \
-             longer than --min-static, with every axis pointing up and down at least once"
+            "{found} distinct orientation{} found, at least {needed} are needed (6 for per-axis \
+             scale and offset): record at least {needed} different orientations (20 in the \
+             thesis), each held still for longer than --min-static, with every axis pointing \
+             up and down at least once",
+            if *found == 1 { "" } else { "s" }
         ),
         Error::Calib(Calib::SolverNeedsFrosio) => {
             "--solver nm fits the frosio model only".to_string()

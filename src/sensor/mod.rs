@@ -6,6 +6,7 @@
 //! A leaf of the library: `capture`, `sim`, `network` and the tools' defaults all use
 //! it, and it uses none of them.
 
+pub mod clipping;
 pub mod geometry;
 pub mod params;
 pub mod ranges;

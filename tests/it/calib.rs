@@ -9,7 +9,7 @@ use std::process::Command;
 
 use clap::Parser;
 use imukit::calib::accel::{AccelModel, Positions};
-use imukit::calib::fit::{self, FitOptions, Solver};
+use imukit::calib::fit::{self, FitOptions};
 use imukit::calib::gyro::GyroModel;
 use imukit::calib::{accel, lm};
 use imukit::cli::sim::{Args as SimArgs, build_motion};
@@ -61,17 +61,12 @@ fn multipos(params: SensorParams, seed: u64) -> Run {
     run
 }
 
+/// The defaults, as a user who sets nothing gets them.
 fn options(gyro_model: GyroModel) -> FitOptions {
     FitOptions {
-        accel_model: AccelModel::Frosio,
         gyro_model,
-        solver: Solver::Lm,
         g: G,
-        window: 1.0,
-        init_static: 4.0,
-        min_static: 1.0,
-        threshold: None,
-        raw: false,
+        ..FitOptions::default()
     }
 }
 
@@ -89,11 +84,12 @@ fn fit_run(run: &Run, gyro_model: GyroModel) -> fit::Fitted {
 #[test]
 fn frosio_recovers_the_thesis_parameters_with_honest_uncertainties() {
     let truth = thesis_sensor();
-    let seeds = 50;
+    let seeds = 100;
     // Per parameter (Sxx Syy Szz Sxy Sxz Syz Ox Oy Oz): errors and reported σ.
     let mut errors = vec![Vec::new(); 9];
     let mut sigmas = vec![Vec::new(); 9];
     let mut outside = 0;
+    let mut ratios2 = Vec::new();
     for seed in 1..=seeds {
         let f = fit_run(&multipos(truth.clone(), seed), GyroModel::Offset);
         assert_eq!(f.intervals.len(), 20, "seed {seed}: positions");
@@ -116,8 +112,9 @@ fn frosio_recovers_the_thesis_parameters_with_honest_uncertainties() {
         }
         // The fit reaches the noise floor of the averaged positions: white noise of σ per
         // sample averages to σ/√n over an interval of n samples, and 9 of the 20 degrees
-        // of freedom go into the fit.
-        let sigma = truth.accel.noise_density * 200f64.sqrt();
+        // of freedom go into the fit. σ is the per-sample noise after calibration (the
+        // sensor's white noise carried through its scale matrix S, a few % above N·√rate).
+        let sigma = a.stats.sample_residual_rms_after.unwrap();
         let floor = (f
             .intervals
             .iter()
@@ -127,24 +124,35 @@ fn frosio_recovers_the_thesis_parameters_with_honest_uncertainties() {
             * 11.0
             / 20.0)
             .sqrt();
+        // (after / floor)² follows χ²₁₁/11 (mean 1, sd 0.43): each seed within its
+        // 0.01 %–99.99 % quantiles, and the mean over the seeds within 4 sd of 1.
         let after = a.stats.residual_rms_after.unwrap();
+        let ratio2 = (after / floor).powi(2);
         assert!(
-            (0.5 * floor..1.6 * floor).contains(&after),
+            (0.1..3.4).contains(&ratio2),
             "seed {seed}: residual {after} vs floor {floor}"
         );
+        ratios2.push(ratio2);
     }
+    let mean2 = ratios2.iter().sum::<f64>() / ratios2.len() as f64;
+    let sd = (2.0f64 / 11.0 / ratios2.len() as f64).sqrt();
+    assert!(
+        (mean2 - 1.0).abs() < 4.0 * sd,
+        "mean (residual / floor)² {mean2}, expected 1 ± {sd}"
+    );
     // Within 3σ element-wise. σ comes from the residuals with 20 − 9 = 11 degrees of
     // freedom, so the standardised errors follow Student's t₁₁: P(|t| > 3) = 1.2 %, about
-    // 5.4 of the 450 checks (sd 2.3) fall outside by chance.
+    // 11 of the 900 checks (sd 3.3) fall outside by chance.
     assert!(
-        outside <= 12,
-        "{outside} of 450 estimates outside 3 reported σ"
+        outside <= 24,
+        "{outside} of 900 estimates outside 3 reported σ"
     );
     for k in 0..9 {
         let n = errors[k].len() as f64;
         let mean = errors[k].iter().sum::<f64>() / n;
         let spread = (errors[k].iter().map(|e| (e - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
         let reported = sigmas[k].iter().sum::<f64>() / n;
+        // The spread of 100 estimates is known to ±7 % (1/√(2·99)): 0.3 is over 4 of those.
         assert!(
             (spread / reported - 1.0).abs() < 0.3,
             "param {k}: spread {spread:.3e} vs reported {reported:.3e}"
@@ -202,7 +210,7 @@ fn nelder_mead_and_levenberg_marquardt_reach_the_same_optimum() {
     assert!(lm.iterations < 20, "LM took {} iterations", lm.iterations);
 }
 
-fn calib_bin(args: &[&str], stdin: Option<&[u8]>) -> std::process::Output {
+pub fn calib_bin(args: &[&str], stdin: Option<&[u8]>) -> std::process::Output {
     use std::io::Write;
     let mut child = Command::new(env!("CARGO_BIN_EXE_imu-calib"))
         .args(args)
@@ -227,7 +235,7 @@ fn too_few_and_ill_conditioned_positions_are_refused() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(
-        err.contains("static positions found, at least 9 are needed"),
+        err.contains("1 distinct orientation found, at least 9 are needed"),
         "{err}"
     );
     assert_eq!(err.lines().count(), 1, "{err}");
@@ -283,10 +291,18 @@ fn imu_tk_recording_gives_the_published_figures() {
         String::from_utf8_lossy(&out.stderr)
     );
     let c: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // imu_tk's 38 hand-placed holds (an independent re-implementation finds 38 at
+    // ≥ 100 samples); several return to an earlier orientation, so fewer are distinct.
+    let intervals = c["intervals"].as_array().unwrap().len();
     assert!(
-        c["positions"].as_u64().unwrap() >= 35,
-        "positions {}",
-        c["positions"]
+        (35..=40).contains(&intervals),
+        "{intervals} static intervals"
+    );
+    let distinct = c["positions"].as_u64().unwrap() as usize;
+    assert_eq!(c["orientations"].as_array().unwrap().len(), distinct);
+    assert!(
+        (9..intervals).contains(&distinct),
+        "{distinct} distinct orientations of {intervals} intervals"
     );
     for i in 0..3 {
         let acc_counts = 1.0 / c["accel"]["S"][i][i].as_f64().unwrap();
@@ -353,5 +369,52 @@ fn apply_then_check_reaches_the_noise_floor() {
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.starts_with("t,ax,ay,az,gx,gy,gz,note\n0,"), "{text}");
     assert!(text.trim_end().ends_with(",x"));
+    std::fs::remove_dir_all(dir).ok();
+}
+
+/// Short holds after a short initial rest, as people record them by hand: the floors
+/// come from the whole record, so nothing needs setting.
+#[test]
+fn short_holds_after_a_short_rest_calibrate_with_default_flags() {
+    let dir = std::env::temp_dir().join(format!("imukit-short-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let params = dir.join("params.json");
+    for (hold, seed) in [("2", "11"), ("2.5", "12"), ("3", "13")] {
+        let sim = Command::new(env!("CARGO_BIN_EXE_imu-sim"))
+            .args(["--sensor", "mpu9250", "--seed", seed, "--params"])
+            .arg(&params)
+            .args(["multipos", "--hold", hold, "--rest", "3"])
+            .output()
+            .unwrap();
+        assert!(sim.status.success());
+        let out = calib_bin(&["fit"], Some(&sim.stdout));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "hold {hold} s: {err}");
+        let c: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let p: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(&params).unwrap()).unwrap();
+        assert_eq!(c["protocol"], "multipos", "hold {hold} s");
+        assert_eq!(c["positions"], 20, "hold {hold} s: {err}");
+        assert_eq!(
+            c["intervals"].as_array().unwrap().len(),
+            20,
+            "hold {hold} s"
+        );
+        for i in 0..3 {
+            let e = c["accel"]["O"][i].as_f64().unwrap() - p["accel"]["O"][i].as_f64().unwrap();
+            let sd = c["accel"]["O_sd"][i].as_f64().unwrap();
+            assert!(
+                e.abs() < 5.0 * sd,
+                "hold {hold} s: accel O[{i}] off by {e} (σ {sd})"
+            );
+            let e = c["gyro"]["O"][i].as_f64().unwrap() - p["gyro"]["O"][i].as_f64().unwrap();
+            // The preset's bias wanders (Gauss–Markov σ 0.003 °/s); the rests average it.
+            assert!(
+                e.abs().to_degrees() < 0.02,
+                "hold {hold} s: gyro O[{i}] off by {} °/s",
+                e.to_degrees()
+            );
+        }
+    }
     std::fs::remove_dir_all(dir).ok();
 }

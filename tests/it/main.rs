@@ -6,6 +6,7 @@ mod calib;
 mod cli;
 mod detect;
 mod est;
+mod ferraris;
 mod integrate;
 mod live_capture;
 mod network;

@@ -4,17 +4,19 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 use clap::{Args as ClapArgs, Parser, Subcommand};
-use nalgebra::Vector3;
 
-use super::{IoArgs, Tool, warn};
+mod fitting;
+use fitting::run_fit;
+
+use super::{IoArgs, Tool};
 use crate::calib::accel::AccelModel;
 use crate::calib::check::check;
 use crate::calib::file::{InputUnits, TriadModel};
-use crate::calib::fit::{self, FitOptions, Solver};
+use crate::calib::fit::{ProtocolChoice, Solver};
 use crate::calib::gyro::GyroModel;
 use crate::error::{Error, Result};
 use crate::schema;
-use crate::table::columns::{load, load_series};
+use crate::table::columns::load_series;
 use crate::table::filter::map_rows;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
@@ -30,6 +32,14 @@ Examples:
   # Gyroscope scale and misalignment too, by matching gravity across rotations:
   imu-calib fit --gyro-model full multipos.csv > calib.json
 
+  # Ferraris's six faces and three full turns; the gyro scale from the turns:
+  imu-sim ferraris --sensor mpu9250 > session.csv
+  imu-calib fit session.csv > calib.json
+  imu-calib check calib.json session.csv     # each turn's angle after calibration
+
+  # The same with the faces and turns marked by hand (imucal's section names):
+  imu-calib fit --sections sections.csv session.csv > calib.json
+
   # Positions averaged by hand (ax,ay,az per row), the thesis's fminsearch:
   imu-calib fit --positions positions.csv --solver nm > calib.json
 
@@ -39,7 +49,7 @@ Examples:
 /// What `imu-calib` does.
 #[derive(Debug, Clone, Subcommand)]
 pub enum Command {
-    /// Fit a calibration to a multi-position recording (or averaged positions).
+    /// Fit a calibration to a multi-position or Ferraris recording (or averaged positions).
     Fit(FitArgs),
     /// Correct a recording: A = S(V − O), ω = S_g(V_g − O_g), other columns unchanged.
     Apply(ApplyArgs),
@@ -68,18 +78,31 @@ pub struct FitArgs {
     /// Local gravity, m/s².
     #[arg(long, default_value_t = schema::STANDARD_GRAVITY)]
     pub g: f64,
-    /// Static-detector window, s.
-    #[arg(long, default_value_t = 1.0, value_name = "SECONDS")]
+    /// Window of the stillness test, s.
+    #[arg(long, default_value_t = 0.1, value_name = "SECONDS")]
     pub window: f64,
-    /// Initial still period that sets the detector's reference level, s.
-    #[arg(long, default_value_t = 5.0, value_name = "SECONDS")]
-    pub init_static: f64,
+    /// A known initial rest, s, whose noise sets the stillness levels (default: the
+    /// quiet windows of the whole recording).
+    #[arg(long, value_name = "SECONDS")]
+    pub init_static: Option<f64>,
     /// Shortest static interval kept, s.
     #[arg(long, default_value_t = 1.0, value_name = "SECONDS")]
     pub min_static: f64,
-    /// Threshold as a multiple of the initial level (default: best of 2…10, as imu_tk).
+    /// Stillness threshold as a multiple of the noise floor (default: the best
+    /// accelerometer fit of 3, 4, 6, 8 and 12, as imu_tk searches).
     #[arg(long, value_name = "K")]
     pub threshold: Option<f64>,
+    /// The recording's protocol.
+    #[arg(long, value_enum, default_value_t = ProtocolChoice::Auto)]
+    pub protocol: ProtocolChoice,
+    /// Angle of each Ferraris turn, degrees (its sign comes from the data).
+    #[arg(long, default_value_t = 360.0, value_name = "DEG")]
+    pub turn_angle: f64,
+    /// The Ferraris session's faces and turns marked by hand: a CSV of section,start,end
+    /// (sample indices from the first data row, end excluded; imucal's names x_p, x_a, …,
+    /// z_rot) or imucal's JSON section list. Implies --protocol ferraris.
+    #[arg(long, value_name = "FILE", conflicts_with = "positions")]
+    pub sections: Option<PathBuf>,
 }
 
 /// Options of `imu-calib apply` and `check`.
@@ -97,26 +120,35 @@ pub struct ApplyArgs {
 
 /// Calibrate an accelerometer and gyroscope without external equipment.
 ///
-/// `fit` finds the static intervals of one continuous recording (the norm of the
-/// per-axis accelerometer variance over `--window`, below K times its level over the
-/// first `--init-static` seconds; Tedaldi, Pretto & Menegatti 2014), averages each,
-/// and fits:
+/// `fit` finds the static intervals of one continuous recording: windows of `--window`
+/// whose accelerometer and gyroscope variances are both below K times their noise
+/// floors (the quietest windows of the recording itself, or of `--init-static` seconds
+/// when given) and whose rate is at the gyro bias, so a turn about the vertical axis is
+/// not taken for a rest; holds split by a bump are merged. Intervals whose gravity
+/// directions agree within 10° are one orientation, and orientations are what is
+/// counted. The protocol is recognised from the recording (`--protocol auto`):
 ///
-/// - accelerometer `frosio` (default; thesis 3.2.2–3.2.3, Frosio et al. 2009):
+/// - multi-position (imu_tk; Tedaldi, Pretto & Menegatti 2014): at least 9 orientations
+///   (6 for the per-axis `diagonal` model, to which a 9-parameter model is reduced when
+///   fewer are present, saying so); K searched for the best accelerometer fit;
+///   accelerometer `frosio` (default; thesis 3.2.2–3.2.3, Frosio et al. 2009):
 ///   A = S(V − O), S symmetric, 9 parameters, residuals e_k = |S(V_k − O)|² − g²,
-///   initial values of thesis Table 3.1 (S = I with 0.02 cross terms, O = 0) for SI
-///   input; `full` (imu_tk): A = T·K·(V − b), T unit lower-triangular, K diagonal;
-/// - gyroscope `offset` (default; thesis 3.2.4): S = I, O = mean over the static
-///   intervals; `full`: ω = S(V − O) with a general S fitted so that the gravity
-///   direction of each interval, carried through the next rotation by the quaternion
-///   exponential of the gyro (exact for a constant rate over a sample), matches the one
-///   measured after it.
+///   initial values of thesis Table 3.1 for SI input; `full` (imu_tk): A = T·K·(V − b),
+///   T unit lower-triangular, K diagonal; gyroscope `offset` (default; thesis 3.2.4):
+///   S = I, O = mean over the static intervals; `full`: a general S fitted so that the
+///   gravity direction of each interval, carried through the next rotation by the
+///   quaternion exponential of the gyro, matches the one measured after it;
+/// - Ferraris (Ferraris et al. 1995, as imucal computes it): the six faces (each axis
+///   up and down) give the accelerometer's scale, misalignment and offset; a turn of
+///   `--turn-angle` about each axis between rests (sign from the data) gives the gyro
+///   scale and misalignment from the integrated angles, its offset from the rests only.
+///   `--sections FILE` takes the faces and turns marked by hand instead.
 ///
 /// The file (imukit.calib.v1) holds S and O of both sensors, each parameter's standard
 /// deviation (σ² from the residuals, covariance σ²(JᵀJ)⁻¹), residual RMS of |a| − g
-/// before and after, the condition number, the gravity-direction error, and the
-/// intervals used. Fewer than 9 positions, or orientations that leave an axis
-/// unexcited, are refused.
+/// before and after, the condition number, the gravity-direction error, the protocol,
+/// the orientations and intervals used, and each turn's angle before and after.
+/// Orientations that leave an axis unexcited are refused.
 ///
 /// Units: SI columns (ax … gz, from imu-capture) give S dimensionless and O in m/s² and
 /// rad/s. Raw columns (ax_raw …, from `imu-capture --raw`) give S in m/s² per count
@@ -161,118 +193,6 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     }
 }
 
-fn options(a: &FitArgs, raw: bool) -> Result<FitOptions> {
-    for (v, what) in [
-        (a.g, "--g"),
-        (a.window, "--window"),
-        (a.init_static, "--init-static"),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(Error::usage(format!("{what} must be a positive number")));
-        }
-    }
-    Ok(FitOptions {
-        accel_model: a.accel_model,
-        gyro_model: a.gyro_model,
-        solver: a.solver,
-        g: a.g,
-        window: a.window,
-        init_static: a.init_static,
-        min_static: a.min_static.max(0.0),
-        threshold: a.threshold,
-        raw,
-    })
-}
-
-/// The six column names of a header: SI if present, else raw.
-fn sensor_columns(headers: &[String]) -> (Vec<String>, bool) {
-    let has = |n: &str| headers.iter().any(|h| h == n);
-    if has("ax") {
-        (
-            schema::IMU6
-                .iter()
-                .filter(|c| has(c))
-                .map(|c| c.to_string())
-                .collect(),
-            false,
-        )
-    } else {
-        let raw: Vec<String> = schema::IMU6
-            .map(|c| format!("{c}{}", schema::RAW_SUFFIX))
-            .into_iter()
-            .filter(|c| has(c))
-            .collect();
-        (raw, true)
-    }
-}
-
-fn run_fit(a: &FitArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-    if a.solver == Solver::Nm && a.accel_model != AccelModel::Frosio {
-        return Err(Error::usage("--solver nm fits the frosio model only"));
-    }
-    options(a, false)?;
-    if let Some(path) = &a.positions {
-        return fit_positions(a, path, output);
-    }
-    // The header decides SI or raw.
-    let mut raw = false;
-    let series = load_series(input, |headers| {
-        let (names, is_raw) = sensor_columns(headers);
-        if names.len() < 3 || !names[0].starts_with("ax") {
-            return Err(Error::input(format!(
-                "no accelerometer columns (ax, ay, az or ax_raw, ay_raw, az_raw); the input has {}",
-                crate::error::NameList(headers)
-            )));
-        }
-        raw = is_raw;
-        Ok(names)
-    })?;
-    let opts = options(a, raw)?;
-    let col = |i: usize| series.data[i].as_slice();
-    let accel = [col(0), col(1), col(2)];
-    let gyro = (series.data.len() == 6).then(|| [col(3), col(4), col(5)]);
-    if gyro.is_none() {
-        warn(
-            NAME,
-            "no gyroscope columns: only the accelerometer is calibrated",
-        );
-    }
-    let fitted = fit::fit(&series.t, accel, gyro, &opts)?;
-    let f = &fitted.file;
-    let nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
-    let mut summary = format!(
-        "{} static intervals (threshold {} × initial level); |a| − g RMS {:.4} → {:.4} m/s²",
-        fitted.intervals.len(),
-        fitted.threshold,
-        nan(f.accel.stats.residual_rms_before),
-        nan(f.accel.stats.residual_rms_after),
-    );
-    if let Some(d) = f.gyro.stats.gravity_direction_rms_deg {
-        summary.push_str(&format!("; gravity direction across rotations RMS {d:.3}°"));
-    }
-    super::note(NAME, &summary);
-    crate::document::write(f, output)
-}
-
-fn fit_positions(a: &FitArgs, path: &Path, output: &mut dyn Write) -> Result<()> {
-    let mut r = TableReader::new(super::open(path)?, &ReadOptions::default())?;
-    let (names, raw) = sensor_columns(r.headers());
-    if names.len() < 3 || !names[0].starts_with("ax") {
-        return Err(Error::input(format!(
-            "{}: needs columns ax,ay,az (or ax_raw,ay_raw,az_raw); it has {}",
-            path.display(),
-            crate::error::NameList(r.headers())
-        )));
-    }
-    let idx = r.require(&[&names[0], &names[1], &names[2]])?;
-    let mut v = Vec::new();
-    while r.read()? {
-        v.push([r.f64(idx[0])?, r.f64(idx[1])?, r.f64(idx[2])?]);
-    }
-    let opts = options(a, raw)?;
-    crate::document::write(&fit::from_positions(&v, &opts)?, output)
-}
-
 fn run_apply(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
     let calib = super::read_calib(&a.calib)?;
     let mut r = TableReader::new(input, &ReadOptions::default())?;
@@ -308,21 +228,15 @@ fn run_apply(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Res
             }
         }
     }
-    let (has_a, has_g) = (accel.is_some(), gyro.is_some());
+    // The owned values are the accelerometer's, then the gyroscope's, as present.
+    let at: [Option<[usize; 3]>; 2] = match (accel.is_some(), gyro.is_some()) {
+        (true, true) => [Some([0, 1, 2]), Some([3, 4, 5])],
+        (true, false) => [Some([0, 1, 2]), None],
+        _ => [None, Some([0, 1, 2])],
+    };
     let mut w = TableWriter::new(output, a.precision);
     map_rows(&mut r, &mut w, &owned, &renames, |v| {
-        let mut at = 0;
-        if has_a {
-            let x = calib.accel.correct(Vector3::new(v[0], v[1], v[2]));
-            v[..3].copy_from_slice(x.as_slice());
-            at = 3;
-        }
-        if has_g {
-            let x = calib
-                .gyro
-                .correct(Vector3::new(v[at], v[at + 1], v[at + 2]));
-            v[at..at + 3].copy_from_slice(x.as_slice());
-        }
+        calib.correct_values(&at, v);
         Ok(())
     })
 }
@@ -330,7 +244,13 @@ fn run_apply(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Res
 fn run_check(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
     let calib = super::read_calib(&a.calib)?;
     let cols = calib.input_columns();
-    let series = load(input, Some(&cols[..3]))?;
+    let series = load_series(input, |headers| {
+        let has = |c: &String| headers.iter().any(|h| h == c);
+        let n = if cols.iter().all(has) { 6 } else { 3 };
+        Ok(cols[..n].to_vec())
+    })?;
     let d = &series.data;
-    crate::document::write(&check(&calib, [&d[0], &d[1], &d[2]]), output)
+    let gyro = (d.len() == 6).then(|| [&d[3][..], &d[4], &d[5]]);
+    let report = check(&calib, &series.t, [&d[0], &d[1], &d[2]], gyro);
+    crate::document::write(&report, output)
 }

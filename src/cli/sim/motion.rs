@@ -37,6 +37,25 @@ pub enum MotionArgs {
         #[arg(long, default_value_t = 5.0)]
         rest: f64,
     },
+    /// The Ferraris calibration session (imucal's order): the six faces held after an
+    /// initial rest, then a turn of known angle about each axis while it points up.
+    Ferraris {
+        /// Initial rest with +z up, s.
+        #[arg(long, default_value_t = 3.0)]
+        rest: f64,
+        /// Time held on each face and after each turn, s.
+        #[arg(long, default_value_t = 4.0)]
+        hold: f64,
+        /// Time of each move between faces, s.
+        #[arg(long = "move", default_value_t = 2.0, value_name = "S")]
+        move_time: f64,
+        /// Time of each turn, s (4 s for 360° is about hand speed).
+        #[arg(long, default_value_t = 4.0)]
+        turn: f64,
+        /// Angle of each turn, degrees (negative for clockwise).
+        #[arg(long, default_value_t = 360.0, allow_negative_numbers = true)]
+        angle: f64,
+    },
     /// The thesis's horizontal square: translation only, pauses at the corners.
     Square {
         /// Side, m.
@@ -170,6 +189,26 @@ pub fn build_motion(motion: &MotionArgs, seed: u64) -> Result<Box<dyn Motion>> {
                 positive(*rest, "--rest")?,
                 positive(*hold, "--hold")?,
                 positive(*turn, "--turn")?,
+            ))
+        }
+        MotionArgs::Ferraris {
+            rest,
+            hold,
+            move_time,
+            turn,
+            angle,
+        } => {
+            if !angle.is_finite() || *angle == 0.0 {
+                return Err(Error::usage(format!(
+                    "--angle must be a non-zero number of degrees, not {angle}"
+                )));
+            }
+            Box::new(motions::ferraris(
+                positive(*rest, "--rest")?,
+                positive(*hold, "--hold")?,
+                positive(*move_time, "--move")?,
+                positive(*turn, "--turn")?,
+                angle.to_radians(),
             ))
         }
         MotionArgs::Square {

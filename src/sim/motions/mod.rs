@@ -10,7 +10,7 @@ mod waypoints;
 
 pub use circle::Circle;
 pub use figure8::Figure8;
-pub use multipos::{MultiPosition, spread_orientations};
+pub use multipos::{MultiPosition, Step, ferraris, spread_orientations};
 pub use square::Square;
 pub use static_pose::StaticPose;
 pub use walk::Walk;

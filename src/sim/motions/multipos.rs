@@ -16,7 +16,17 @@ pub struct MultiPosition {
     /// Per turn: body axis × angle (rad).
     turns: Vec<Vector3<f64>>,
     segments: Vec<f64>,
-    turn_time: f64,
+}
+
+/// One step of a [`MultiPosition`]: a turn about a fixed body axis, then a hold.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    /// Body axis × angle of the turn, rad (a full turn ends where it began).
+    pub turn: Vector3<f64>,
+    /// Time of the turn, s.
+    pub turn_time: f64,
+    /// Time held after it, s.
+    pub hold: f64,
 }
 
 impl MultiPosition {
@@ -27,20 +37,31 @@ impl MultiPosition {
         hold: f64,
         turn: f64,
     ) -> Self {
-        let turns = orientations
+        let steps = orientations
             .windows(2)
-            .map(|w| (w[0].inverse() * w[1]).scaled_axis())
+            .map(|w| Step {
+                turn: (w[0].inverse() * w[1]).scaled_axis(),
+                turn_time: turn,
+                hold,
+            })
             .collect();
+        MultiPosition::from_steps(orientations[0], first_hold, steps)
+    }
+
+    /// Starts with `first_hold` s at `first`, then takes the `steps`.
+    pub fn from_steps(first: UnitQuaternion<f64>, first_hold: f64, steps: Vec<Step>) -> Self {
+        let mut orientations = vec![first];
         let mut segments = vec![first_hold];
-        for _ in 1..orientations.len() {
-            segments.push(turn);
-            segments.push(hold);
+        for s in &steps {
+            let last = orientations[orientations.len() - 1];
+            orientations.push(last * UnitQuaternion::from_scaled_axis(s.turn));
+            segments.push(s.turn_time);
+            segments.push(s.hold);
         }
         MultiPosition {
             orientations,
-            turns,
+            turns: steps.iter().map(|s| s.turn).collect(),
             segments,
-            turn_time: turn,
         }
     }
 
@@ -61,15 +82,67 @@ impl Motion for MultiPosition {
             return Kinematics::at_rest(Vector3::zeros(), self.orientations[seg / 2]);
         }
         let k = seg / 2;
-        let (s, ds, dds) = min_jerk(dt / self.turn_time);
+        let time = self.segments[seg];
+        let (s, ds, dds) = min_jerk(dt / time);
         let axis_angle = self.turns[k];
         let q = self.orientations[k] * UnitQuaternion::from_scaled_axis(axis_angle * s);
         let mut out = Kinematics::at_rest(Vector3::zeros(), q);
-        out.w_b = axis_angle * (ds / self.turn_time);
-        out.dw_b = axis_angle * (dds / (self.turn_time * self.turn_time));
+        out.w_b = axis_angle * (ds / time);
+        out.dw_b = axis_angle * (dds / (time * time));
         out.still = false;
         out
     }
+}
+
+/// The Ferraris protocol (imucal's order): the six faces (+x, −x, +y, −y, +z, −z up)
+/// held `hold` s each after an initial `rest` s with +z up and moves of `move_time` s,
+/// then a turn of `angle` rad about each axis (x, y, z) while it points up, in
+/// `turn_time` s, each followed by a hold.
+pub fn ferraris(rest: f64, hold: f64, move_time: f64, turn_time: f64, angle: f64) -> MultiPosition {
+    // The attitude with body direction `d` up.
+    let up = |d: Vector3<f64>| {
+        UnitQuaternion::rotation_between(&d, &Vector3::z()).unwrap_or_else(|| {
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+        })
+    };
+    let faces = [
+        Vector3::x(),
+        -Vector3::x(),
+        Vector3::y(),
+        -Vector3::y(),
+        Vector3::z(),
+        -Vector3::z(),
+        Vector3::x(),
+    ];
+    let first = UnitQuaternion::identity();
+    let mut q = first;
+    let mut steps = Vec::new();
+    let go = |q: &mut UnitQuaternion<f64>, next: UnitQuaternion<f64>, steps: &mut Vec<Step>| {
+        steps.push(Step {
+            turn: (q.inverse() * next).scaled_axis(),
+            turn_time: move_time,
+            hold,
+        });
+        *q = next;
+    };
+    for d in faces {
+        go(&mut q, up(d), &mut steps);
+    }
+    for (axis, next) in [
+        (Vector3::x(), Some(Vector3::y())),
+        (Vector3::y(), Some(Vector3::z())),
+        (Vector3::z(), None),
+    ] {
+        steps.push(Step {
+            turn: axis * angle,
+            turn_time,
+            hold,
+        });
+        if let Some(n) = next {
+            go(&mut q, up(n), &mut steps);
+        }
+    }
+    MultiPosition::from_steps(first, rest, steps)
 }
 
 /// `n` attitudes whose gravity directions (in the sensor frame) are spread over the
