@@ -393,6 +393,15 @@ fn short_holds_after_a_short_rest_calibrate_with_default_flags() {
         let c: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
         let p: serde_json::Value =
             serde_json::from_slice(&std::fs::read(&params).unwrap()).unwrap();
+        // A forced rest longer than the real one (3 s) is checked and said to move.
+        let forced = calib_bin(&["fit", "--init-static", "6"], Some(&sim.stdout));
+        let forced_err = String::from_utf8_lossy(&forced.stderr);
+        assert!(
+            forced.status.success()
+                && forced_err.contains("--init-static: the rest is not still from 3."),
+            "{forced_err}"
+        );
+        assert!(!err.contains("warning"), "hold {hold} s: {err}");
         assert_eq!(c["protocol"], "multipos", "hold {hold} s");
         assert_eq!(c["positions"], 20, "hold {hold} s: {err}");
         assert_eq!(

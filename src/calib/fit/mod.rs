@@ -116,6 +116,8 @@ pub struct Fitted {
     /// The six faces were there but no turn about these axes (0–2) was: the recording
     /// was taken as multi-position.
     pub missing_turns: Vec<usize>,
+    /// What is wrong with a forced initial rest (`init_static`), if anything.
+    pub init_warning: Option<crate::nav::finder::RestWarning>,
 }
 
 /// Orientations the nine-parameter models need.
@@ -140,6 +142,31 @@ pub(super) fn input_units(raw: bool) -> InputUnits {
 
 /// The default stillness threshold, times the noise floor.
 pub const THRESHOLD: f64 = 4.0;
+
+/// A forced initial rest checked by the library's rest finder (its variances against
+/// the record's own floor; units do not matter, raw counts are checked too).
+fn forced_rest_warning(
+    t: &[f64],
+    accel: [&[f64]; 3],
+    gyro: Option<[&[f64]; 3]>,
+    seconds: f64,
+) -> Option<crate::nav::finder::RestWarning> {
+    use crate::nav::finder::{self, FinderConfig};
+    let samples: Vec<crate::sensor::Sample> = (0..t.len())
+        .map(|i| crate::sensor::Sample {
+            t: t[i],
+            f: Vector3::new(accel[0][i], accel[1][i], accel[2][i]),
+            w: gyro.map_or_else(Vector3::zeros, |g| Vector3::new(g[0][i], g[1][i], g[2][i])),
+        })
+        .collect();
+    let config = FinderConfig {
+        forced: Some(seconds),
+        ..FinderConfig::default()
+    };
+    finder::find(&samples, config)
+        .warning
+        .filter(|w| matches!(w, finder::RestWarning::NotStill { .. }))
+}
 
 /// Calibrates from one continuous recording.
 pub fn fit(
@@ -215,6 +242,7 @@ pub fn fit(
                 protocol: Protocol::Ferraris,
                 reduced: None,
                 missing_turns: Vec::new(),
+                init_warning: None,
             }
         }
         _ => {
@@ -232,6 +260,9 @@ pub fn fit(
         }
     };
     fitted.missing_turns = missing_turns;
+    fitted.init_warning = opts
+        .init_static
+        .and_then(|seconds| forced_rest_warning(t, accel, gyro, seconds));
     fitted.file.noise_floor = Some(NoiseFloorRecord {
         accel_sd: windows.sd_a(),
         gyro_sd: windows.sd_g(),

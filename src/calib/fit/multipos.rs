@@ -227,6 +227,7 @@ pub(super) fn fit_multipos(
         protocol: Protocol::Multipos,
         reduced,
         missing_turns: Vec::new(),
+        init_warning: None,
     })
 }
 

@@ -143,6 +143,12 @@ pub(super) fn run_fit(a: &FitArgs, input: &mut dyn Read, output: &mut dyn Write)
             tr.axis, tr.angle_after_deg
         ));
     }
+    if let Some(w) = &fitted.init_warning {
+        warn(
+            NAME,
+            &format!("--init-static: {w}; the stillness levels come from it all the same"),
+        );
+    }
     if !fitted.missing_turns.is_empty() && gyro.is_some() {
         let axes: Vec<&str> = fitted
             .missing_turns
