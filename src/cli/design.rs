@@ -73,37 +73,37 @@ pub enum Sweep {
 #[command(name = NAME, version, after_help = EXAMPLES, allow_negative_numbers = true)]
 pub struct Args {
     /// Horizon of free inertial navigation, s.
-    #[arg(long, default_value_t = 10.0, value_name = "SECONDS")]
+    #[arg(long, default_value_t = 10.0, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
     pub horizon: f64,
     /// Target σ of the horizontal position error, m.
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", value_parser = crate::cli::parse::above_zero)]
     pub target_pos: Option<f64>,
     /// Target σ of the tilt error, degrees.
-    #[arg(long, value_name = "DEG")]
+    #[arg(long, value_name = "DEG", value_parser = crate::cli::parse::above_zero)]
     pub target_att: Option<f64>,
     /// Zero-velocity updates every S seconds: the horizon becomes min(T, S).
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", value_parser = crate::cli::parse::seconds)]
     pub zupt_every: Option<f64>,
     /// Array size to show beside one sensor (default: the smallest meeting the target).
-    #[arg(short = 'n', long, value_name = "N")]
+    #[arg(short = 'n', long, value_name = "N", value_parser = crate::cli::parse::count::<1, 100000>)]
     pub n: Option<usize>,
     /// Accelerometer white noise, m/s²/√Hz.
-    #[arg(long, value_name = "D")]
+    #[arg(long, value_name = "D", value_parser = crate::cli::parse::at_least_zero)]
     pub na: Option<f64>,
     /// Gyroscope white noise, rad/s/√Hz.
-    #[arg(long, value_name = "D")]
+    #[arg(long, value_name = "D", value_parser = crate::cli::parse::at_least_zero)]
     pub ng: Option<f64>,
     /// Accelerometer rate random walk, m/s³/√Hz.
-    #[arg(long, value_name = "D")]
+    #[arg(long, value_name = "D", value_parser = crate::cli::parse::at_least_zero)]
     pub ka: Option<f64>,
     /// Gyroscope rate random walk, rad/s²/√Hz.
-    #[arg(long, value_name = "D")]
+    #[arg(long, value_name = "D", value_parser = crate::cli::parse::at_least_zero)]
     pub kg: Option<f64>,
     /// Residual accelerometer bias after calibration (σ), m/s².
-    #[arg(long, default_value_t = 0.0, value_name = "M/S²")]
+    #[arg(long, default_value_t = 0.0, value_name = "M/S²", value_parser = crate::cli::parse::at_least_zero)]
     pub ba: f64,
     /// Residual gyroscope bias after calibration (σ), rad/s.
-    #[arg(long, default_value_t = 0.0, value_name = "RAD/S")]
+    #[arg(long, default_value_t = 0.0, value_name = "RAD/S", value_parser = crate::cli::parse::at_least_zero)]
     pub bg: f64,
     /// The residual biases are common to all sensors (they do not average).
     #[arg(long)]
@@ -123,10 +123,10 @@ pub struct Args {
     )]
     pub omega: String,
     /// Sampling rate, Hz (σ per sample for the bound and the Monte Carlo).
-    #[arg(long, default_value_t = 200.0)]
+    #[arg(long, default_value_t = 200.0, value_parser = crate::cli::parse::above_zero)]
     pub rate: f64,
     /// Monte Carlo runs checking the prediction.
-    #[arg(long, value_name = "RUNS")]
+    #[arg(long, value_name = "RUNS", value_parser = crate::cli::parse::count::<1, 1000000>)]
     pub mc: Option<usize>,
     /// Seed of the Monte Carlo.
     #[arg(long, default_value_t = 1)]
@@ -138,7 +138,7 @@ pub struct Args {
     #[arg(long)]
     pub json: bool,
     /// Gravity, m/s².
-    #[arg(long, default_value_t = schema::STANDARD_GRAVITY)]
+    #[arg(long, default_value_t = schema::STANDARD_GRAVITY, value_parser = crate::cli::parse::above_zero)]
     pub g: f64,
 }
 

@@ -80,16 +80,16 @@ pub struct Args {
     #[arg(long, value_enum)]
     pub detector: Option<Detector>,
     /// Window, s (default 0.05).
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", value_parser = crate::cli::parse::window)]
     pub window: Option<f64>,
     /// Window in samples (instead of --window).
-    #[arg(short = 'w', long = "samples", value_name = "N")]
+    #[arg(short = 'w', long = "samples", value_name = "N", value_parser = crate::cli::parse::count::<2, 1000000>)]
     pub samples: Option<usize>,
     /// Threshold γ on T.
-    #[arg(long)]
+    #[arg(long, value_parser = crate::cli::parse::above_zero)]
     pub threshold: Option<f64>,
     /// False-alarm probability that sets γ (calling a still sensor moving; default 10⁻³).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::cli::parse::probability)]
     pub pfa: Option<f64>,
     /// The white-noise σ options.
     #[command(flatten)]
@@ -99,13 +99,13 @@ pub struct Args {
     pub calib: Option<PathBuf>,
     /// Initial rest, s: σ, gyro bias and the first gravity direction come from it
     /// (default: the longest still stretch starting in the first 10 s, found in the data).
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
     pub init_rest: Option<f64>,
     /// Still runs shorter than this are called moving, s.
-    #[arg(long, default_value_t = 0.0, value_name = "SECONDS")]
+    #[arg(long, default_value_t = 0.0, value_name = "SECONDS", value_parser = crate::cli::parse::seconds_or_zero)]
     pub min_still: f64,
     /// Moving runs shorter than this are called still, s.
-    #[arg(long, default_value_t = 0.0, value_name = "SECONDS")]
+    #[arg(long, default_value_t = 0.0, value_name = "SECONDS", value_parser = crate::cli::parse::seconds_or_zero)]
     pub min_move: f64,
     /// Settings for a use: its detector, window, σ and threshold, each replaced by the
     /// flag that gives it.
@@ -118,7 +118,7 @@ pub struct Args {
     #[arg(long, value_name = "TRUTH")]
     pub tune: Option<PathBuf>,
     /// Gravity, m/s².
-    #[arg(long, default_value_t = schema::STANDARD_GRAVITY)]
+    #[arg(long, default_value_t = schema::STANDARD_GRAVITY, value_parser = crate::cli::parse::above_zero)]
     pub g: f64,
 }
 

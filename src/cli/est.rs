@@ -84,16 +84,16 @@ pub struct Args {
     #[arg(long, value_enum)]
     pub model: Model,
     /// Samples per block or window (both sensors).
-    #[arg(short, long, default_value_t = 5)]
+    #[arg(short, long, default_value_t = 5, value_parser = crate::cli::parse::count::<1, 100000>)]
     pub n: usize,
     /// Samples per block for the accelerometer (default -n).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = crate::cli::parse::count::<1, 100000>)]
     pub n_accel: Option<usize>,
     /// Samples per block for the gyroscope (default -n).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = crate::cli::parse::count::<1, 100000>)]
     pub n_gyro: Option<usize>,
     /// Polynomial degree of `sg`.
-    #[arg(long, default_value_t = 2)]
+    #[arg(long, default_value_t = 2, value_parser = crate::cli::parse::count::<0, 8>)]
     pub degree: usize,
     /// A calibration file (imukit.calib.v1): H = S⁻¹ and the offsets O.
     #[arg(long, value_name = "FILE")]
@@ -108,10 +108,10 @@ pub struct Args {
     #[arg(long, value_enum, default_value_t = SignalModel::Cv)]
     pub signal: SignalModel,
     /// Process noise of kalman/rts (rw: units²/s; cv: units²/s³); default: fitted.
-    #[arg(long, value_name = "Q")]
+    #[arg(long, value_name = "Q", value_parser = crate::cli::parse::above_zero)]
     pub q: Option<f64>,
     /// Seconds at the start over which kalman fits σ and q.
-    #[arg(long, default_value_t = 10.0, value_name = "SECONDS")]
+    #[arg(long, default_value_t = 10.0, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
     pub fit_window: f64,
     /// Add <col>_sd columns.
     #[arg(long)]
@@ -120,7 +120,7 @@ pub struct Args {
     #[arg(long)]
     pub crlb: bool,
     /// Write floats with this many decimals.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = crate::cli::parse::precision)]
     pub precision: Option<usize>,
 }
 
@@ -231,7 +231,6 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         targets: &targets,
         calib: calib.as_ref().map(|c| (c, c.triads_in(&out_names))),
         t_col,
-        last_t: None,
         values: vec![0.0; targets.len()],
     };
     let slots = {
@@ -302,7 +301,6 @@ struct Rows<'a> {
     targets: &'a [Target],
     calib: Option<(&'a CalibFile, [Option<[usize; 3]>; 2])>,
     t_col: usize,
-    last_t: Option<f64>,
     values: Vec<f64>,
 }
 
@@ -312,16 +310,7 @@ impl Rows<'_> {
         if !r.read()? {
             return Ok(None);
         }
-        let t = r.f64(self.t_col)?;
-        if let Some(prev) = self.last_t
-            && t <= prev
-        {
-            return Err(r.field_error(
-                self.t_col,
-                &format!("does not increase from the previous time {prev} s"),
-            ));
-        }
-        self.last_t = Some(t);
+        let t = r.time(self.t_col)?;
         for (k, tg) in self.targets.iter().enumerate() {
             self.values[k] = r.f64(tg.input)?;
         }
@@ -348,7 +337,7 @@ fn write_crlb(
     // The first block's times, and enough rows to estimate the σ not given.
     let (mut times, mut values) = (Vec::new(), vec![Vec::new(); targets.len()]);
     while times.len() < n_max.max(NOISE_ROWS) && r.read()? {
-        times.push(r.f64(t_col)?);
+        times.push(r.time(t_col)?);
         for (v, tg) in values.iter_mut().zip(targets) {
             v.push(r.f64(tg.input)?);
         }

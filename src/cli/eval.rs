@@ -53,6 +53,10 @@ impl Tool for Args {
         self.output.as_deref()
     }
 
+    fn other_inputs(&self) -> Vec<&Path> {
+        vec![&self.truth]
+    }
+
     fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
         run(self, input, output)
     }
@@ -62,6 +66,7 @@ impl Tool for Args {
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
     let truth = Trajectory::load(super::open(&args.truth)?, &args.truth.display().to_string())?;
     let est = Trajectory::load(input, "estimate")?;
+    crate::eval::check_overlap(&truth, &est)?;
     let report = compare(&truth, &est, args.align);
     serde_json::to_writer_pretty(&mut *output, &report)?;
     writeln!(output).map_err(|e| Error::io("writing output", e))

@@ -59,16 +59,16 @@ pub struct Args {
     #[arg(long)]
     pub sd: bool,
     /// Accelerometer full scale, m/s²: a sensor reading this much is dropped.
-    #[arg(long, value_name = "M/S²")]
+    #[arg(long, value_name = "M/S²", value_parser = crate::cli::parse::above_zero)]
     pub full_scale_a: Option<f64>,
     /// Gyroscope full scale, rad/s.
-    #[arg(long, value_name = "RAD/S")]
+    #[arg(long, value_name = "RAD/S", value_parser = crate::cli::parse::above_zero)]
     pub full_scale_g: Option<f64>,
     /// Initial rest, s, whose scatter gives each sensor's σ (default: found in the data).
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
     pub init_rest: Option<f64>,
     /// Write floats with this many decimals.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = crate::cli::parse::precision)]
     pub precision: Option<usize>,
 }
 
@@ -119,7 +119,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         let (a, g) = values[0];
         Ok((
             Sample {
-                t: r.f64(t_col)?,
+                t: r.time(t_col)?,
                 f: a,
                 w: g,
             },

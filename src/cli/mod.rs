@@ -14,6 +14,7 @@ pub mod fuse;
 pub mod integrate;
 pub mod man;
 pub mod noise;
+pub mod output;
 pub mod parse;
 pub mod progress;
 pub mod repl;
@@ -55,8 +56,38 @@ pub trait Tool: clap::Parser {
     fn output_path(&self) -> Option<&Path> {
         self.io().and_then(|io| io.output.as_deref())
     }
+    /// Files read besides the input (a truth, a calibration, a noise report).
+    fn other_inputs(&self) -> Vec<&Path> {
+        Vec::new()
+    }
     /// Runs the tool on `input`, writing its result to `output`.
     fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()>;
+}
+
+/// Whether `a` and `b` name one existing file (links and `./` spellings included).
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => false,
+    }
+}
+
+/// Refuses an output file that is one of the tool's inputs: it would be replaced by
+/// the result, and the recording lost.
+fn output_is_not_an_input<T: Tool>(args: &T) -> Result<()> {
+    let Some(out) = args.output_path() else {
+        return Ok(());
+    };
+    let inputs = args.input_path().into_iter().chain(args.other_inputs());
+    for input in inputs {
+        if input.as_os_str() != "-" && same_file(out, input) {
+            return Err(Error::usage(format!(
+                "-o {} is also an input: write the result to another file",
+                out.display()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Implements [`Tool`] for a tool's `Args` with an `io: IoArgs` field and a
@@ -194,6 +225,7 @@ fn capture_message(e: &crate::capture::table::Error) -> String {
 /// (else `stdin`), writing to its `-o` file if it names one (else `stdout`), flushed.
 /// The binaries and the REPL share it.
 pub fn run_on<T: Tool>(args: &T, stdin: &mut dyn Read, stdout: &mut dyn Write) -> Result<()> {
+    output_is_not_an_input(args)?;
     let mut file;
     let input: &mut dyn Read = match args.input_path() {
         Some(p) if p.as_os_str() != "-" => {
@@ -202,21 +234,20 @@ pub fn run_on<T: Tool>(args: &T, stdin: &mut dyn Read, stdout: &mut dyn Write) -
         }
         _ => stdin,
     };
-    let mut created;
-    let output: &mut dyn Write = match args.output_path() {
+    match args.output_path() {
         Some(p) => {
-            created = BufWriter::with_capacity(
-                1 << 16,
-                File::create(p)
-                    .map_err(|e| Error::io(format!("cannot create {}", p.display()), e))?,
-            );
-            &mut created
+            // Whole or not at all: the input (even when it is the same file) and an old
+            // output survive a failed run.
+            let mut created = output::SafeFile::create(p)?;
+            args.run(input, &mut created)?;
+            created.commit()
         }
-        None => stdout,
-    };
-    let result = args.run(input, output);
-    let flushed = output.flush().map_err(|e| Error::io("writing output", e));
-    result.and(flushed)
+        None => {
+            let result = args.run(input, stdout);
+            let flushed = stdout.flush().map_err(|e| Error::io("writing output", e));
+            result.and(flushed)
+        }
+    }
 }
 
 /// Opens a file for reading, with its name in the error.
@@ -247,10 +278,10 @@ pub fn read_noise_report(path: &Path) -> Result<crate::noise::NoiseReport> {
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct NoiseArgs {
     /// Accelerometer white-noise σ per sample, m/s².
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", value_parser = crate::cli::parse::above_zero)]
     pub sigma_a: Option<f64>,
     /// Gyroscope white-noise σ per sample, rad/s.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", value_parser = crate::cli::parse::above_zero)]
     pub sigma_g: Option<f64>,
     /// A noise report (imukit.noise.v1) giving σ per column (white density × √rate).
     #[arg(long, value_name = "FILE")]
@@ -319,7 +350,7 @@ pub struct GeometryArgs {
     #[arg(long, value_name = "PRESET|FILE")]
     pub geometry: Option<String>,
     /// Pitch (grid, line) or edge (tetra, cube) of a preset, m.
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", value_parser = crate::cli::parse::above_zero)]
     pub spacing: Option<f64>,
     /// Use only these sensors (indices into the array, comma separated).
     #[arg(long, value_name = "K,K,…", value_delimiter = ',')]

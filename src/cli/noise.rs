@@ -46,7 +46,7 @@ pub struct Common {
     #[arg(long, value_delimiter = ',', value_name = "COLS")]
     pub columns: Option<Vec<String>>,
     /// Sample rate, Hz (default: 1 / median dt of the t column).
-    #[arg(long, value_name = "HZ")]
+    #[arg(long, value_name = "HZ", value_parser = crate::cli::parse::above_zero)]
     pub rate: Option<f64>,
 }
 
@@ -57,13 +57,13 @@ pub struct ReportArgs {
     #[command(flatten)]
     pub common: Common,
     /// Lags of the Ljung–Box test and the autocorrelation band count.
-    #[arg(long, default_value_t = 20)]
+    #[arg(long, default_value_t = 20, value_parser = crate::cli::parse::count::<1, 1000000>)]
     pub lags: usize,
     /// Allan τ per decade.
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = 10, value_parser = crate::cli::parse::count::<1, 1000>)]
     pub per_decade: usize,
     /// Welch segment length, samples.
-    #[arg(long, default_value_t = 1024)]
+    #[arg(long, default_value_t = 1024, value_parser = crate::cli::parse::count::<4, 16777216>)]
     pub segment: usize,
     /// Write Kalibr's imu.yaml instead of the JSON report.
     #[arg(long)]
@@ -79,7 +79,7 @@ pub enum Mode {
         #[command(flatten)]
         common: Common,
         /// τ per decade, from one sample period to a tenth of the record.
-        #[arg(long, default_value_t = 10)]
+        #[arg(long, default_value_t = 10, value_parser = crate::cli::parse::count::<1, 1000>)]
         per_decade: usize,
         /// Explicit τ values in s instead (rounded to whole samples).
         #[arg(long, value_delimiter = ',', value_name = "SECONDS")]
@@ -94,7 +94,7 @@ pub enum Mode {
         #[command(flatten)]
         common: Common,
         /// Number of bins.
-        #[arg(long, default_value_t = 50)]
+        #[arg(long, default_value_t = 50, value_parser = crate::cli::parse::count::<1, 1000000>)]
         bins: usize,
     },
     /// Autocorrelation: lag, acf_<col>, and band (±1.96/√N).
@@ -103,7 +103,7 @@ pub enum Mode {
         #[command(flatten)]
         common: Common,
         /// Largest lag.
-        #[arg(long, default_value_t = 100)]
+        #[arg(long, default_value_t = 100, value_parser = crate::cli::parse::count::<1, 1000000>)]
         lags: usize,
     },
     /// Welch PSD (Hann, 50 % overlap, one-sided): f, psd_<col> in units²/Hz.
@@ -112,7 +112,7 @@ pub enum Mode {
         #[command(flatten)]
         common: Common,
         /// Segment length, samples.
-        #[arg(long, default_value_t = 1024)]
+        #[arg(long, default_value_t = 1024, value_parser = crate::cli::parse::count::<4, 16777216>)]
         segment: usize,
     },
 }

@@ -64,10 +64,10 @@ pub struct Args {
     #[arg(long)]
     pub title: Option<String>,
     /// Width, px.
-    #[arg(long, default_value_t = 800)]
+    #[arg(long, default_value_t = 800, value_parser = clap::value_parser!(u32).range(100..=20000))]
     pub width: u32,
     /// Height, px.
-    #[arg(long, default_value_t = 600)]
+    #[arg(long, default_value_t = 600, value_parser = clap::value_parser!(u32).range(100..=20000))]
     pub height: u32,
     /// Write to this file instead of standard output.
     #[arg(short, long, value_name = "FILE")]
@@ -101,6 +101,9 @@ impl Table {
     }
 }
 
+/// The largest magnitude drawn: twice it still fits in an f64.
+const MAX_PLOTTED: f64 = 1e300;
+
 fn read_table(args: &Args, kind: Kind, input: impl Read) -> Result<Table> {
     let wanted = Selection {
         columns: args.columns.as_deref(),
@@ -109,6 +112,15 @@ fn read_table(args: &Args, kind: Kind, input: impl Read) -> Result<Table> {
     let (names, data, _) = load_selected(input, |h| columns_for(kind, h, &wanted))?;
     if data.first().is_none_or(Vec::is_empty) {
         return Err(Error::input("no data rows after the header"));
+    }
+    // A span between such values overflows f64 and no axis can be drawn.
+    for (name, col) in names.iter().zip(&data) {
+        if let Some((i, v)) = col.iter().enumerate().find(|(_, v)| v.abs() > MAX_PLOTTED) {
+            return Err(Error::input(format!(
+                "data row {}, column {name}: {v:e} is beyond what a plot can span (|v| ≤ {MAX_PLOTTED:e})",
+                i + 1
+            )));
+        }
     }
     Ok(Table {
         columns: names

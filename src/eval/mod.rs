@@ -30,6 +30,28 @@ impl Trajectory {
         if n == 0 {
             return Err(crate::Error::input(format!("{what}: no rows")));
         }
+        for (i, w) in data[0].windows(2).enumerate() {
+            if !(w[1] > w[0]) {
+                return Err(crate::Error::input(format!(
+                    "{what}: data row {}: t = {} does not increase (the previous is {}); \
+                     sort the file, or drop duplicates with imu-capture --dedup",
+                    i + 2,
+                    w[1],
+                    w[0]
+                )));
+            }
+        }
+        if let Some((c, i)) = (0..data.len())
+            .flat_map(|c| (0..n).map(move |i| (c, i)))
+            .find(|&(c, i)| !data[c][i].is_finite())
+        {
+            return Err(crate::Error::input(format!(
+                "{what}: data row {}, column {}: {} is not a finite number",
+                i + 1,
+                names[c],
+                data[c][i]
+            )));
+        }
         let p = (0..n)
             .map(|i| Vector3::new(data[1][i], data[2][i], data[3][i]))
             .collect();
@@ -126,6 +148,25 @@ pub fn align_yaw(est: &[Vector3<f64>], truth: &[Vector3<f64>]) -> Alignment {
         yaw_deg: yaw.to_degrees(),
         translation: [tr.x, tr.y, tr.z],
     }
+}
+
+/// Checks that `truth` can be interpolated at the estimate's times: at least two rows,
+/// and a time span that overlaps the estimate's.
+pub fn check_overlap(truth: &Trajectory, est: &Trajectory) -> crate::Result<()> {
+    if truth.t.len() < 2 {
+        return Err(crate::Error::input(format!(
+            "the truth has {} row: at least 2 are needed to interpolate it",
+            truth.t.len()
+        )));
+    }
+    let (t0, t1) = (truth.t[0], truth.t[truth.t.len() - 1]);
+    let (e0, e1) = (est.t[0], est.t[est.t.len() - 1]);
+    if e1 < t0 || e0 > t1 {
+        return Err(crate::Error::input(format!(
+            "the estimate's times {e0}–{e1} s do not overlap the truth's {t0}–{t1} s"
+        )));
+    }
+    Ok(())
 }
 
 /// Compares `est` with `truth` at the estimate's times.

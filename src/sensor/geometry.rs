@@ -288,6 +288,13 @@ impl Geometry {
             Some(ids) => ids.to_vec(),
             None => (0..self.len()).collect(),
         };
+        for (j, id) in ids.iter().enumerate() {
+            if ids[..j].contains(id) {
+                return Err(Error::usage(format!(
+                    "the subset lists sensor {id} twice: each sensor counts once"
+                )));
+            }
+        }
         let g = self.subset(&ids)?;
         let g = match origin {
             None => g,

@@ -71,6 +71,7 @@ pub fn load_selected(
     }
     // The line end is trimmed with the last name.
     let headers = header::names(header.split(|&b| b == b','));
+    header::unique(&headers)?;
     let names = select(&headers)?;
     let mut slots = vec![None; headers.len()];
     let mut missing = Vec::new();

@@ -44,6 +44,24 @@ pub fn names<'f>(fields: impl Iterator<Item = &'f [u8]>) -> Vec<String> {
         .collect()
 }
 
+/// Refuses a header that names one column twice (which of the two is meant cannot be
+/// known); empty names (a pandas index) are not compared.
+pub fn unique(names: &[String]) -> Result<()> {
+    for (j, name) in names.iter().enumerate() {
+        if name.is_empty() {
+            continue;
+        }
+        if let Some(i) = names[..j].iter().position(|n| n == name) {
+            return Err(Error::input(format!(
+                "the header names column {name:?} twice (fields {} and {}): rename one",
+                i + 1,
+                j + 1
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// The column names of a table whose start is `buf`, when `buf` holds its whole
 /// header line (for a tool that chooses how to read before reading).
 pub fn peek_names(buf: &[u8]) -> Option<Vec<String>> {

@@ -24,7 +24,8 @@ impl ImuColumns {
         })
     }
 
-    /// The current row as a sample; the error names the line, column and value.
+    /// The current row as a sample, its time after the previous row's; the error names
+    /// the line, column and value.
     ///
     /// ```
     /// use imukit::table::imu::ImuColumns;
@@ -41,6 +42,6 @@ impl ImuColumns {
         for (k, &i) in self.imu.iter().enumerate() {
             v[k] = r.f64(i)?;
         }
-        Ok(Sample::from_row(r.f64(self.t)?, v))
+        Ok(Sample::from_row(r.time(self.t)?, v))
     }
 }

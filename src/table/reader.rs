@@ -41,6 +41,7 @@ pub struct TableReader<'a> {
     record: ByteRecord,
     skipped_lines: u64,
     rows: u64,
+    last_time: std::cell::Cell<Option<f64>>,
 }
 
 impl<'a> TableReader<'a> {
@@ -79,12 +80,14 @@ impl<'a> TableReader<'a> {
                 header::names(h.iter())
             }
         };
+        header::unique(&headers)?;
         Ok(TableReader {
             csv,
             headers,
             record: ByteRecord::new(),
             skipped_lines,
             rows: 0,
+            last_time: std::cell::Cell::new(None),
         })
     }
 
@@ -155,6 +158,24 @@ impl<'a> TableReader<'a> {
             None if raw.is_empty() => Err(self.field_error(idx, "is empty, a number is needed")),
             None => Err(self.field_error(idx, "is not a number")),
         }
+    }
+
+    /// Field `idx` as the record's time stamp, s: a finite number after the previous
+    /// row's stamp (the one rule every tool applies to `t`), or the error names the line.
+    pub fn time(&self, idx: usize) -> Result<f64> {
+        let t = self.f64(idx)?;
+        if let Some(previous) = self.last_time.get()
+            && t <= previous
+        {
+            return Err(Error::NotIncreasing {
+                line: self.line(),
+                column: self.headers.get(idx).cloned().unwrap_or_else(|| "t".into()),
+                value: String::from_utf8_lossy(self.field(idx)).into_owned(),
+                previous,
+            });
+        }
+        self.last_time.set(Some(t));
+        Ok(t)
     }
 
     /// An error about field `idx` of the current record.

@@ -5,17 +5,28 @@ use std::io::Write;
 use super::number::write_f64;
 use crate::error::{Error, Result};
 
+/// The most decimals `--precision` may ask for: beyond 17 significant digits an f64
+/// holds nothing more, and 30 decimals cover the smallest values the tools write.
+pub const MAX_PRECISION: usize = 30;
+
 /// Writes a CSV table one row at a time into a reused line buffer.
 ///
 /// Nothing is allocated per row; [`end_row`](Self::end_row) hands the finished line
 /// to the underlying writer, and [`flush`](Self::flush) pushes it out (live capture
 /// flushes every row, files flush at the end).
+///
+/// A row holding NaN or ±inf is not written: [`end_row`](Self::end_row) fails naming
+/// the row and column (every imukit table is finite data; a tool that can say why a
+/// value cannot be computed refuses its input before it gets here).
 pub struct TableWriter<W: Write> {
     out: W,
     line: Vec<u8>,
     fields: usize,
     precision: Option<usize>,
     ryu: ryu::Buffer,
+    names: Vec<String>,
+    rows: u64,
+    non_finite: Option<(usize, f64)>,
 }
 
 impl<W: Write> TableWriter<W> {
@@ -25,8 +36,11 @@ impl<W: Write> TableWriter<W> {
             out,
             line: Vec::with_capacity(256),
             fields: 0,
-            precision,
+            precision: precision.map(|p| p.min(MAX_PRECISION)),
             ryu: ryu::Buffer::new(),
+            names: Vec::new(),
+            rows: 0,
+            non_finite: None,
         }
     }
 
@@ -35,6 +49,7 @@ impl<W: Write> TableWriter<W> {
         for n in names {
             self.text(n.as_ref().as_bytes());
         }
+        self.names = names.iter().map(|n| n.as_ref().to_string()).collect();
         self.end_row()
     }
 
@@ -50,6 +65,9 @@ impl<W: Write> TableWriter<W> {
     #[inline]
     pub fn f64(&mut self, v: f64) {
         self.sep();
+        if !v.is_finite() && self.non_finite.is_none() {
+            self.non_finite = Some((self.fields - 1, v));
+        }
         write_f64(&mut self.line, &mut self.ryu, v, self.precision);
     }
 
@@ -80,16 +98,35 @@ impl<W: Write> TableWriter<W> {
     /// Ends the current row and passes it to the underlying writer.
     #[inline]
     pub fn end_row(&mut self) -> Result<()> {
+        if let Some((column, v)) = self.non_finite.take() {
+            self.line.clear();
+            self.fields = 0;
+            let name = self.names.get(column).map_or_else(
+                || format!("field {}", column + 1),
+                |n| format!("column {n}"),
+            );
+            return Err(Error::input(format!(
+                "output row {}, {name}: the result is {v} (an overflow or a division by zero \
+                 from the input); the rows before it are written",
+                self.rows
+            )));
+        }
         self.line.push(b'\n');
         let r = self.out.write_all(&self.line);
         self.line.clear();
         self.fields = 0;
+        self.rows += 1;
         r.map_err(|e| Error::io("writing output", e))
     }
 
     /// Flushes the underlying writer.
     pub fn flush(&mut self) -> Result<()> {
         self.out.flush().map_err(|e| Error::io("writing output", e))
+    }
+
+    /// The underlying writer, given back.
+    pub fn into_inner(self) -> W {
+        self.out
     }
 
     /// The underlying writer.
@@ -114,5 +151,25 @@ mod tests {
         w.end_row().unwrap();
         let s = String::from_utf8(w.out).unwrap();
         assert_eq!(s, "t,note\n0.5,\"a,b\"\n1.0,\"say \"\"hi\"\"\"\n");
+    }
+
+    #[test]
+    fn a_non_finite_row_is_refused_and_the_rows_before_it_kept() {
+        let mut w = TableWriter::new(Vec::new(), Some(usize::MAX));
+        w.header(&["t", "px"]).unwrap();
+        w.f64(0.0);
+        w.f64(1.0);
+        w.end_row().unwrap();
+        w.f64(0.1);
+        w.f64(f64::NAN);
+        let e = w.end_row().unwrap_err().to_string();
+        assert!(
+            e.contains("output row 2, column px: the result is NaN"),
+            "{e}"
+        );
+        assert_eq!(
+            String::from_utf8(w.out).unwrap(),
+            "t,px\n0.000000000000000000000000000000,1.000000000000000000000000000000\n"
+        );
     }
 }

@@ -76,27 +76,27 @@ pub struct FitArgs {
     #[arg(long, value_enum, default_value_t = Solver::Lm)]
     pub solver: Solver,
     /// Local gravity, m/s².
-    #[arg(long, default_value_t = schema::STANDARD_GRAVITY)]
+    #[arg(long, default_value_t = schema::STANDARD_GRAVITY, value_parser = crate::cli::parse::above_zero)]
     pub g: f64,
     /// Window of the stillness test, s.
-    #[arg(long, default_value_t = 0.1, value_name = "SECONDS")]
+    #[arg(long, default_value_t = 0.1, value_name = "SECONDS", value_parser = crate::cli::parse::window)]
     pub window: f64,
     /// A known initial rest, s, whose noise sets the stillness levels (default: the
     /// quiet windows of the whole recording).
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
     pub init_static: Option<f64>,
     /// Shortest static interval kept, s.
-    #[arg(long, default_value_t = 1.0, value_name = "SECONDS")]
+    #[arg(long, default_value_t = 1.0, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
     pub min_static: f64,
     /// Stillness threshold as a multiple of the noise floor (default: the best
     /// accelerometer fit of 3, 4, 6, 8 and 12, as imu_tk searches).
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", value_parser = crate::cli::parse::above_zero)]
     pub threshold: Option<f64>,
     /// The recording's protocol.
     #[arg(long, value_enum, default_value_t = ProtocolChoice::Auto)]
     pub protocol: ProtocolChoice,
     /// Angle of each Ferraris turn, degrees (its sign comes from the data).
-    #[arg(long, default_value_t = 360.0, value_name = "DEG")]
+    #[arg(long, default_value_t = 360.0, value_name = "DEG", value_parser = crate::cli::parse::finite)]
     pub turn_angle: f64,
     /// The Ferraris session's faces and turns marked by hand: a CSV of section,start,end
     /// (sample indices from the first data row, end excluded; imucal's names x_p, x_a, …,
@@ -114,7 +114,7 @@ pub struct ApplyArgs {
     #[command(flatten)]
     pub io: IoArgs,
     /// Write floats with this many decimals.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = crate::cli::parse::precision)]
     pub precision: Option<usize>,
 }
 
@@ -176,6 +176,13 @@ impl Tool for Args {
         match &self.command {
             Command::Fit(a) => a.io.output.as_deref(),
             Command::Apply(a) | Command::Check(a) => a.io.output.as_deref(),
+        }
+    }
+
+    fn other_inputs(&self) -> Vec<&Path> {
+        match &self.command {
+            Command::Fit(a) => a.positions.iter().chain(&a.sections).map(|p| p.as_path()).collect(),
+            Command::Apply(a) | Command::Check(a) => vec![&a.calib],
         }
     }
 

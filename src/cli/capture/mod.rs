@@ -104,7 +104,7 @@ pub struct Args {
     #[arg(long, default_value = "250", value_parser = clap::value_parser!(GyroRange))]
     pub gyro_range: GyroRange,
     /// Gravity in m/s², for the g in ranges and in `--scale …=g`.
-    #[arg(long, default_value_t = schema::STANDARD_GRAVITY)]
+    #[arg(long, default_value_t = schema::STANDARD_GRAVITY, value_parser = crate::cli::parse::above_zero)]
     pub g: f64,
     /// Keep sensor values in counts, in columns named `ax_raw` … `gz_raw`.
     #[arg(long)]
@@ -137,7 +137,7 @@ pub struct Args {
     #[arg(long)]
     pub strict: bool,
     /// Write floats with this many decimals instead of shortest round-trip form.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = crate::cli::parse::precision)]
     pub precision: Option<usize>,
     /// No summary and no warnings on stderr.
     #[arg(short, long)]
@@ -152,7 +152,7 @@ pub struct Args {
     #[arg(long, value_name = "N")]
     pub samples: Option<u64>,
     /// Stop a live capture after this many seconds.
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
     pub duration: Option<f64>,
 }
 

@@ -82,7 +82,7 @@ pub struct Args {
     pub method: Method,
     /// Initial rest, s (levelling, gyro bias, accelerometer offset, σ); default: the
     /// longest still stretch starting in the first 10 s, found in the data.
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
     pub init_rest: Option<f64>,
     /// Initial roll,pitch,yaw in degrees instead of levelling.
     #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true)]
@@ -106,31 +106,31 @@ pub struct Args {
     #[arg(long, requires = "zupt")]
     pub sd: bool,
     /// σ of a zero-velocity pseudo-measurement, m/s.
-    #[arg(long, default_value_t = 0.01, value_name = "M/S")]
+    #[arg(long, default_value_t = 0.01, value_name = "M/S", value_parser = crate::cli::parse::above_zero)]
     pub zupt_sd: f64,
     /// σ of the flat-floor height, m.
-    #[arg(long, default_value_t = 0.003, value_name = "M")]
+    #[arg(long, default_value_t = 0.003, value_name = "M", value_parser = crate::cli::parse::above_zero)]
     pub level_sd: f64,
     /// The white-noise σ options.
     #[command(flatten)]
     pub noise: NoiseArgs,
     /// Initial σ of the accelerometer bias across gravity (a good calibration's), m/s².
-    #[arg(long, default_value_t = 0.03, value_name = "M/S²")]
+    #[arg(long, default_value_t = 0.03, value_name = "M/S²", value_parser = crate::cli::parse::at_least_zero)]
     pub accel_bias_sd: f64,
     /// Accelerometer bias random walk, m/s²/√s.
-    #[arg(long, default_value_t = 1.5e-4, value_name = "D")]
+    #[arg(long, default_value_t = 1.5e-4, value_name = "D", value_parser = crate::cli::parse::at_least_zero)]
     pub accel_bias_rw: f64,
     /// Gyroscope bias random walk, rad/s/√s.
-    #[arg(long, default_value_t = 7e-6, value_name = "D")]
+    #[arg(long, default_value_t = 7e-6, value_name = "D", value_parser = crate::cli::parse::at_least_zero)]
     pub gyro_bias_rw: f64,
     /// Add roll, pitch, yaw (degrees).
     #[arg(long)]
     pub euler: bool,
     /// Gravity, m/s².
-    #[arg(long, default_value_t = schema::STANDARD_GRAVITY)]
+    #[arg(long, default_value_t = schema::STANDARD_GRAVITY, value_parser = crate::cli::parse::above_zero)]
     pub g: f64,
     /// Write floats with this many decimals.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = crate::cli::parse::precision)]
     pub precision: Option<usize>,
 }
 
@@ -345,6 +345,25 @@ fn reading(s: &Sample) -> Reading {
     }
 }
 
+/// The initial attitude: given, or levelled on the rest, which must then read gravity
+/// (a rest of |a| ≈ 0 is free fall or empty columns, and levels to NaN).
+fn initial_attitude(plan: &Plan, rest: &Rest) -> Result<nalgebra::UnitQuaternion<f64>> {
+    if let Some(q) = plan.q0 {
+        return Ok(q);
+    }
+    let norm = rest.mean_f.norm();
+    let g = plan.nav.g;
+    if !(0.5 * g..=1.5 * g).contains(&norm) {
+        return Err(Error::input(format!(
+            "the initial rest {:.3}–{:.3} s reads |a| = {norm:.4} m/s², not about g = {g}: \
+             levelling needs gravity (free fall, empty accelerometer columns, or not m/s²: \
+             imu-capture converts g and counts); give --init-rpy to skip levelling",
+            rest.start, rest.end
+        )));
+    }
+    Ok(rest.level())
+}
+
 fn found_rest(found: &Found) -> Result<&Rest> {
     found
         .rest
@@ -364,7 +383,7 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
     super::rest::report(NAME, &head.found);
     let rest = *head.rest();
     let held = head.rows;
-    let mut nav = Navigator::new(&plan.nav, &rest, plan.q0.unwrap_or(rest.level()));
+    let mut nav = Navigator::new(&plan.nav, &rest, initial_attitude(plan, &rest)?);
     let mut out = Output::new(plan, r.headers(), false);
     let mut w = TableWriter::new(output, plan.precision);
     w.header(out.header())?;
@@ -400,7 +419,7 @@ fn whole(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
             s.still = *still;
         }
     }
-    let q0 = plan.q0.unwrap_or(rest.level());
+    let q0 = initial_attitude(plan, &rest)?;
     let out: Vec<(State, Option<[f64; 6]>)> = match (&plan.nav.aided, plan.smooth) {
         (Some(aided), true) => {
             let smoothed = smooth(

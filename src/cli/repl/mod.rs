@@ -111,18 +111,14 @@ impl Tool for Args {
 /// A session: the tables and a folder where tables become files for tools.
 pub struct Session {
     tables: BTreeMap<String, Vec<u8>>,
-    scratch: PathBuf,
+    /// Private (0700, an unpredictable name made by mkdir, so no link is followed),
+    /// made when first needed and removed with the session.
+    scratch: std::cell::RefCell<Option<tempfile::TempDir>>,
 }
 
 impl Default for Session {
     fn default() -> Self {
         Self::new()
-    }
-}
-
-impl Drop for Session {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.scratch);
     }
 }
 
@@ -138,11 +134,9 @@ pub enum Flow {
 impl Session {
     /// An empty session.
     pub fn new() -> Session {
-        static SESSIONS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-        let k = SESSIONS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
         Session {
             tables: BTreeMap::new(),
-            scratch: std::env::temp_dir().join(format!("imukit-repl-{}-{k}", std::process::id())),
+            scratch: std::cell::RefCell::new(None),
         }
     }
 
@@ -171,8 +165,7 @@ impl Session {
                 let [name, file] = &w[..] else {
                     return Err(Error::usage("save NAME FILE"));
                 };
-                std::fs::write(file, self.table(name)?)
-                    .map_err(|e| Error::io(format!("cannot write {file}"), e))?;
+                crate::cli::output::write_file(Path::new(file), self.table(name)?)?;
             }
             "tables" => {
                 let mut s = String::new();
@@ -247,8 +240,7 @@ impl Session {
         if let Some(name) = &p.bind {
             self.tables.insert(name.clone(), result);
         } else if let Some(file) = &p.redirect {
-            std::fs::write(file, &result)
-                .map_err(|e| Error::io(format!("cannot write {file}"), e))?;
+            crate::cli::output::write_file(Path::new(file), &result)?;
         } else {
             out.write_all(&result)
                 .map_err(|e| Error::io("writing output", e))?;
@@ -286,11 +278,17 @@ impl Session {
 
     /// A file holding table `name`, for a tool that takes a file.
     fn as_file(&self, name: &str) -> Result<String> {
-        std::fs::create_dir_all(&self.scratch)
-            .map_err(|e| Error::io(format!("cannot create {}", self.scratch.display()), e))?;
-        let path = self.scratch.join(format!("{name}.csv"));
-        std::fs::write(&path, self.table(name)?)
-            .map_err(|e| Error::io(format!("cannot write {}", path.display()), e))?;
+        let mut scratch = self.scratch.borrow_mut();
+        if scratch.is_none() {
+            let dir = tempfile::Builder::new()
+                .prefix("imukit-repl-")
+                .tempdir()
+                .map_err(|e| Error::io("cannot create the session's scratch folder", e))?;
+            *scratch = Some(dir);
+        }
+        let dir = scratch.as_ref().expect("made above").path();
+        let path = dir.join(format!("{name}.csv"));
+        crate::cli::output::write_file(&path, self.table(name)?)?;
         Ok(path.to_string_lossy().into_owned())
     }
 

@@ -1,7 +1,6 @@
 //! `imu-sim`: reference motions read by a modelled sensor, with exact ground truth.
 
-use std::fs::File;
-use std::io::{BufWriter, Read, Write};
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -103,7 +102,7 @@ pub struct Args {
     #[command(subcommand)]
     pub motion: SimCommand,
     /// Sample rate, Hz.
-    #[arg(long, global = true, default_value_t = 200.0)]
+    #[arg(long, global = true, default_value_t = 200.0, value_parser = crate::cli::parse::above_zero)]
     pub rate: f64,
     /// Seed of every random choice (noise, clock jitter, orientations).
     #[arg(long, global = true, default_value_t = 1)]
@@ -132,13 +131,13 @@ pub struct Args {
     #[arg(long, global = true, value_parser = clap::value_parser!(GyroRange))]
     pub gyro_range: Option<GyroRange>,
     /// Gravity, m/s².
-    #[arg(long, global = true, default_value_t = schema::STANDARD_GRAVITY)]
+    #[arg(long, global = true, default_value_t = schema::STANDARD_GRAVITY, value_parser = crate::cli::parse::above_zero)]
     pub g: f64,
     /// Standard deviation of the sample interval, ms (a polled logger loop; 0: none).
-    #[arg(long, global = true, value_name = "MS")]
+    #[arg(long, global = true, value_name = "MS", value_parser = crate::cli::parse::seconds_or_zero)]
     pub jitter: Option<f64>,
     /// Write floats with this many decimals.
-    #[arg(long, global = true, value_name = "N")]
+    #[arg(long, global = true, value_name = "N", value_parser = crate::cli::parse::precision)]
     pub precision: Option<usize>,
     /// Write to this file instead of standard output.
     #[arg(short, long, global = true, value_name = "FILE")]
@@ -219,12 +218,8 @@ fn write_truth(
     w.end_row()
 }
 
-fn create(path: &Path) -> Result<BufWriter<File>> {
-    Ok(BufWriter::with_capacity(
-        1 << 16,
-        File::create(path)
-            .map_err(|e| Error::io(format!("cannot create {}", path.display()), e))?,
-    ))
+fn create(path: &Path) -> Result<crate::cli::output::SafeFile> {
+    crate::cli::output::SafeFile::create(path)
 }
 
 /// Runs `imu-sim`, writing the sensor output to `output` and the side files it was asked for.
@@ -248,8 +243,7 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
         };
         let mut f = create(path)?;
         crate::document::write_sorted(&doc, &mut f)?;
-        f.flush()
-            .map_err(|e| Error::io(format!("writing {}", path.display()), e))?;
+        f.commit()?;
     }
     let mut truth = match &args.truth {
         Some(p) => {
@@ -318,8 +312,8 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
         }
     }
     bar.finish_and_clear();
-    if let Some(mut w) = truth {
-        w.flush()?;
+    if let Some(w) = truth {
+        w.into_inner().commit()?;
     }
     Ok(())
 }
@@ -328,7 +322,7 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
 fn write_array(
     args: &Args,
     sim: ArraySimulator<Box<dyn Motion>>,
-    mut truth: Option<TableWriter<BufWriter<File>>>,
+    mut truth: Option<TableWriter<crate::cli::output::SafeFile>>,
     output: &mut dyn Write,
 ) -> Result<()> {
     let n = sim.len();
@@ -350,8 +344,8 @@ fn write_array(
             write_truth(w, s.t, &s.truth, &s.f)?;
         }
     }
-    if let Some(mut w) = truth {
-        w.flush()?;
+    if let Some(w) = truth {
+        w.into_inner().commit()?;
     }
     Ok(())
 }

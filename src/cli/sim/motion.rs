@@ -19,122 +19,122 @@ pub enum MotionArgs {
         #[arg(long, default_value = "0,0,0", value_name = "R,P,Y")]
         rpy: String,
         /// Length, s.
-        #[arg(long, default_value_t = 60.0)]
+        #[arg(long, default_value_t = 60.0, value_parser = crate::cli::parse::seconds)]
         duration: f64,
     },
     /// Static orientations spread over the sphere joined by smooth rotations (thesis 3.2.3).
     Multipos {
         /// Number of orientations (the first is level).
-        #[arg(long, default_value_t = 20)]
+        #[arg(long, default_value_t = 20, value_parser = crate::cli::parse::count::<1, 100000>)]
         positions: usize,
         /// Time held in each orientation, s.
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::seconds)]
         hold: f64,
         /// Time of each rotation, s.
-        #[arg(long, default_value_t = 1.5)]
+        #[arg(long, default_value_t = 1.5, value_parser = crate::cli::parse::seconds)]
         turn: f64,
         /// Initial rest in the first (level) orientation, s.
-        #[arg(long, default_value_t = 5.0)]
+        #[arg(long, default_value_t = 5.0, value_parser = crate::cli::parse::seconds_or_zero)]
         rest: f64,
     },
     /// The Ferraris calibration session (imucal's order): the six faces held after an
     /// initial rest, then a turn of known angle about each axis while it points up.
     Ferraris {
         /// Initial rest with +z up, s.
-        #[arg(long, default_value_t = 3.0)]
+        #[arg(long, default_value_t = 3.0, value_parser = crate::cli::parse::seconds_or_zero)]
         rest: f64,
         /// Time held on each face and after each turn, s.
-        #[arg(long, default_value_t = 4.0)]
+        #[arg(long, default_value_t = 4.0, value_parser = crate::cli::parse::seconds)]
         hold: f64,
         /// Time of each move between faces, s.
-        #[arg(long = "move", default_value_t = 2.0, value_name = "S")]
+        #[arg(long = "move", default_value_t = 2.0, value_name = "S", value_parser = crate::cli::parse::seconds)]
         move_time: f64,
         /// Time of each turn, s (4 s for 360° is about hand speed).
-        #[arg(long, default_value_t = 4.0)]
+        #[arg(long, default_value_t = 4.0, value_parser = crate::cli::parse::seconds)]
         turn: f64,
         /// Angle of each turn, degrees (negative for clockwise).
-        #[arg(long, default_value_t = 360.0, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 360.0, allow_negative_numbers = true, value_parser = crate::cli::parse::finite)]
         angle: f64,
     },
     /// The thesis's horizontal square: translation only, pauses at the corners.
     Square {
         /// Side, m.
-        #[arg(long, default_value_t = 0.6)]
+        #[arg(long, default_value_t = 0.6, value_parser = crate::cli::parse::above_zero)]
         side: f64,
         /// Time per side, s (minimum-jerk legs).
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::above_zero)]
         leg: f64,
         /// Pause at each corner, s.
-        #[arg(long, default_value_t = 1.0)]
+        #[arg(long, default_value_t = 1.0, value_parser = crate::cli::parse::seconds_or_zero)]
         pause: f64,
         /// Rest at the start and the end, s.
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::seconds_or_zero)]
         rest: f64,
         /// Tilt of the frame about x, degrees (the unlevelled surface of thesis fig. 3.11).
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, default_value_t = 0.0, value_parser = crate::cli::parse::finite)]
         tilt: f64,
     },
     /// A turntable: the sensor on an arm rotating about z (the thesis's centrifuge).
     Circle {
         /// Arm radius, m.
-        #[arg(long, default_value_t = 0.22)]
+        #[arg(long, default_value_t = 0.22, value_parser = crate::cli::parse::above_zero)]
         radius: f64,
         /// Turns at full speed.
-        #[arg(long, default_value_t = 3.0)]
+        #[arg(long, default_value_t = 3.0, value_parser = crate::cli::parse::above_zero)]
         turns: f64,
         /// Time per turn at full speed, s.
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::seconds)]
         period: f64,
         /// Spin-up and spin-down time, s.
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::finite)]
         spin: f64,
         /// Rest at the start and the end, s.
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::seconds_or_zero)]
         rest: f64,
     },
     /// A level figure-eight with the sensor heading along the path.
     Figure8 {
         /// Half-width of the figure, m.
-        #[arg(long, default_value_t = 1.0)]
+        #[arg(long, default_value_t = 1.0, value_parser = crate::cli::parse::above_zero)]
         size: f64,
         /// Laps at full speed.
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::above_zero)]
         laps: f64,
         /// Time per lap at full speed, s.
-        #[arg(long, default_value_t = 8.0)]
+        #[arg(long, default_value_t = 8.0, value_parser = crate::cli::parse::seconds)]
         period: f64,
         /// Speed-up and slow-down time, s.
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::seconds_or_zero)]
         ramp: f64,
         /// Rest at the start and the end, s.
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::seconds_or_zero)]
         rest: f64,
     },
     /// A foot-mounted gait: stances at rest, swings with lift and pitch.
     Walk {
         /// Steps of this foot.
-        #[arg(long, default_value_t = 50)]
+        #[arg(long, default_value_t = 50, value_parser = crate::cli::parse::count::<1, 1000000>)]
         steps: usize,
         /// Forward distance per step, m.
-        #[arg(long, default_value_t = 0.7)]
+        #[arg(long, default_value_t = 0.7, value_parser = crate::cli::parse::above_zero)]
         stride: f64,
         /// Swing time, s.
-        #[arg(long, default_value_t = 0.4)]
+        #[arg(long, default_value_t = 0.4, value_parser = crate::cli::parse::seconds)]
         swing: f64,
         /// Stance time, s.
-        #[arg(long, default_value_t = 0.6)]
+        #[arg(long, default_value_t = 0.6, value_parser = crate::cli::parse::seconds)]
         stance: f64,
         /// Peak foot lift, m.
-        #[arg(long, default_value_t = 0.1)]
+        #[arg(long, default_value_t = 0.1, value_parser = crate::cli::parse::at_least_zero)]
         lift: f64,
         /// Peak pitch of the foot in swing, degrees.
-        #[arg(long, default_value_t = 30.0)]
+        #[arg(long, default_value_t = 30.0, value_parser = crate::cli::parse::finite)]
         pitch: f64,
         /// Walking direction from +x, degrees.
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, default_value_t = 0.0, value_parser = crate::cli::parse::finite)]
         heading: f64,
         /// Rest before the first and after the last step, s.
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, value_parser = crate::cli::parse::seconds_or_zero)]
         rest: f64,
     },
     /// A smooth motion through a CSV of `t,px,py,pz[,roll,pitch,yaw]` (s, m, degrees).
