@@ -31,7 +31,7 @@ impl Trajectory {
             return Err(crate::Error::input(format!("{what}: no rows")));
         }
         for (i, w) in data[0].windows(2).enumerate() {
-            if !(w[1] > w[0]) {
+            if w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) {
                 return Err(crate::Error::input(format!(
                     "{what}: data row {}: t = {} does not increase (the previous is {}); \
                      sort the file, or drop duplicates with imu-capture --dedup",

@@ -5,6 +5,13 @@ use crate::error::Result;
 use crate::schema;
 use crate::sensor::Sample;
 
+/// No accelerometer reads beyond this, m/s² (10 000 g: the widest MEMS ranges are
+/// ±400 g); a larger value is a wrong unit or a corrupt row.
+pub const MAX_ACCEL: f64 = 1e5;
+
+/// No gyroscope reads beyond this, rad/s (the widest MEMS ranges are ±70 rad/s).
+pub const MAX_RATE: f64 = 1e4;
+
 /// Where `t, ax … gz` are in a table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ImuColumns {
@@ -41,6 +48,17 @@ impl ImuColumns {
         let mut v = [0.0; 6];
         for (k, &i) in self.imu.iter().enumerate() {
             v[k] = r.f64(i)?;
+            let (max, unit) = if k < 3 {
+                (MAX_ACCEL, "m/s²")
+            } else {
+                (MAX_RATE, "rad/s")
+            };
+            if v[k].abs() > max {
+                return Err(r.field_error(
+                    i,
+                    &format!("is beyond any inertial sensor's range (±{max:e} {unit}): a wrong unit or a corrupt row"),
+                ));
+            }
         }
         Ok(Sample::from_row(r.time(self.t)?, v))
     }

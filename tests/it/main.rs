@@ -7,6 +7,7 @@ mod cli;
 mod detect;
 mod est;
 mod ferraris;
+mod hostile;
 mod integrate;
 mod live_capture;
 mod network;

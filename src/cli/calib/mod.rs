@@ -181,7 +181,12 @@ impl Tool for Args {
 
     fn other_inputs(&self) -> Vec<&Path> {
         match &self.command {
-            Command::Fit(a) => a.positions.iter().chain(&a.sections).map(|p| p.as_path()).collect(),
+            Command::Fit(a) => a
+                .positions
+                .iter()
+                .chain(&a.sections)
+                .map(|p| p.as_path())
+                .collect(),
             Command::Apply(a) | Command::Check(a) => vec![&a.calib],
         }
     }

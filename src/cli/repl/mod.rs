@@ -280,8 +280,14 @@ impl Session {
     fn as_file(&self, name: &str) -> Result<String> {
         let mut scratch = self.scratch.borrow_mut();
         if scratch.is_none() {
-            let dir = tempfile::Builder::new()
-                .prefix("imukit-repl-")
+            let mut builder = tempfile::Builder::new();
+            builder.prefix("imukit-repl-");
+            #[cfg(unix)]
+            {
+                use std::os::unix::fs::PermissionsExt;
+                builder.permissions(std::fs::Permissions::from_mode(0o700));
+            }
+            let dir = builder
                 .tempdir()
                 .map_err(|e| Error::io("cannot create the session's scratch folder", e))?;
             *scratch = Some(dir);
@@ -432,4 +438,28 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         return Err(Error::input(format!("{failed} command(s) failed")));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[cfg(unix)]
+    #[test]
+    fn the_scratch_folder_is_private_unpredictable_and_removed() {
+        use std::os::unix::fs::PermissionsExt;
+        let mut a = Session::new();
+        a.tables.insert("x".into(), b"t\n0\n".to_vec());
+        let path = PathBuf::from(a.as_file("x").unwrap());
+        let dir = path.parent().unwrap().to_path_buf();
+        let mode = std::fs::metadata(&dir).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode, 0o700, "{}", dir.display());
+        assert_eq!(std::fs::read(&path).unwrap(), b"t\n0\n");
+        let mut b = Session::new();
+        b.tables.insert("x".into(), b"t\n1\n".to_vec());
+        let other = PathBuf::from(b.as_file("x").unwrap());
+        assert_ne!(other.parent().unwrap(), dir, "two sessions share a folder");
+        drop(a);
+        assert!(!dir.exists(), "the folder outlives its session");
+    }
 }

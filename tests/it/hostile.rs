@@ -1,0 +1,320 @@
+//! Hostile and careless input, one test per finding: nothing already written is lost,
+//! nothing non-finite is written with exit 0, absurd options are usage errors (exit 2)
+//! before any input is read, and bad data is one line with exit 1.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+fn bin(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_BIN_EXE_imu-capture"))
+        .parent()
+        .unwrap()
+        .join(name)
+}
+
+fn run(name: &str, args: &[&str], stdin: &[u8]) -> Output {
+    let mut child = Command::new(bin(name))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut input = child.stdin.take().unwrap();
+    let data = stdin.to_vec();
+    let writer = std::thread::spawn(move || input.write_all(&data));
+    let out = child.wait_with_output().unwrap();
+    let _ = writer.join();
+    out
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Exit 1, one line on stderr holding `says`, and no NaN or inf on stdout.
+fn refused(o: &Output, says: &str) {
+    let err = stderr(o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.lines().last().unwrap_or("").contains(says), "{err}");
+    let out = String::from_utf8_lossy(&o.stdout).to_lowercase();
+    assert!(
+        !out.contains("nan") && !out.contains("inf"),
+        "non-finite output: {out}"
+    );
+}
+
+fn scratch(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("imukit-hostile-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn square() -> Vec<u8> {
+    run("imu-sim", &["--sensor", "ideal", "square"], b"").stdout
+}
+
+fn rows(samples: &[[f64; 7]]) -> Vec<u8> {
+    let mut s = b"t,ax,ay,az,gx,gy,gz\n".to_vec();
+    for r in samples {
+        let f: Vec<String> = r.iter().map(|v| v.to_string()).collect();
+        writeln!(s, "{}", f.join(",")).unwrap();
+    }
+    s
+}
+
+fn still(n: usize) -> Vec<[f64; 7]> {
+    (0..n)
+        .map(|i| [i as f64 * 0.01, 0.0, 0.0, 9.80665, 0.0, 0.0, 0.0])
+        .collect()
+}
+
+#[test]
+fn output_onto_the_input_is_refused_and_the_input_kept() {
+    let dir = scratch("o");
+    let x = dir.join("x.csv");
+    std::fs::write(&x, square()).unwrap();
+    let before = std::fs::read(&x).unwrap();
+    let xs = x.to_str().unwrap();
+    for (tool, args) in [
+        ("imu-est", vec!["--model", "quad", xs, "-o", xs]),
+        ("imu-integrate", vec![xs, "-o", xs]),
+        ("imu-capture", vec!["-q", xs, "-o", xs]),
+    ] {
+        let o = run(tool, &args, b"");
+        assert_eq!(o.status.code(), Some(2), "{tool}: {}", stderr(&o));
+        assert!(stderr(&o).contains("is also an input"), "{}", stderr(&o));
+        assert_eq!(
+            std::fs::read(&x).unwrap(),
+            before,
+            "{tool} changed its input"
+        );
+    }
+    // imu-eval's truth is an input too.
+    let truth = dir.join("truth.csv");
+    run(
+        "imu-sim",
+        &[
+            "--sensor",
+            "ideal",
+            "--truth",
+            truth.to_str().unwrap(),
+            "square",
+        ],
+        b"",
+    );
+    let t_before = std::fs::read(&truth).unwrap();
+    let o = run(
+        "imu-eval",
+        &[truth.to_str().unwrap(), xs, "-o", truth.to_str().unwrap()],
+        b"",
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert_eq!(std::fs::read(&truth).unwrap(), t_before);
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn a_failed_run_leaves_the_old_output_whole() {
+    let dir = scratch("old");
+    let out = dir.join("out.csv");
+    std::fs::write(&out, "the old result\n").unwrap();
+    let mut bad = rows(&still(300));
+    bad.extend_from_slice(b"3.0,0,0,9.8,0,0,x\n");
+    let o = run("imu-integrate", &["-o", out.to_str().unwrap()], &bad);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "the old result\n");
+    let names: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+    assert_eq!(names.len(), 1, "a temporary file was left behind");
+    let good = run(
+        "imu-integrate",
+        &["-o", out.to_str().unwrap()],
+        &rows(&still(300)),
+    );
+    assert!(good.status.success(), "{}", stderr(&good));
+    assert!(std::fs::read_to_string(&out).unwrap().starts_with("t,"));
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn free_fall_and_overflow_are_said_not_written_as_nan() {
+    let zero: Vec<[f64; 7]> = (0..400)
+        .map(|i| [i as f64 * 0.01, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+        .collect();
+    refused(
+        &run("imu-integrate", &[], &rows(&zero)),
+        "levelling needs gravity",
+    );
+    // A 5 s rest, then turning (the rest finder holds the rest until it ends).
+    let mut huge = still(2000);
+    for r in &mut huge[500..] {
+        r[6] = 0.5;
+    }
+    huge[1500][1] = 1e300;
+    let o = run("imu-integrate", &[], &rows(&huge));
+    refused(&o, "beyond any inertial sensor's range");
+    // The rows before it are kept.
+    assert!(String::from_utf8_lossy(&o.stdout).lines().count() > 1400);
+}
+
+#[test]
+fn time_that_does_not_increase_is_one_rule_for_every_tool() {
+    let mut data = still(300);
+    data[200][0] = data[199][0];
+    let input = rows(&data);
+    for tool in ["imu-detect", "imu-integrate", "imu-est"] {
+        let args: &[&str] = if tool == "imu-est" {
+            &["--model", "const"]
+        } else {
+            &[]
+        };
+        refused(&run(tool, args, &input), "does not increase");
+    }
+}
+
+#[test]
+fn imu_eval_refuses_a_truth_it_cannot_interpolate() {
+    let dir = scratch("eval");
+    let one = dir.join("one.csv");
+    std::fs::write(&one, "t,px,py,pz\n0,0,0,0\n").unwrap();
+    let est = b"t,px,py,pz\n0,0,0,0\n1,1,0,0\n";
+    refused(
+        &run("imu-eval", &[one.to_str().unwrap()], est),
+        "at least 2 are needed",
+    );
+    let later = dir.join("later.csv");
+    std::fs::write(&later, "t,px,py,pz\n100,0,0,0\n101,0,0,0\n").unwrap();
+    refused(
+        &run("imu-eval", &[later.to_str().unwrap()], est),
+        "do not overlap",
+    );
+    let unsorted = dir.join("unsorted.csv");
+    std::fs::write(&unsorted, "t,px,py,pz\n0,0,0,0\n2,0,0,0\n1,0,0,0\n").unwrap();
+    refused(
+        &run("imu-eval", &[unsorted.to_str().unwrap()], est),
+        "does not increase",
+    );
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn absurd_options_are_usage_errors_before_any_input_is_read() {
+    let cases: &[(&str, &[&str])] = &[
+        ("imu-est", &["--model", "quad", "--precision", "70000"]),
+        ("imu-integrate", &["--precision", "70000"]),
+        ("imu-capture", &["--precision", "70000"]),
+        ("imu-calib", &["fit", "--threshold", "NaN"]),
+        ("imu-detect", &["--window", "inf"]),
+        ("imu-noise", &["allan", "--per-decade", "4294967297"]),
+        ("imu-noise", &["hist", "--bins", "4294967297"]),
+        ("imu-detect", &["--samples", "4294967297"]),
+        ("imu-sim", &["multipos", "--positions", "4294967297"]),
+        ("imu-design", &["--mc", "4294967297"]),
+        ("imu-sim", &["walk", "--heading", "NaN"]),
+        ("imu-sim", &["square", "--tilt", "inf"]),
+        ("imu-est", &["--model", "kalman", "--q", "NaN"]),
+        ("imu-svg", &["--width", "4294967297"]),
+    ];
+    for (tool, args) in cases {
+        // stdin never closes: a tool that read it first would hang, not exit 2.
+        let mut child = Command::new(bin(tool))
+            .args(*args)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let status = child.wait().unwrap();
+        assert_eq!(status.code(), Some(2), "{tool} {args:?}");
+    }
+}
+
+#[test]
+fn a_column_named_twice_is_refused_not_guessed() {
+    let twice = b"t,ax,ay,az,gx,gy,gz,ax\n0,0,0,9.8,0,0,0,1\n0.01,0,0,9.8,0,0,0,1\n";
+    for (tool, args) in [
+        ("imu-integrate", vec![]),
+        ("imu-noise", vec![]),
+        ("imu-calib", vec!["fit"]),
+    ] {
+        refused(&run(tool, &args, twice), "names column \"ax\" twice");
+    }
+    let o = run(
+        "imu-capture",
+        &["--format", "csv", "--map", "ax=A,ax=B"],
+        b"t,A,B\n",
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--map names ax twice"));
+    let o = run(
+        "imu-design",
+        &["--geometry", "tetra", "--subset", "0,0,1,2"],
+        b"",
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("lists sensor 0 twice"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn imu_svg_refuses_spans_no_axis_can_hold() {
+    for coords in ["1e308,-1e308", "9e307,-9e307"] {
+        let (a, b) = coords.split_once(',').unwrap();
+        let input = format!("t,px,py\n0,{a},0\n1,{b},1\n");
+        let mut child = Command::new(bin("imu-svg"))
+            .args(["--plot", "xy"])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(input.as_bytes())
+            .unwrap();
+        let out = child.wait_with_output().unwrap();
+        assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+        assert!(stderr(&out).contains("beyond what a plot can span"));
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn side_files_are_written_whole_through_links() {
+    let dir = scratch("links");
+    let real = dir.join("real.json");
+    std::fs::write(&real, "old").unwrap();
+    let link = dir.join("params.json");
+    std::os::unix::fs::symlink(&real, &link).unwrap();
+    let o = run(
+        "imu-sim",
+        &[
+            "--params",
+            link.to_str().unwrap(),
+            "static",
+            "--duration",
+            "0.1",
+        ],
+        b"",
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::read_to_string(&real)
+            .unwrap()
+            .contains("imukit.sensor.v1")
+    );
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    let _ = Path::new(&dir);
+    std::fs::remove_dir_all(dir).ok();
+}
