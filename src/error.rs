@@ -174,13 +174,27 @@ impl From<serde_json::Error> for Error {
 /// Formats a list of names as `"a", "b"` for messages.
 pub struct NameList<'a>(pub &'a [String]);
 
+/// Names shown in an error before the rest are counted: an error stays one line.
+const NAMES_SHOWN: usize = 24;
+
+/// Characters of one name shown in an error.
+const NAME_CHARS: usize = 40;
+
 impl fmt::Display for NameList<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, n) in self.0.iter().enumerate() {
+        for (i, n) in self.0.iter().take(NAMES_SHOWN).enumerate() {
             if i > 0 {
                 f.write_str(", ")?;
             }
-            write!(f, "{n:?}")?;
+            if n.chars().count() > NAME_CHARS {
+                let short: String = n.chars().take(NAME_CHARS).collect();
+                write!(f, "{short:?}…")?;
+            } else {
+                write!(f, "{n:?}")?;
+            }
+        }
+        if self.0.len() > NAMES_SHOWN {
+            write!(f, " and {} more", self.0.len() - NAMES_SHOWN)?;
         }
         Ok(())
     }

@@ -64,7 +64,8 @@ pub fn load_selected(
     };
     let header_line = skipped + 1;
     let comma = header.contains(&b',') || !(header.contains(&b';') || header.contains(&b'\t'));
-    if !comma || header.contains(&b'"') {
+    // The streaming reader handles quotes, other delimiters and CR-only line ends.
+    if !comma || header.contains(&b'"') || header::cr_only(&header) {
         let replay = Cursor::new(header).chain(buffered);
         let (names, data) = load_streaming(replay, skipped, select)?;
         return Ok((names, data, header_line));

@@ -36,7 +36,11 @@ pub fn names<'f>(fields: impl Iterator<Item = &'f [u8]>) -> Vec<String> {
             let s = String::from_utf8_lossy(f);
             let s = s.trim();
             if i == 0 {
-                s.trim_start_matches('#').trim().to_string()
+                // A byte-order mark (spreadsheet exports) is not part of the name.
+                s.trim_start_matches('\u{feff}')
+                    .trim_start_matches('#')
+                    .trim()
+                    .to_string()
             } else {
                 s.to_string()
             }
@@ -44,20 +48,28 @@ pub fn names<'f>(fields: impl Iterator<Item = &'f [u8]>) -> Vec<String> {
         .collect()
 }
 
+/// Whether `line` ends its lines with CR alone (classic Mac, some loggers): a CR not
+/// followed by LF before the first LF.
+pub fn cr_only(line: &[u8]) -> bool {
+    line.windows(2).any(|w| w[0] == b'\r' && w[1] != b'\n')
+}
+
 /// Refuses a header that names one column twice (which of the two is meant cannot be
 /// known); empty names (a pandas index) are not compared.
 pub fn unique(names: &[String]) -> Result<()> {
+    let mut seen = std::collections::HashMap::with_capacity(names.len());
     for (j, name) in names.iter().enumerate() {
         if name.is_empty() {
             continue;
         }
-        if let Some(i) = names[..j].iter().position(|n| n == name) {
+        if let Some(&i) = seen.get(name.as_str()) {
             return Err(Error::input(format!(
                 "the header names column {name:?} twice (fields {} and {}): rename one",
                 i + 1,
                 j + 1
             )));
         }
+        seen.insert(name.as_str(), j);
     }
     Ok(())
 }

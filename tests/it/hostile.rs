@@ -318,3 +318,44 @@ fn side_files_are_written_whole_through_links() {
     let _ = Path::new(&dir);
     std::fs::remove_dir_all(dir).ok();
 }
+
+#[test]
+fn a_byte_order_mark_and_cr_only_line_ends_are_read_by_every_reader() {
+    let table = run(
+        "imu-sim",
+        &["--sensor", "ideal", "static", "--duration", "3"],
+        b"",
+    )
+    .stdout;
+    let mut bom = b"\xef\xbb\xbf".to_vec();
+    bom.extend_from_slice(&table);
+    let cr: Vec<u8> = table
+        .iter()
+        .map(|&b| if b == b'\n' { b'\r' } else { b })
+        .collect();
+    let expected = run("imu-noise", &[], &table);
+    assert!(expected.status.success(), "{}", stderr(&expected));
+    for (what, input) in [("BOM", &bom), ("CR-only", &cr)] {
+        for tool in ["imu-noise", "imu-integrate", "imu-detect"] {
+            let o = run(tool, &[], input);
+            assert!(o.status.success(), "{tool} on {what}: {}", stderr(&o));
+        }
+        let o = run("imu-noise", &[], input);
+        assert_eq!(
+            o.stdout, expected.stdout,
+            "imu-noise reads {what} differently"
+        );
+    }
+}
+
+#[test]
+fn a_huge_header_gives_a_short_error() {
+    let mut header: Vec<u8> = (0..200_000)
+        .flat_map(|k| format!("c{k},").into_bytes())
+        .collect();
+    header.extend_from_slice(b"x\n1\n");
+    let o = run("imu-noise", &[], &header);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o).len());
+    assert!(stderr(&o).len() < 2000, "a {} byte error", stderr(&o).len());
+    assert!(stderr(&o).contains("more"), "{}", stderr(&o));
+}
