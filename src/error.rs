@@ -175,7 +175,7 @@ impl From<serde_json::Error> for Error {
 pub struct NameList<'a>(pub &'a [String]);
 
 /// Names shown in an error before the rest are counted: an error stays one line.
-const NAMES_SHOWN: usize = 24;
+const NAMES_SHOWN: usize = 64;
 
 /// Characters of one name shown in an error.
 const NAME_CHARS: usize = 40;
