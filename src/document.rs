@@ -42,6 +42,12 @@ use crate::error::{Error, Result};
 pub trait Document: Serialize + DeserializeOwned {
     /// The `format` field every document of this kind carries (`imukit.calib.v1`).
     const FORMAT: &'static str;
+
+    /// Checks what the types cannot say (a density must be positive, a matrix invertible):
+    /// the problem in one phrase, naming the field. Every document is accepted by default.
+    fn validate(&self) -> std::result::Result<(), String> {
+        Ok(())
+    }
 }
 
 /// Reads a document of kind `T` from `text`; `origin` (a file name) starts every error,
@@ -76,6 +82,8 @@ pub fn parse<T: Document>(text: &str, origin: &str) -> Result<T> {
             T::FORMAT
         )));
     }
+    doc.validate()
+        .map_err(|why| Error::input(format!("{origin}: {why}")))?;
     Ok(doc)
 }
 

@@ -4,7 +4,7 @@ use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::document::{self, Document, Real};
-use crate::error::{Error, Result};
+use crate::error::Result;
 
 /// The `format` field of a calibration file.
 pub const CALIB_FORMAT: &str = "imukit.calib.v1";
@@ -219,6 +219,10 @@ impl TriadCalib {
     }
 }
 
+/// The smallest ratio of S's smallest to largest singular value a file may have: a
+/// real scale and cross-axis matrix is within a few percent of a rotation.
+const MIN_INVERSE_CONDITION: f64 = 1e-6;
+
 /// The whole calibration file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CalibFile {
@@ -257,6 +261,38 @@ pub struct CalibFile {
 
 impl Document for CalibFile {
     const FORMAT: &'static str = CALIB_FORMAT;
+
+    /// Gravity positive, every figure finite, each S invertible.
+    fn validate(&self) -> std::result::Result<(), String> {
+        if !(self.g.is_finite() && self.g > 0.0) {
+            return Err(format!(
+                "g is {}, and gravity must be a positive number of m/s²",
+                self.g
+            ));
+        }
+        for (name, t) in [("accel", &self.accel), ("gyro", &self.gyro)] {
+            let sensitivity = t.g_sensitivity.iter().flatten().flatten();
+            if !t
+                .s
+                .iter()
+                .flatten()
+                .chain(t.o.iter())
+                .chain(sensitivity)
+                .all(|v| v.is_finite())
+            {
+                return Err(format!("{name} S, O and G must be finite"));
+            }
+            let sv = t.matrix().singular_values();
+            let (lo, hi) = (sv.min(), sv.max());
+            if lo <= hi * MIN_INVERSE_CONDITION {
+                return Err(format!(
+                    "{name} S is singular (singular values {lo:.3e} to {hi:.3e}): it would \
+                     map different readings to the same value"
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 impl CalibFile {
@@ -281,21 +317,7 @@ impl CalibFile {
 
     /// Reads and checks a calibration file.
     pub fn from_json(text: &str, what: &str) -> Result<Self> {
-        let c: CalibFile = document::parse(text, what)?;
-        for (name, t) in [("accel", &c.accel), ("gyro", &c.gyro)] {
-            if !t
-                .s
-                .iter()
-                .flatten()
-                .chain(t.o.iter())
-                .all(|v| v.is_finite())
-            {
-                return Err(Error::input(format!(
-                    "{what}: {name} S and O must be finite"
-                )));
-            }
-        }
-        Ok(c)
+        document::parse(text, what)
     }
 
     /// The input column names this file applies to (`ax` … or `ax_raw` …).

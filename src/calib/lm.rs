@@ -70,6 +70,9 @@ impl Solution {
             self.jtj[(i, j)] / (d[i] * d[j])
         });
         let ev = scaled.symmetric_eigenvalues();
+        if ev.iter().any(|e| !e.is_finite()) {
+            return f64::NAN;
+        }
         let (lo, hi) = ev.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &e| {
             (a.min(e.abs()), b.max(e.abs()))
         });

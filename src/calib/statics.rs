@@ -15,6 +15,7 @@
 use nalgebra::Vector3;
 
 use super::intervals::Interval;
+use crate::sensor::stillness::{Floor, FloorRule, WindowStats};
 
 /// How the intervals are found.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -101,11 +102,6 @@ fn quantisation_variance(cols: [&[f64]; 3]) -> f64 {
         .sum()
 }
 
-fn percentile(mut v: Vec<f64>, p: f64) -> f64 {
-    v.sort_unstable_by(f64::total_cmp);
-    v[((v.len() - 1) as f64 * p).round() as usize]
-}
-
 impl Windows {
     /// The windows of samples at times `t` (s), with the gyroscope when there is one.
     pub fn new(
@@ -137,62 +133,44 @@ impl Windows {
                 }
             })
             .collect();
-        if windows.is_empty() {
-            return Windows {
-                windows,
-                floor_a: 0.0,
-                floor_g: 0.0,
-                bias: Vector3::zeros(),
-            };
-        }
-        let reference: Vec<&Window> = match config.floor_span {
+        let stats = |w: &Window| WindowStats {
+            var_a: w.var_a,
+            var_g: w.var_g,
+            mean_w: w.mean_w,
+        };
+        let all: Vec<WindowStats> = windows.iter().map(stats).collect();
+        let reference: Vec<WindowStats> = match config.floor_span {
             Some(span) => windows
                 .iter()
                 .filter(|w| t[w.end - 1] - t[0] <= span)
+                .map(stats)
                 .collect(),
-            None => windows.iter().collect(),
+            None => Vec::new(),
+        };
+        let rule = FloorRule {
+            // With a known rest the median of its windows; else the 10th percentile of all.
+            percentile: if reference.is_empty() { 0.1 } else { 0.5 },
+            least: [
+                quantisation_variance(accel).max(1e-300),
+                gyro.map_or(0.0, quantisation_variance).max(1e-300),
+            ],
+            rate_slack: 0.0,
         };
         let reference = if reference.is_empty() {
-            windows.iter().collect()
+            &all
         } else {
-            reference
+            &reference
         };
-        // With a known rest the median of its windows; else the 10th percentile of all.
-        let p = if config.floor_span.is_some() {
-            0.5
-        } else {
-            0.1
-        };
-        let floor_a = percentile(reference.iter().map(|w| w.var_a).collect(), p)
-            .max(quantisation_variance(accel))
-            .max(1e-300);
-        let floor_g = percentile(reference.iter().map(|w| w.var_g).collect(), p)
-            .max(gyro.map_or(0.0, quantisation_variance))
-            .max(1e-300);
-        let quiet: Vec<&Window> = windows
-            .iter()
-            .filter(|w| w.var_a <= 2.0 * floor_a && w.var_g <= 2.0 * floor_g)
-            .collect();
-        let least = quiet
-            .iter()
-            .map(|w| w.mean_w)
-            .min_by(|a, b| a.norm().total_cmp(&b.norm()))
-            .unwrap_or_else(Vector3::zeros);
-        let near = 5.0 * (floor_g / 3.0).sqrt();
-        let mut close: Vec<&Window> = quiet
-            .into_iter()
-            .filter(|w| (w.mean_w - least).norm() <= near)
-            .collect();
-        if close.is_empty() {
-            close = windows.iter().collect();
-        }
-        let bias =
-            Vector3::from_fn(|i, _| percentile(close.iter().map(|w| w.mean_w[i]).collect(), 0.5));
+        let floor = Floor::of(reference, &all, &rule).unwrap_or(Floor {
+            var_a: 0.0,
+            var_g: 0.0,
+            bias: Vector3::zeros(),
+        });
         Windows {
             windows,
-            floor_a,
-            floor_g,
-            bias,
+            floor_a: floor.var_a,
+            floor_g: floor.var_g,
+            bias: floor.bias,
         }
     }
 

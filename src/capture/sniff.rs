@@ -44,14 +44,40 @@ pub fn sniff(line: &[u8]) -> Option<Sniffed> {
 }
 
 /// The first line of `buf` that is neither blank nor a `#` comment (EuRoC's
-/// `#timestamp` header counts), without its line end; empty when there is none.
+/// `#timestamp` header counts), without its line end (LF, CRLF or CR); empty when
+/// there is none.
 pub fn first_line(buf: &[u8]) -> &[u8] {
-    for line in buf.split(|&b| b == b'\n') {
-        let blank = line.iter().all(|b| b.is_ascii_whitespace());
-        let comment = line.first() == Some(&b'#') && !line.starts_with(b"#timestamp");
-        if !blank && !comment {
-            return line;
-        }
+    meaningful_lines(buf).next().map_or(&[], |(_, line)| line)
+}
+
+/// True when `buf` holds its first meaningful line whole: a line end follows it.
+pub fn has_first_line(buf: &[u8]) -> bool {
+    meaningful_lines(buf)
+        .next()
+        .is_some_and(|(end, _)| end < buf.len())
+}
+
+/// The lines of `buf` that are neither blank nor comments, each with the index where it ends.
+fn meaningful_lines(buf: &[u8]) -> impl Iterator<Item = (usize, &[u8])> {
+    let mut start = 0;
+    buf.split(|&b| b == b'\n' || b == b'\r')
+        .filter_map(move |line| {
+            let end = start + line.len();
+            start = end + 1;
+            let blank = line.iter().all(|b| b.is_ascii_whitespace());
+            let comment = line.first() == Some(&b'#') && !line.starts_with(b"#timestamp");
+            (!blank && !comment).then_some((end, line))
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_line_past_comments_and_any_line_end() {
+        assert_eq!(first_line(b"\n# c\r\n\rt,ax\r1,2"), b"t,ax");
+        assert!(has_first_line(b"# c\nt,ax\n") && !has_first_line(b"# c\nt,a"));
+        assert!(!has_first_line(b"# only a comment\n") && first_line(b"  \n").is_empty());
     }
-    &[]
 }

@@ -64,12 +64,13 @@ impl RelativeTime {
             return Some((whole as f64 + part as f64 / 1e9) * scale);
         }
         let v: f64 = s.parse().ok().filter(|v: &f64| v.is_finite())?;
-        let first = match (self.first_float, self.first_fixed) {
-            (Some(f), _) => f,
-            (None, Some(i)) => i as f64 / 1e9,
-            (None, None) => v,
+        // A float stamp after decimal ones is taken against the first stamp alone: the
+        // decimal stamps after it stay exact.
+        let first = match (self.first_fixed, self.first_float) {
+            (Some(i), _) => i as f64 / 1e9,
+            (None, Some(f)) => f,
+            (None, None) => *self.first_float.insert(v),
         };
-        self.first_float = Some(first);
         Some((v - first) * scale)
     }
 }
@@ -92,6 +93,12 @@ mod tests {
         assert_eq!(d.convert(b"10.000", 1.0), Some(0.0));
         assert_eq!(d.convert(b"10.010", 1.0), Some(0.01));
         assert_eq!(d.convert(b"1e3", 1.0), Some(990.0));
+        // One stamp in another form does not make the later ones inexact.
+        let mut e = RelativeTime::default();
+        assert_eq!(e.convert(b"1403636579758555392", 1e-9), Some(0.0));
+        assert!(e.convert(b"1.403636579763555e18", 1e-9).is_some());
+        let t = e.convert(b"1403636579768555329", 1e-9).unwrap();
+        assert_eq!(t, 0.009999937);
         let mut ms = RelativeTime::default();
         ms.convert(b"1000", 1e-3);
         assert_eq!(ms.convert(b"1005", 1e-3), Some(0.005));

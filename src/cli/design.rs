@@ -164,7 +164,7 @@ fn noise_model(args: &Args) -> Result<NoiseModel> {
     let from_report = |prefix: char, f: &dyn Fn(&ColumnReport) -> Option<f64>| {
         report.as_ref()?.triad_mean(prefix, "", f)
     };
-    let white = |c: &ColumnReport| c.white_density_psd;
+    let white = |c: &ColumnReport| c.white_density_psd.filter(|&d| d > 0.0);
     let walk = |c: &ColumnReport| c.allan.rate_random_walk.map(|k| k.value);
     Ok(NoiseModel {
         na: check_density(args.na, "--na")?

@@ -122,7 +122,11 @@ pub struct Args {
     pub g: f64,
 }
 
-super::io_tool!(Args, NAME);
+super::io_tool!(Args, NAME, |a| [
+    a.calib.as_deref(),
+    a.tune.as_deref(),
+    a.noise.noise.as_deref()
+]);
 
 /// The checked configuration, from the flags alone (no input read yet).
 struct Plan {

@@ -124,7 +124,10 @@ pub struct Args {
     pub precision: Option<usize>,
 }
 
-super::io_tool!(Args, NAME);
+super::io_tool!(Args, NAME, |a| [
+    a.calib.as_deref(),
+    a.noise.noise.as_deref()
+]);
 
 impl Model {
     /// The linear model, for the estimators that are one.

@@ -6,7 +6,7 @@ use clap::Parser;
 use nalgebra::Vector3;
 
 use super::{GeometryArgs, IoArgs, NoiseArgs, warn};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::nav::rest::Rest;
 use crate::network::fuse::{Noise, Readings, fuse};
 use crate::schema;
@@ -72,7 +72,7 @@ pub struct Args {
     pub precision: Option<usize>,
 }
 
-super::io_tool!(Args, NAME);
+super::io_tool!(Args, NAME, |a| [a.noise.noise.as_deref()]);
 
 const FUSED: [&str; 9] = ["ax", "ay", "az", "gx", "gy", "gz", "dgx", "dgy", "dgz"];
 
@@ -243,9 +243,11 @@ fn write_fused<W: Write>(
             }
         }
         None => {
-            for _ in 0..if sd { 18 } else { 9 } {
-                w.f64(f64::NAN);
-            }
+            return Err(Error::input(format!(
+                "output row {}: every gyroscope or every accelerometer of the array is \
+                 saturated (beyond --full-scale-a/--full-scale-g): nothing is left to fuse",
+                w.row_number()
+            )));
         }
     }
     w.end_row()

@@ -94,11 +94,21 @@ fn output_is_not_an_input<T: Tool>(args: &T) -> Result<()> {
 /// `run(args, input, output)` function in the same module.
 macro_rules! io_tool {
     ($args:ty, $name:expr) => {
+        $crate::cli::io_tool!($args, $name, |_a| []);
+    };
+    // `$inputs` maps the args to the other files read (`Option<&Path>` each).
+    ($args:ty, $name:expr, |$a:ident| $inputs:expr) => {
         impl $crate::cli::Tool for $args {
             const NAME: &'static str = $name;
 
             fn io(&self) -> Option<&$crate::cli::IoArgs> {
                 Some(&self.io)
+            }
+
+            fn other_inputs(&self) -> Vec<&std::path::Path> {
+                let $a = self;
+                let inputs: Vec<Option<&std::path::Path>> = Vec::from($inputs);
+                inputs.into_iter().flatten().collect()
             }
 
             fn run(
@@ -271,7 +281,19 @@ pub fn read_calib(path: &Path) -> Result<crate::calib::file::CalibFile> {
 
 /// Reads and checks a noise report (imukit.noise.v1).
 pub fn read_noise_report(path: &Path) -> Result<crate::noise::NoiseReport> {
-    crate::document::parse(&read_text(path)?, &path.display().to_string())
+    let report: crate::noise::NoiseReport =
+        crate::document::parse(&read_text(path)?, &path.display().to_string())?;
+    if !report
+        .columns
+        .keys()
+        .any(|name| report.white_sigma(name).is_some())
+    {
+        return Err(Error::input(format!(
+            "{}: no column has a noise level above zero (a report of constant columns)",
+            path.display()
+        )));
+    }
+    Ok(report)
 }
 
 /// The white-noise σ options the estimators and detectors share.

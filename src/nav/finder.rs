@@ -39,6 +39,7 @@ use nalgebra::Vector3;
 
 use super::rest::Rest;
 use crate::sensor::Sample;
+use crate::sensor::stillness::{Floor, FloorRule, WindowStats};
 
 /// The largest gyro bias a rest may show, rad/s (8.6 °/s; the MPU-9250's zero-rate
 /// output is within ±5 °/s).
@@ -424,59 +425,26 @@ impl RestFinder {
     }
 }
 
-/// The windows' floor: 10th percentiles of the variances, and the bias: the mean rate
-/// of the quiet windows that turn least (a turn at a constant rate is quiet too).
-#[derive(Debug, Clone, Copy)]
-struct Floor {
-    var_a: f64,
-    var_g: f64,
-    bias: Vector3<f64>,
-}
-
-impl Floor {
-    fn sd_a(&self) -> f64 {
-        (self.var_a / 3.0).sqrt()
-    }
-
-    fn sd_g(&self) -> f64 {
-        (self.var_g / 3.0).sqrt()
-    }
-}
-
-fn percentile(mut v: Vec<f64>, p: f64) -> f64 {
-    v.sort_unstable_by(f64::total_cmp);
-    v[((v.len() - 1) as f64 * p).round() as usize]
-}
-
+/// The windows' floor: 10th percentiles of the variances (at least 1e-10 m²/s⁴ and
+/// 1e-14 rad²/s²), and the bias: the mean rate of the quiet windows that turn least.
 fn floor(windows: &[Window]) -> Option<Floor> {
     if windows.len() < 3 {
         return None;
     }
-    // The least a window's variance can be: ideal or coarsely quantised sensors
-    // otherwise give a floor of zero, which nothing stays under.
-    let var_a = percentile(windows.iter().map(|w| w.var_a).collect(), 0.1).max(1e-10);
-    let var_g = percentile(windows.iter().map(|w| w.var_g).collect(), 0.1).max(1e-14);
-    // The bias: the quiet windows whose rate is near the least rate of any of them.
-    let quiet: Vec<&Window> = windows
+    let stats: Vec<WindowStats> = windows
         .iter()
-        .filter(|w| w.var_a <= 2.0 * var_a && w.var_g <= 2.0 * var_g)
+        .map(|w| WindowStats {
+            var_a: w.var_a,
+            var_g: w.var_g,
+            mean_w: w.mean_w,
+        })
         .collect();
-    let least = quiet
-        .iter()
-        .map(|w| w.mean_w)
-        .min_by(|a, b| a.norm().total_cmp(&b.norm()))
-        .unwrap_or_else(Vector3::zeros);
-    let near = 5.0 * (var_g / 3.0).sqrt() + 0.005;
-    let quiet: Vec<&Window> = quiet
-        .into_iter()
-        .filter(|w| (w.mean_w - least).norm() <= near)
-        .collect();
-    let bias = if quiet.is_empty() {
-        Vector3::zeros()
-    } else {
-        Vector3::from_fn(|i, _| percentile(quiet.iter().map(|w| w.mean_w[i]).collect(), 0.5))
+    let rule = FloorRule {
+        percentile: 0.1,
+        least: [1e-10, 1e-14],
+        rate_slack: 0.005,
     };
-    Some(Floor { var_a, var_g, bias })
+    Floor::of(&stats, &stats, &rule)
 }
 
 fn window(s: &[Sample], start: usize) -> Window {

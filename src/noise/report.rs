@@ -27,6 +27,46 @@ pub struct NoiseReport {
 
 impl crate::document::Document for NoiseReport {
     const FORMAT: &'static str = "imukit.noise.v1";
+
+    /// The figures the estimators and the designer read must be finite and not
+    /// negative, and the rate positive.
+    fn validate(&self) -> Result<(), String> {
+        let rate = self.timing.rate;
+        if !(rate.is_finite() && rate > 0.0) {
+            return Err(format!("timing.rate is {rate}, not a positive rate in Hz"));
+        }
+        for (name, c) in &self.columns {
+            let a = &c.allan;
+            let figures = [
+                ("white_density_psd", c.white_density_psd),
+                ("std", Some(c.moments.std)),
+                ("adev_1s", c.adev_1s),
+                ("allan.quantization", a.quantization.map(|k| k.value)),
+                (
+                    "allan.random_walk_white",
+                    a.random_walk_white.map(|k| k.value),
+                ),
+                (
+                    "allan.bias_instability",
+                    a.bias_instability.map(|k| k.value),
+                ),
+                (
+                    "allan.rate_random_walk",
+                    a.rate_random_walk.map(|k| k.value),
+                ),
+            ];
+            for (field, v) in figures {
+                if let Some(v) = v
+                    && !(v.is_finite() && v >= 0.0)
+                {
+                    return Err(format!(
+                        "columns.{name}.{field} is {v}: a noise level is a finite number ≥ 0"
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Each column's fields in alphabetical order, the order the report has always had.
@@ -59,12 +99,14 @@ impl NoiseReport {
     }
 
     /// White-noise σ per sample of a column: its PSD white density × √rate, or its
-    /// standard deviation when it has no density (units).
+    /// standard deviation when it has no density (units); none when that is zero (a
+    /// constant column says nothing of the noise).
     pub fn white_sigma(&self, name: &str) -> Option<f64> {
         let c = self.column(name)?;
         c.white_density_psd
             .map(|d| d * self.timing.rate.sqrt())
             .or(Some(c.moments.std))
+            .filter(|&s| s > 0.0)
     }
 
     /// The mean over a triad (`ax ay az` for prefix `a`; `ax.3 …` with `suffix` `.3`)

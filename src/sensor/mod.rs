@@ -11,6 +11,7 @@ pub mod geometry;
 pub mod params;
 pub mod ranges;
 pub mod sample;
+pub mod stillness;
 
 pub use geometry::{Geometry, Mount};
 pub use params::{

@@ -4,26 +4,58 @@ use std::io::BufRead;
 
 use crate::error::{Error, Result};
 
+/// The longest line read while looking for the header (comments and blank lines
+/// included), bytes.
+pub const MAX_HEADER: usize = 1 << 20;
+
 /// The first line of `input` that is neither blank nor (unless `keep_comments`) a `#`
-/// comment, with its line end, and the number of lines skipped before it; `None` at
-/// the end of the input.
+/// comment, with its line end (LF, CRLF or a CR alone), and the number of lines skipped
+/// before it; `None` at the end of the input. A line longer than [`MAX_HEADER`] is an error.
 pub fn first_line(input: &mut impl BufRead, keep_comments: bool) -> Result<Option<(Vec<u8>, u64)>> {
-    let mut line = Vec::new();
     let mut skipped = 0u64;
-    loop {
-        line.clear();
-        let n = input
-            .read_until(b'\n', &mut line)
-            .map_err(|e| Error::io("reading input", e))?;
-        if n == 0 {
-            return Ok(None);
-        }
+    while let Some(line) = next_line(input)? {
         let comment = line.first() == Some(&b'#') && !keep_comments;
         let blank = line.iter().all(|b| b.is_ascii_whitespace());
         if !comment && !blank {
             return Ok(Some((line, skipped)));
         }
         skipped += 1;
+    }
+    Ok(None)
+}
+
+/// One line of `input` with its line end, at most [`MAX_HEADER`] bytes.
+fn next_line(input: &mut impl BufRead) -> Result<Option<Vec<u8>>> {
+    let mut line = Vec::new();
+    loop {
+        let buf = input
+            .fill_buf()
+            .map_err(|e| Error::io("reading input", e))?;
+        if buf.is_empty() {
+            return Ok((!line.is_empty()).then_some(line));
+        }
+        if line.last() == Some(&b'\r') {
+            if buf[0] == b'\n' {
+                line.push(b'\n');
+                input.consume(1);
+            }
+            return Ok(Some(line));
+        }
+        let (used, done) = match memchr::memchr2(b'\n', b'\r', buf) {
+            Some(i) => (i + 1, buf[i] == b'\n'),
+            None => (buf.len(), false),
+        };
+        line.extend_from_slice(&buf[..used]);
+        input.consume(used);
+        if done {
+            return Ok(Some(line));
+        }
+        if line.len() > MAX_HEADER {
+            return Err(Error::input(format!(
+                "no line end in the first {} MiB: not a table (or a header line longer than that)",
+                MAX_HEADER >> 20
+            )));
+        }
     }
 }
 
@@ -48,10 +80,9 @@ pub fn names<'f>(fields: impl Iterator<Item = &'f [u8]>) -> Vec<String> {
         .collect()
 }
 
-/// Whether `line` ends its lines with CR alone (classic Mac, some loggers): a CR not
-/// followed by LF before the first LF.
+/// Whether `line` (from [`first_line`]) ends with a CR alone (classic Mac, some loggers).
 pub fn cr_only(line: &[u8]) -> bool {
-    line.windows(2).any(|w| w[0] == b'\r' && w[1] != b'\n')
+    line.ends_with(b"\r")
 }
 
 /// Refuses a header that names one column twice (which of the two is meant cannot be
@@ -79,7 +110,7 @@ pub fn unique(names: &[String]) -> Result<()> {
 pub fn peek_names(buf: &[u8]) -> Option<Vec<String>> {
     let mut cursor = std::io::Cursor::new(buf);
     let (line, _) = first_line(&mut cursor, false).ok()??;
-    if !line.ends_with(b"\n") {
+    if !matches!(line.last(), Some(b'\n' | b'\r')) {
         return None;
     }
     let delimiter = [b',', b';', b'\t']

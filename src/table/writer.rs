@@ -119,6 +119,12 @@ impl<W: Write> TableWriter<W> {
         r.map_err(|e| Error::io("writing output", e))
     }
 
+    /// The number errors give the row being written (1 for the first data row after
+    /// the header).
+    pub fn row_number(&self) -> u64 {
+        self.rows
+    }
+
     /// Flushes the underlying writer.
     pub fn flush(&mut self) -> Result<()> {
         self.out.flush().map_err(|e| Error::io("writing output", e))

@@ -2,11 +2,23 @@
 
 use std::io::Write;
 use std::path::PathBuf;
-use std::process::{Command, Stdio};
+use std::process::{Command, Output, Stdio};
 
 /// Runs `bin` with `args` and `input` on its stdin; returns its stdout, failing the
 /// test with its stderr when it does not succeed.
 pub fn run(bin: &str, args: &[&str], input: Option<&[u8]>) -> Vec<u8> {
+    let out = output(bin, args, input.unwrap_or_default());
+    assert!(
+        out.status.success(),
+        "{bin} {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+/// Runs `bin` with `args` and `input` on its stdin (written from a thread, so a tool
+/// that writes before it has read everything cannot block); returns what it did.
+pub fn output(bin: impl AsRef<std::ffi::OsStr>, args: &[&str], input: &[u8]) -> Output {
     let mut child = Command::new(bin)
         .args(args)
         .stdin(Stdio::piped())
@@ -15,16 +27,11 @@ pub fn run(bin: &str, args: &[&str], input: Option<&[u8]>) -> Vec<u8> {
         .spawn()
         .unwrap();
     let mut stdin = child.stdin.take().unwrap();
-    let data = input.unwrap_or_default().to_vec();
+    let data = input.to_vec();
     let writer = std::thread::spawn(move || stdin.write_all(&data));
     let out = child.wait_with_output().unwrap();
     let _ = writer.join();
-    assert!(
-        out.status.success(),
-        "{bin} {args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out.stdout
+    out
 }
 
 /// A file of the real recordings in `../shared/data`, or `None` (with a message) when

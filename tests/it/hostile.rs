@@ -14,19 +14,7 @@ fn bin(name: &str) -> PathBuf {
 }
 
 fn run(name: &str, args: &[&str], stdin: &[u8]) -> Output {
-    let mut child = Command::new(bin(name))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut input = child.stdin.take().unwrap();
-    let data = stdin.to_vec();
-    let writer = std::thread::spawn(move || input.write_all(&data));
-    let out = child.wait_with_output().unwrap();
-    let _ = writer.join();
-    out
+    crate::common::output(bin(name), args, stdin)
 }
 
 fn stderr(o: &Output) -> String {
@@ -350,7 +338,8 @@ fn a_byte_order_mark_and_cr_only_line_ends_are_read_by_every_reader() {
 
 #[test]
 fn a_huge_header_gives_a_short_error() {
-    let mut header: Vec<u8> = (0..200_000)
+    // Many names: the error lists some and counts the rest.
+    let mut header: Vec<u8> = (0..100_000)
         .flat_map(|k| format!("c{k},").into_bytes())
         .collect();
     header.extend_from_slice(b"x\n1\n");
@@ -358,4 +347,238 @@ fn a_huge_header_gives_a_short_error() {
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o).len());
     assert!(stderr(&o).len() < 2000, "a {} byte error", stderr(&o).len());
     assert!(stderr(&o).contains("more"), "{}", stderr(&o));
+    // One line longer than any header: refused before it is all read, by every reader.
+    let mut long = vec![b'a'; 3 << 20];
+    long.extend_from_slice(b",t\n1,2\n");
+    for tool in ["imu-noise", "imu-est", "imu-capture"] {
+        let args: &[&str] = if tool == "imu-est" {
+            &["--model", "quad"]
+        } else {
+            &[]
+        };
+        let o = run(tool, args, &long);
+        assert_eq!(o.status.code(), Some(1), "{tool}: {}", stderr(&o));
+        assert!(
+            stderr(&o).len() < 400,
+            "{tool}: a {} byte error",
+            stderr(&o).len()
+        );
+    }
+}
+
+#[test]
+fn comments_before_the_header_are_skipped_however_long_and_however_lines_end() {
+    let table = run(
+        "imu-sim",
+        &["--sensor", "ideal", "static", "--duration", "2"],
+        b"",
+    )
+    .stdout;
+    // 200 KB of comments: more than a read buffer, so format detection must read on.
+    let mut commented: Vec<u8> = (0..2000)
+        .flat_map(|k| format!("# comment line {k:05} {}\n", "x".repeat(80)).into_bytes())
+        .collect();
+    commented.extend_from_slice(&table);
+    let o = run("imu-capture", &["-q"], &commented);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(o.stdout, run("imu-capture", &["-q"], &table).stdout);
+    // A comment, then the table, every line ended by a CR alone.
+    let mut cr = b"# logger v2\r".to_vec();
+    cr.extend(table.iter().map(|&b| if b == b'\n' { b'\r' } else { b }));
+    let expected = run("imu-noise", &[], &table).stdout;
+    let o = run("imu-noise", &[], &cr);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(o.stdout, expected);
+    let o = run("imu-est", &["--model", "quad", "-n", "5"], &cr);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        o.stdout,
+        run("imu-est", &["--model", "quad", "-n", "5"], &table).stdout
+    );
+}
+
+/// A calibration fitted on an ideal multi-position session, as JSON.
+fn calibration() -> serde_json::Value {
+    let session = run("imu-sim", &["multipos", "--seed", "3"], b"").stdout;
+    let o = run("imu-calib", &["fit"], &session);
+    assert!(o.status.success(), "{}", stderr(&o));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+#[test]
+fn a_calibration_that_cannot_be_applied_is_refused() {
+    let dir = scratch("calib");
+    let good = calibration();
+    let table = run("imu-sim", &["static", "--duration", "1"], b"").stdout;
+    let with = |edit: &dyn Fn(&mut serde_json::Value), name: &str| {
+        let mut c = good.clone();
+        edit(&mut c);
+        let p = dir.join(name);
+        std::fs::write(&p, serde_json::to_vec(&c).unwrap()).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let singular = with(
+        &|c| c["accel"]["S"] = serde_json::json!([[1, 0, 0], [0, 1, 0], [0, 0, 0]]),
+        "s.json",
+    );
+    refused(
+        &run("imu-calib", &["apply", &singular], &table),
+        "accel S is singular",
+    );
+    let no_gravity = with(&|c| c["g"] = serde_json::json!(0), "g.json");
+    refused(
+        &run("imu-calib", &["apply", &no_gravity], &table),
+        "gravity must be a positive",
+    );
+    let model = with(
+        &|c| c["gyro"]["model"] = serde_json::json!("bogus"),
+        "m.json",
+    );
+    refused(
+        &run("imu-calib", &["apply", &model], &table),
+        "unknown variant `bogus`",
+    );
+    // A table with part of a triad: correcting the rest of it would be wrong.
+    let fine = with(&|_| {}, "ok.json");
+    let text = String::from_utf8(table.clone()).unwrap();
+    let no_ax: String = text
+        .lines()
+        .map(|l| {
+            l.splitn(3, ',')
+                .enumerate()
+                .filter(|(i, _)| *i != 1)
+                .map(|(_, f)| f)
+                .collect::<Vec<_>>()
+                .join(",")
+                + "\n"
+        })
+        .collect();
+    refused(
+        &run("imu-calib", &["apply", &fine], no_ax.as_bytes()),
+        "but not ax",
+    );
+    // Positions of zeros are not orientations: no calibration of condition number 0.
+    let zeros = dir.join("zeros.csv");
+    std::fs::write(&zeros, format!("ax,ay,az\n{}", "0,0,0\n".repeat(12))).unwrap();
+    refused(
+        &run(
+            "imu-calib",
+            &["fit", "--positions", zeros.to_str().unwrap()],
+            b"",
+        ),
+        "reads gravity, not zero",
+    );
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn a_noise_report_with_impossible_levels_is_refused() {
+    let dir = scratch("noise");
+    let table = run("imu-sim", &["static", "--duration", "3"], b"").stdout;
+    let report: serde_json::Value =
+        serde_json::from_slice(&run("imu-noise", &[], &table).stdout).unwrap();
+    let with = |edit: &dyn Fn(&mut serde_json::Value), name: &str| {
+        let mut r = report.clone();
+        edit(&mut r);
+        let p = dir.join(name);
+        std::fs::write(&p, serde_json::to_vec(&r).unwrap()).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let negative = with(
+        &|r| r["columns"]["gx"]["white_density_psd"] = serde_json::json!(-1e-3),
+        "neg.json",
+    );
+    let text = with(
+        &|r| r["columns"]["gx"]["white_density_psd"] = serde_json::json!("1e-3"),
+        "str.json",
+    );
+    let zero = with(
+        &|r| {
+            for c in r["columns"].as_object_mut().unwrap().values_mut() {
+                c["white_density_psd"] = serde_json::json!(0.0);
+                c["std"] = serde_json::json!(0.0);
+            }
+        },
+        "zero.json",
+    );
+    for (file, says) in [
+        (&negative, "a noise level is a finite number ≥ 0"),
+        (&text, "expected f64"),
+        (&zero, "no column has a noise level above zero"),
+    ] {
+        for (tool, args) in [
+            ("imu-est", vec!["--model", "rts", "--noise", file.as_str()]),
+            ("imu-detect", vec!["--noise", file.as_str()]),
+            ("imu-integrate", vec!["--noise", file.as_str()]),
+        ] {
+            refused(&run(tool, &args, &table), says);
+        }
+        refused(
+            &run(
+                "imu-design",
+                &["--noise", file, "--target-pos", "0.1", "--horizon", "10"],
+                b"",
+            ),
+            says,
+        );
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn output_onto_a_side_input_is_refused() {
+    let dir = scratch("side");
+    let table = run("imu-sim", &["static", "--duration", "3"], b"").stdout;
+    let noise = dir.join("noise.json");
+    std::fs::write(&noise, run("imu-noise", &[], &table).stdout).unwrap();
+    let before = std::fs::read(&noise).unwrap();
+    let n = noise.to_str().unwrap();
+    for (tool, args) in [
+        ("imu-est", vec!["--model", "rts", "--noise", n, "-o", n]),
+        ("imu-detect", vec!["--noise", n, "-o", n]),
+        ("imu-integrate", vec!["--noise", n, "-o", n]),
+    ] {
+        let o = run(tool, &args, &table);
+        assert_eq!(o.status.code(), Some(2), "{tool}: {}", stderr(&o));
+        assert!(stderr(&o).contains("is also an input"), "{}", stderr(&o));
+        assert_eq!(std::fs::read(&noise).unwrap(), before, "{tool} replaced it");
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn an_array_with_every_sensor_saturated_stops_at_the_row() {
+    let table = run(
+        "imu-sim",
+        &[
+            "array",
+            "--geometry",
+            "grid4x4x2",
+            "static",
+            "--duration",
+            "2",
+        ],
+        b"",
+    )
+    .stdout;
+    let text = String::from_utf8(table).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let header: Vec<String> = lines[0].split(',').map(String::from).collect();
+    for line in &mut lines[300..303] {
+        let mut f: Vec<String> = line.split(',').map(String::from).collect();
+        for (i, name) in header.iter().enumerate() {
+            if name.starts_with("az.") {
+                f[i] = "19.6".into();
+            }
+        }
+        *line = f.join(",");
+    }
+    let input = lines.join("\n") + "\n";
+    let o = run(
+        "imu-fuse",
+        &["--geometry", "grid4x4x2", "--full-scale-a", "19.6"],
+        input.as_bytes(),
+    );
+    refused(&o, "output row 300: every gyroscope or every accelerometer");
+    assert_eq!(o.stdout.iter().filter(|&&b| b == b'\n').count(), 300);
 }

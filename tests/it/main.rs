@@ -12,6 +12,7 @@ mod integrate;
 mod live_capture;
 mod network;
 mod noise;
+mod properties;
 mod real_data;
 mod repl;
 mod rest;

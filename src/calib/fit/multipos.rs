@@ -33,6 +33,30 @@ pub struct AccelFit {
     pub rms_after: f64,
 }
 
+/// Refuses a position that cannot be a static reading of gravity: not finite, or a
+/// magnitude below a thousandth of the positions' median (free fall, or a row of zeros).
+fn check_magnitudes(v: &[[f64; 3]]) -> Result<()> {
+    let norms: Vec<f64> = v.iter().map(|p| Vector3::from(*p).norm()).collect();
+    if let Some(k) = norms.iter().position(|n| !n.is_finite()) {
+        return Err(crate::error::Error::input(format!(
+            "position {} is not finite",
+            k + 1
+        )));
+    }
+    let mut sorted = norms.clone();
+    sorted.sort_by(f64::total_cmp);
+    let median = sorted[sorted.len() / 2];
+    if let Some(k) = norms.iter().position(|&n| n <= median * 1e-3) {
+        return Err(crate::error::Error::input(format!(
+            "position {} has magnitude {:.3e} where the median is {median:.3e}: a static \
+             orientation reads gravity, not zero",
+            k + 1,
+            norms[k]
+        )));
+    }
+    Ok(())
+}
+
 /// Fits the accelerometer to averaged positions `v` (input units), weighted by
 /// `weights` (samples per position) when given.
 pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> Result<AccelFit> {
@@ -47,6 +71,7 @@ pub fn fit_accel(v: &[[f64; 3]], weights: Option<&[f64]>, opts: &FitOptions) -> 
         }
         .into());
     }
+    check_magnitudes(v)?;
     let problem = Positions {
         v,
         g: opts.g,

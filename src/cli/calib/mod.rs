@@ -215,6 +215,30 @@ fn run_apply(a: &ApplyArgs, input: &mut dyn Read, output: &mut dyn Write) -> Res
             .map(|n| r.column(n))
             .collect::<Option<Vec<usize>>>()
     };
+    for (triad, model, what) in [
+        (&cols[..3], &calib.accel.model, "accelerometer"),
+        (&cols[3..], &calib.gyro.model, "gyroscope"),
+    ] {
+        let (missing, present): (Vec<&String>, Vec<&String>) =
+            triad.iter().partition(|n| r.column(n).is_none());
+        let join = |v: &[&String]| v.iter().map(|n| n.as_str()).collect::<Vec<_>>().join(",");
+        if missing.len() == 1 || missing.len() == 2 {
+            return Err(Error::input(format!(
+                "the input has part of the {what} ({}) but not {}: a triad is corrected whole",
+                join(&present),
+                join(&missing)
+            )));
+        }
+        if missing.len() == 3 && *model != TriadModel::None {
+            crate::cli::warn(
+                "imu-calib",
+                &format!(
+                    "the input has no {}: its {what} correction is not applied",
+                    triad.join(",")
+                ),
+            );
+        }
+    }
     let accel = find(&cols[..3]);
     let gyro = find(&cols[3..]).filter(|_| calib.gyro.model != TriadModel::None);
     if accel.is_none() && gyro.is_none() {

@@ -1,6 +1,6 @@
 //! `imu-capture`: foreign logs, CSVs and live serial streams into the canonical table.
 
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{BufReader, Read, Write};
 use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
@@ -156,7 +156,7 @@ pub struct Args {
     pub duration: Option<f64>,
 }
 
-crate::cli::io_tool!(Args, NAME);
+crate::cli::io_tool!(Args, NAME, |a| [a.join.as_deref()]);
 
 /// Runs `imu-capture` on `input` (ignored with `--port`), writing the canonical table to `output`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
@@ -164,16 +164,24 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     if let Some(port) = &args.port {
         return capture_live(args, spec, port, output);
     }
-    let mut input = BufReader::with_capacity(1 << 16, input);
-    let format = match args.format {
-        Format::Auto => detect_format(args, &mut input)?,
-        f => f,
+    let (format, head) = match args.format {
+        Format::Auto => detect_format(args, input)?,
+        f => (f, Vec::new()),
     };
+    // The bytes the detection read come first again, then the rest of the input.
+    let mut joined = std::io::Cursor::new(head).chain(input);
+    let mut input = BufReader::with_capacity(1 << 16, &mut joined as &mut dyn Read);
     match format {
         Format::Arduino7 => capture_arduino(args, &mut input, output),
         _ => capture_table(args, spec, format, &mut input, output),
     }
 }
+
+/// The most bytes of blank and `#` comment lines read before the first meaningful line.
+const MAX_PREAMBLE: usize = 16 << 20;
+
+/// Characters of a line quoted in an error.
+const QUOTED_CHARS: usize = 120;
 
 /// Checks the flags and turns the CSV options into a mapping spec.
 fn validate(args: &Args) -> Result<MappingSpec> {
@@ -227,32 +235,58 @@ fn validate(args: &Args) -> Result<MappingSpec> {
     })
 }
 
-/// Looks at the first meaningful line without consuming it.
-fn detect_format(args: &Args, input: &mut BufReader<&mut dyn Read>) -> Result<Format> {
+/// The format told by the first meaningful line, and every byte read to find it.
+fn detect_format(args: &Args, input: &mut dyn Read) -> Result<(Format, Vec<u8>)> {
     if args.columns.is_some() || args.map.is_some() {
-        return Ok(Format::Csv);
+        return Ok((Format::Csv, Vec::new()));
     }
-    // Inside the buffer only: the reader keeps every byte for the real parse.
-    let buf = input
-        .fill_buf()
-        .map_err(|e| Error::io("reading input", e))?;
-    let first = sniff::first_line(buf);
+    let mut head = Vec::new();
+    let mut chunk = [0u8; 1 << 16];
+    while !sniff::has_first_line(&head) {
+        if head.len() > MAX_PREAMBLE {
+            return Err(Error::input(format!(
+                "no header or data line in the first {} MiB (only blank or # lines, or one \
+                 line longer than that): give --format",
+                MAX_PREAMBLE >> 20
+            )));
+        }
+        let n = loop {
+            match input.read(&mut chunk) {
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                r => break r.map_err(|e| Error::io("reading input", e))?,
+            }
+        };
+        if n == 0 {
+            break;
+        }
+        head.extend_from_slice(&chunk[..n]);
+    }
+    let first = sniff::first_line(&head);
     if first.is_empty() {
         return Err(Error::input(
             "empty input: expected an Arduino log or a CSV table",
         ));
     }
-    match sniff::sniff(first) {
-        Some(Sniffed::Arduino7) => Ok(Format::Arduino7),
-        Some(Sniffed::Csv) => Ok(Format::Csv),
-        Some(Sniffed::Xio) => Ok(Format::Xio),
-        Some(Sniffed::Euroc) => Ok(Format::Euroc),
-        None => Err(Error::input(format!(
-            "cannot tell the input format from its first line {:?}: give --format \
-             (arduino7, csv with --map, xio, euroc)",
-            String::from_utf8_lossy(first).trim_end()
-        ))),
-    }
+    let format = match sniff::sniff(first) {
+        Some(Sniffed::Arduino7) => Format::Arduino7,
+        Some(Sniffed::Csv) => Format::Csv,
+        Some(Sniffed::Xio) => Format::Xio,
+        Some(Sniffed::Euroc) => Format::Euroc,
+        None => {
+            let text = String::from_utf8_lossy(first);
+            let quoted: String = text.trim_end().chars().take(QUOTED_CHARS).collect();
+            let more = if text.chars().count() > QUOTED_CHARS {
+                "…"
+            } else {
+                ""
+            };
+            return Err(Error::input(format!(
+                "cannot tell the input format from its first line {quoted:?}{more}: give \
+                 --format (arduino7, csv with --map, xio, euroc)"
+            )));
+        }
+    };
+    Ok((format, head))
 }
 
 /// What became of the duplicated time stamps, for the summary.
@@ -309,6 +343,7 @@ fn capture_table(
     let mut writer = TableWriter::new(output, args.precision);
     writer.header(&mapping.names())?;
     let mut conv = Converter::new(mapping).dedup(args.dedup);
+    let mut stopped = false;
     while main.read()? {
         let step = match conv.convert(&main, join.as_mut())? {
             RowOutcome::Dropped => continue,
@@ -346,7 +381,27 @@ fn capture_table(
         }
         writer.end_row()?;
         if args.samples.is_some_and(|n| conv.timing().samples() >= n) {
+            stopped = true;
             break;
+        }
+    }
+    if let (Some(j), Some(path), false) = (join.as_mut(), &args.join, stopped) {
+        let first = j.line() + 1;
+        let mut extra = 0usize;
+        while j.read()? {
+            extra += 1;
+        }
+        if extra > 0 {
+            warn(
+                NAME,
+                &format!(
+                    "{}: {extra} {} from line {first} on {} no row of the input to join and {} left out",
+                    path.display(),
+                    if extra == 1 { "row" } else { "rows" },
+                    if extra == 1 { "has" } else { "have" },
+                    if extra == 1 { "is" } else { "are" },
+                ),
+            );
         }
     }
     if !args.quiet {

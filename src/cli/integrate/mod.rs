@@ -134,7 +134,7 @@ pub struct Args {
     pub precision: Option<usize>,
 }
 
-crate::cli::io_tool!(Args, NAME);
+crate::cli::io_tool!(Args, NAME, |a| [a.noise.noise.as_deref()]);
 
 /// The checked configuration, from the flags alone.
 struct Plan {

@@ -94,34 +94,41 @@ pub fn pipeline(line: &str) -> Result<Pipeline> {
     })
 }
 
-/// The values of a `sweep` range `A..B` or `A..B:STEP` (inclusive, STEP default 1).
-pub fn range(token: &str) -> Option<Vec<String>> {
+/// Most values a `sweep` range may have.
+pub const MAX_RANGE_VALUES: usize = 10_000;
+
+/// The values of a `sweep` range `A..B` or `A..B:STEP` (inclusive, STEP default 1):
+/// `None` when `token` is not a range, an error when it is one that gives no values
+/// or too many.
+pub fn range(token: &str) -> Option<Result<Vec<String>, String>> {
     let (span, step) = match token.split_once(':') {
         Some((s, st)) => (s, st.parse::<f64>().ok()?),
         None => (token, 1.0),
     };
     let (a, b) = span.split_once("..")?;
     let (a, b) = (a.parse::<f64>().ok()?, b.parse::<f64>().ok()?);
-    if !(step > 0.0 && a.is_finite() && b.is_finite() && a <= b) {
-        return None;
+    if !(step > 0.0 && step.is_finite() && a.is_finite() && b.is_finite() && a <= b) {
+        return Some(Err(format!(
+            "range {token}: needs A ≤ B and a positive STEP"
+        )));
+    }
+    let count = ((b - a) / step + 1e-9).floor() + 1.0;
+    if count > MAX_RANGE_VALUES as f64 {
+        return Some(Err(format!(
+            "range {token} has {count:.0} values, more than {MAX_RANGE_VALUES}"
+        )));
     }
     let integers = [a, b, step].iter().all(|v| v.fract() == 0.0);
-    let count = ((b - a) / step + 1e-9).floor() as usize + 1;
-    if count > 10_000 {
-        return None;
-    }
-    Some(
-        (0..count)
-            .map(|k| {
-                let v = a + k as f64 * step;
-                if integers {
-                    format!("{}", v as i64)
-                } else {
-                    format!("{v}")
-                }
-            })
-            .collect(),
-    )
+    Some(Ok((0..count as usize)
+        .map(|k| {
+            let v = a + k as f64 * step;
+            if integers {
+                format!("{}", v as i64)
+            } else {
+                format!("{v}")
+            }
+        })
+        .collect()))
 }
 
 #[cfg(test)]
@@ -145,9 +152,11 @@ mod tests {
 
     #[test]
     fn ranges() {
-        assert_eq!(range("2..12:5").unwrap(), ["2", "7", "12"]);
-        assert_eq!(range("1..3").unwrap(), ["1", "2", "3"]);
-        assert_eq!(range("0.1..0.3:0.1").unwrap().len(), 3);
-        assert!(range("5..1").is_none() && range("quad").is_none());
+        assert_eq!(range("2..12:5").unwrap().unwrap(), ["2", "7", "12"]);
+        assert_eq!(range("1..3").unwrap().unwrap(), ["1", "2", "3"]);
+        assert_eq!(range("0.1..0.3:0.1").unwrap().unwrap().len(), 3);
+        assert!(range("5..1").unwrap().is_err() && range("quad").is_none());
+        let e = range("1..2:1e-300").unwrap().unwrap_err();
+        assert!(e.contains("more than 10000"), "{e}");
     }
 }

@@ -346,9 +346,9 @@ impl Session {
             .iter()
             .enumerate()
             .flat_map(|(s, st)| st.iter().enumerate().map(move |(k, w)| (s, k, w)))
-            .filter_map(|(s, k, w)| line::range(w).map(|v| ((s, k), v)))
-            .map(|((s, k), v)| (s * 1000 + k, v))
-            .collect();
+            .filter_map(|(s, k, w)| line::range(w).map(|v| (s * 1000 + k, v)))
+            .map(|(at, v)| v.map(|v| (at, v)).map_err(Error::usage))
+            .collect::<Result<_>>()?;
         let [(at, values)] = &ranged[..] else {
             return Err(Error::usage("sweep needs exactly one A..B[:STEP] argument"));
         };
