@@ -8,6 +8,7 @@
 
 #![warn(missing_docs)]
 
+pub mod attitude;
 pub mod calib;
 pub mod capture;
 #[cfg(feature = "cli")]

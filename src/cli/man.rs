@@ -12,6 +12,7 @@ pub fn commands() -> Vec<clap::Command> {
         super::svg::Args::command(),
         super::est::Args::command(),
         super::detect::Args::command(),
+        super::attitude::Args::command(),
         super::integrate::Args::command(),
         super::eval::Args::command(),
         super::fuse::Args::command(),

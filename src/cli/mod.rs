@@ -4,6 +4,7 @@
 //! `run(args, input, output)` over readers and writers; the binaries in `src/bin/`
 //! only call [`main`]. The REPL and the man-page generator use the same `Args`.
 
+pub mod attitude;
 pub mod calib;
 pub mod capture;
 pub mod design;

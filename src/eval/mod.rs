@@ -1,5 +1,7 @@
 //! Trajectory comparison against ground truth.
 
+pub mod attitude;
+
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 

@@ -143,8 +143,30 @@ fn split_fields<'a>(
 }
 
 /// Parses every data line of `input` (positioned after the header) by `plan`; returns
-/// one vector per output slot. This thread reads; two workers parse; one joins.
+/// one vector per output slot. An input of one block is parsed on this thread; a
+/// longer one is read here, parsed by two workers and joined by a third thread.
 pub fn load_columns(input: &mut dyn Read, plan: &Plan) -> Result<Vec<Vec<f64>>> {
+    let mut head = Vec::new();
+    input
+        .take(BLOCK as u64)
+        .read_to_end(&mut head)
+        .map_err(|e| Error::io("reading input", e))?;
+    if head.len() < BLOCK {
+        if head.last().is_some_and(|&b| b != b'\n') {
+            head.push(b'\n');
+        }
+        let piece = parse_block(&head, plan);
+        return match piece.error {
+            Some(e) => Err(shift_line(e, plan.header_line)),
+            None => Ok(piece.columns),
+        };
+    }
+    let mut rest = std::io::Cursor::new(head).chain(input);
+    load_blocks(&mut rest, plan)
+}
+
+/// [`load_columns`] on threads.
+fn load_blocks(input: &mut dyn Read, plan: &Plan) -> Result<Vec<Vec<f64>>> {
     let (job_tx, job_rx) = mpsc::sync_channel::<Job>(4);
     let job_rx = Arc::new(Mutex::new(job_rx));
     let (piece_tx, piece_rx) = mpsc::channel::<(usize, Piece)>();

@@ -2,6 +2,7 @@
 
 mod common;
 
+mod attitude;
 mod calib;
 mod cli;
 mod detect;

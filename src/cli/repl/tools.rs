@@ -64,6 +64,7 @@ pub fn all() -> Vec<Entry> {
         entry!("svg", svg),
         entry!("est", est),
         entry!("detect", detect),
+        entry!("attitude", attitude),
         entry!("integrate", integrate),
         entry!("eval", eval),
         entry!("fuse", fuse),

@@ -1,0 +1,493 @@
+//! A filter of the VQF class (Laidig & Seel, "VQF: Highly accurate IMU orientation
+//! estimation with bias estimation and magnetic disturbance rejection", Information
+//! Fusion 91, 2023; section numbers below are the paper's).
+//!
+//! The attitude is split in three (3.1): a strapdown quaternion q_g from the gyroscope
+//! alone (sensor → an almost-inertial frame I), an inclination correction q_a (I → a 6D
+//! earth frame E_i, z up) and a heading offset δ about z (E_i → E, from the
+//! magnetometer). The accelerometer is rotated into I and low-passed there
+//! (second-order Butterworth, τ_acc): in an almost-inertial frame the mean of the
+//! specific force is gravity even while the sensor moves, so a low-pass removes the
+//! motion and not the attitude. Each sample, q_a turns the filtered vertical onto z in
+//! one step. The gyro bias is a Kalman filter (3.3): at rest (3.2; gyro and
+//! accelerometer within thresholds of their low-passed values for `rest_min_t`) the
+//! measurement is the low-passed rate; in motion it is the inclination correction
+//! rate, which a bias would have caused, with the vertical axis weakly observed. The
+//! magnetometer (3.4) corrects δ by a first-order filter (τ_mag) while its norm and dip
+//! agree with the accepted reference; a disturbed field is rejected (for at most
+//! `mag_max_rejection_time`), and a new field held long enough while turning is
+//! accepted as the reference.
+
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector2, Vector3};
+
+use super::lowpass::{LowPass, first_order_gain};
+
+/// The filter's settings; the defaults are the paper's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VqfParams {
+    /// Time constant of the accelerometer low-pass in the almost-inertial frame, s.
+    pub tau_acc: f64,
+    /// Time constant of the magnetometer heading correction, s.
+    pub tau_mag: f64,
+    /// Estimate the gyro bias during motion.
+    pub motion_bias: bool,
+    /// Detect rests and estimate the gyro bias during them.
+    pub rest_bias: bool,
+    /// Detect and reject magnetic disturbances.
+    pub mag_rejection: bool,
+    /// Initial bias uncertainty, °/s.
+    pub bias_sigma_init: f64,
+    /// Time in which the bias uncertainty grows from 0 to 0.1 °/s, s.
+    pub bias_forgetting_time: f64,
+    /// Largest bias and bias disagreement taken, °/s.
+    pub bias_clip: f64,
+    /// Uncertainty of the motion bias measurement, °/s.
+    pub bias_sigma_motion: f64,
+    /// How much less the vertical bias is observed in motion (a factor on its weight).
+    pub bias_vertical_forgetting: f64,
+    /// Uncertainty of the rest bias measurement, °/s.
+    pub bias_sigma_rest: f64,
+    /// Shortest rest, s.
+    pub rest_min_t: f64,
+    /// Time constant of the rest detection low-pass, s.
+    pub rest_filter_tau: f64,
+    /// Rest threshold on the rate's deviation from its low-pass, °/s.
+    pub rest_th_gyr: f64,
+    /// Rest threshold on the specific force's deviation from its low-pass, m/s².
+    pub rest_th_acc: f64,
+    /// Time constant of the current field's norm and dip low-pass, s.
+    pub mag_current_tau: f64,
+    /// Time constant of the reference field's update, s.
+    pub mag_ref_tau: f64,
+    /// Relative norm difference beyond which the field is disturbed.
+    pub mag_norm_th: f64,
+    /// Dip difference beyond which the field is disturbed, degrees.
+    pub mag_dip_th: f64,
+    /// Time a new field must be held while turning to be accepted, s.
+    pub mag_new_time: f64,
+    /// The same for the first field, s.
+    pub mag_new_first_time: f64,
+    /// Rate that counts as turning for the new-field test, °/s.
+    pub mag_new_min_gyr: f64,
+    /// Undisturbed time after which the field is used again, s.
+    pub mag_min_undisturbed_time: f64,
+    /// Longest full rejection of a disturbed field, s.
+    pub mag_max_rejection_time: f64,
+    /// Gain divisor after the longest rejection.
+    pub mag_rejection_factor: f64,
+    /// The gyro's samples are instantaneous rates (a simulator's), integrated by the
+    /// trapezoid with the coning term, instead of each being the mean rate over the
+    /// interval it ends (a real sensor's after its digital low-pass; the paper's).
+    pub instant_rates: bool,
+}
+
+impl Default for VqfParams {
+    fn default() -> VqfParams {
+        VqfParams {
+            tau_acc: 3.0,
+            tau_mag: 9.0,
+            motion_bias: true,
+            rest_bias: true,
+            mag_rejection: true,
+            bias_sigma_init: 0.5,
+            bias_forgetting_time: 100.0,
+            bias_clip: 2.0,
+            bias_sigma_motion: 0.1,
+            bias_vertical_forgetting: 0.0001,
+            bias_sigma_rest: 0.03,
+            rest_min_t: 1.5,
+            rest_filter_tau: 0.5,
+            rest_th_gyr: 2.0,
+            rest_th_acc: 0.5,
+            mag_current_tau: 0.05,
+            mag_ref_tau: 20.0,
+            mag_norm_th: 0.1,
+            mag_dip_th: 10.0,
+            mag_new_time: 20.0,
+            mag_new_first_time: 5.0,
+            mag_new_min_gyr: 20.0,
+            mag_min_undisturbed_time: 0.5,
+            mag_max_rejection_time: 60.0,
+            mag_rejection_factor: 2.0,
+            instant_rates: false,
+        }
+    }
+}
+
+/// Bias variances are kept in (0.01 °/s)², the paper's scaling.
+const BIAS_SCALE: f64 = 100.0;
+
+/// The magnetometer's state (3.4).
+#[derive(Debug, Clone)]
+struct MagState {
+    k_init: f64,
+    disturbed: bool,
+    ref_norm: f64,
+    ref_dip: f64,
+    undisturbed_t: f64,
+    reject_t: f64,
+    candidate_norm: f64,
+    candidate_dip: f64,
+    candidate_t: f64,
+    norm_dip_lp: LowPass<2>,
+}
+
+/// The filter.
+#[derive(Debug, Clone)]
+pub struct Vqf {
+    params: VqfParams,
+    ts: f64,
+    q_gyr: UnitQuaternion<f64>,
+    q_acc: UnitQuaternion<f64>,
+    last_gyr: Option<Vector3<f64>>,
+    delta: f64,
+    acc_lp: LowPass<3>,
+    rest: bool,
+    rest_t: f64,
+    rest_gyr_lp: LowPass<3>,
+    rest_acc_lp: LowPass<3>,
+    bias: Vector3<f64>,
+    bias_p: Matrix3<f64>,
+    rot_lp: LowPass<9>,
+    bias_lp: LowPass<2>,
+    mag: MagState,
+    mag_seen: bool,
+    // Coefficients.
+    bias_p0: f64,
+    bias_v: f64,
+    bias_motion_w: f64,
+    bias_vertical_w: f64,
+    bias_rest_w: f64,
+    k_mag: f64,
+    k_mag_ref: f64,
+}
+
+impl Vqf {
+    /// A filter for samples every `ts` s (the coefficients' interval), at rest
+    /// attitude `q0` (sensor → navigation; its heading is kept in 6D).
+    pub fn new(ts: f64, params: VqfParams, q0: UnitQuaternion<f64>) -> Vqf {
+        let p = params;
+        let bias_p0 = (p.bias_sigma_init * BIAS_SCALE).powi(2);
+        // The variance grows from 0 to (0.1 °/s)² in the forgetting time.
+        let bias_v = (0.1 * BIAS_SCALE).powi(2) * ts / p.bias_forgetting_time;
+        let p_motion = (p.bias_sigma_motion * BIAS_SCALE).powi(2);
+        let bias_motion_w = p_motion * p_motion / bias_v + p_motion;
+        let p_rest = (p.bias_sigma_rest * BIAS_SCALE).powi(2);
+        Vqf {
+            params,
+            ts,
+            q_gyr: q0,
+            q_acc: UnitQuaternion::identity(),
+            last_gyr: None,
+            delta: 0.0,
+            acc_lp: LowPass::new(p.tau_acc, ts),
+            rest: false,
+            rest_t: 0.0,
+            rest_gyr_lp: LowPass::new(p.rest_filter_tau, ts),
+            rest_acc_lp: LowPass::new(p.rest_filter_tau, ts),
+            bias: Vector3::zeros(),
+            bias_p: Matrix3::identity() * bias_p0,
+            rot_lp: LowPass::new(p.tau_acc, ts),
+            bias_lp: LowPass::new(p.tau_acc, ts),
+            mag: MagState {
+                k_init: 1.0,
+                disturbed: true,
+                ref_norm: 0.0,
+                ref_dip: 0.0,
+                undisturbed_t: 0.0,
+                reject_t: p.mag_max_rejection_time,
+                candidate_norm: -1.0,
+                candidate_dip: 0.0,
+                candidate_t: 0.0,
+                norm_dip_lp: LowPass::new(p.mag_current_tau.max(1e-9), ts),
+            },
+            mag_seen: false,
+            bias_p0,
+            bias_v,
+            bias_motion_w,
+            bias_vertical_w: bias_motion_w / p.bias_vertical_forgetting.max(1e-10),
+            bias_rest_w: p_rest * p_rest / bias_v + p_rest,
+            k_mag: first_order_gain(p.tau_mag, ts),
+            k_mag_ref: first_order_gain(p.mag_ref_tau, ts),
+        }
+    }
+
+    /// Takes one sample: rate `gyr` (rad/s) over the `dt` s since the last sample,
+    /// specific force `acc` (m/s²), and the magnetic field `mag` (any unit) for 9D.
+    pub fn update(
+        &mut self,
+        dt: f64,
+        gyr: &Vector3<f64>,
+        acc: &Vector3<f64>,
+        mag: Option<&Vector3<f64>>,
+    ) {
+        self.update_gyr(dt, gyr);
+        self.update_acc(acc);
+        if let Some(m) = mag {
+            self.mag_seen = true;
+            self.update_mag(m);
+        }
+    }
+
+    fn update_gyr(&mut self, dt: f64, gyr: &Vector3<f64>) {
+        let p = &self.params;
+        if p.rest_bias || p.mag_rejection {
+            let lp = Vector3::from(self.rest_gyr_lp.step((*gyr).into()));
+            let clip = p.bias_clip.to_radians();
+            if (gyr - lp).norm_squared() >= p.rest_th_gyr.to_radians().powi(2) || lp.amax() > clip {
+                self.rest_t = 0.0;
+                self.rest = false;
+            }
+        }
+        let w = gyr - self.bias;
+        let phi = if self.params.instant_rates {
+            // Both ends of the interval, with the coning term: exact to third order
+            // when the rate changes.
+            let prev = self.last_gyr.map_or(w, |g| g - self.bias);
+            prev * (0.5 * dt) + w * (0.5 * dt) + prev.cross(&w) * (dt * dt / 12.0)
+        } else {
+            // The paper's: the sample is the mean rate over the interval that it ends.
+            w * dt
+        };
+        self.last_gyr = Some(*gyr);
+        if phi.norm() > f64::EPSILON * dt {
+            self.q_gyr *= UnitQuaternion::from_scaled_axis(phi);
+            self.q_gyr.renormalize();
+        }
+    }
+
+    fn update_acc(&mut self, acc: &Vector3<f64>) {
+        if acc.iter().all(|&v| v == 0.0) {
+            return;
+        }
+        let ts = self.ts;
+        if self.params.rest_bias {
+            let lp = Vector3::from(self.rest_acc_lp.step((*acc).into()));
+            if (acc - lp).norm_squared() >= self.params.rest_th_acc.powi(2) {
+                self.rest_t = 0.0;
+                self.rest = false;
+            } else {
+                self.rest_t += ts;
+                if self.rest_t >= self.params.rest_min_t {
+                    self.rest = true;
+                }
+            }
+        }
+        // The specific force low-passed in the almost-inertial frame, then in E_i.
+        let inertial = self.q_gyr * acc;
+        let lp = Vector3::from(self.acc_lp.step(inertial.into()));
+        let up = (self.q_acc * lp).normalize();
+        // The smallest rotation taking `up` to z, applied in one step.
+        let qw = ((up.z + 1.0) / 2.0).sqrt();
+        let correction = if qw > 1e-6 {
+            Quaternion::new(qw, 0.5 * up.y / qw, -0.5 * up.x / qw, 0.0)
+        } else {
+            Quaternion::new(0.0, 1.0, 0.0, 0.0)
+        };
+        self.q_acc = UnitQuaternion::new_normalize(correction * self.q_acc.into_inner());
+        if self.params.motion_bias || self.params.rest_bias {
+            self.update_bias(&up);
+        }
+    }
+
+    /// The bias Kalman filter (3.3), after the inclination correction that used `up`.
+    fn update_bias(&mut self, up: &Vector3<f64>) {
+        let clip = self.params.bias_clip.to_radians();
+        let r6 = self.attitude_6d().to_rotation_matrix().into_inner();
+        let b = self.bias;
+        let rb = r6 * b;
+        let r_flat: [f64; 9] = std::array::from_fn(|k| r6[(k / 3, k % 3)]);
+        let r_lp = self.rot_lp.step(r_flat);
+        let r_lp = Matrix3::from_fn(|i, j| r_lp[3 * i + j]);
+        let b_lp = Vector2::from(self.bias_lp.step([rb.x, rb.y]));
+        let measurement = if self.rest && self.params.rest_bias {
+            let gyr_lp = Vector3::from(self.rest_gyr_lp.last());
+            Some((
+                gyr_lp - b,
+                Matrix3::identity(),
+                Vector3::repeat(self.bias_rest_w),
+            ))
+        } else if self.params.motion_bias {
+            // The correction rate a bias b would have caused, against what it did.
+            let rb_lp = r_lp * b;
+            let e = Vector3::new(
+                -up.y / self.ts + b_lp.x - rb_lp.x,
+                up.x / self.ts + b_lp.y - rb_lp.y,
+                -rb_lp.z,
+            );
+            Some((
+                e,
+                r_lp,
+                Vector3::new(self.bias_motion_w, self.bias_motion_w, self.bias_vertical_w),
+            ))
+        } else {
+            None
+        };
+        for i in 0..3 {
+            if self.bias_p[(i, i)] < self.bias_p0 {
+                self.bias_p[(i, i)] += self.bias_v;
+            }
+        }
+        if let Some((e, r, w)) = measurement {
+            let e = e.map(|v| v.clamp(-clip, clip));
+            let s = Matrix3::from_diagonal(&w) + r * self.bias_p * r.transpose();
+            let Some(s_inv) = s.try_inverse() else {
+                return;
+            };
+            let k = self.bias_p * r.transpose() * s_inv;
+            self.bias += k * e;
+            self.bias_p -= k * r * self.bias_p;
+            self.bias = self.bias.map(|v| v.clamp(-clip, clip));
+        }
+    }
+
+    fn update_mag(&mut self, mag: &Vector3<f64>) {
+        if mag.iter().all(|&v| v == 0.0) {
+            return;
+        }
+        let ts = self.ts;
+        let p = self.params;
+        let earth = self.attitude_6d() * mag;
+        let m = &mut self.mag;
+        if p.mag_rejection {
+            let norm = earth.norm();
+            let mut nd = [norm, -(earth.z / norm).asin()];
+            if p.mag_current_tau > 0.0 {
+                nd = m.norm_dip_lp.step(nd);
+            }
+            let dip_th = p.mag_dip_th.to_radians();
+            let near = |n: f64, d: f64| {
+                (nd[0] - n).abs() < p.mag_norm_th * n && (nd[1] - d).abs() < dip_th
+            };
+            if near(m.ref_norm, m.ref_dip) {
+                m.undisturbed_t += ts;
+                if m.undisturbed_t >= p.mag_min_undisturbed_time {
+                    m.disturbed = false;
+                    m.ref_norm += self.k_mag_ref * (nd[0] - m.ref_norm);
+                    m.ref_dip += self.k_mag_ref * (nd[1] - m.ref_dip);
+                }
+            } else {
+                m.undisturbed_t = 0.0;
+                m.disturbed = true;
+            }
+            // A new field, held while turning, becomes the reference.
+            if near(m.candidate_norm, m.candidate_dip) {
+                let turning = Vector3::from(self.rest_gyr_lp.last()).norm();
+                if turning >= p.mag_new_min_gyr.to_radians() {
+                    m.candidate_t += ts;
+                }
+                m.candidate_norm += self.k_mag_ref * (nd[0] - m.candidate_norm);
+                m.candidate_dip += self.k_mag_ref * (nd[1] - m.candidate_dip);
+                if m.disturbed
+                    && (m.candidate_t >= p.mag_new_time
+                        || (m.ref_norm == 0.0 && m.candidate_t >= p.mag_new_first_time))
+                {
+                    m.ref_norm = m.candidate_norm;
+                    m.ref_dip = m.candidate_dip;
+                    m.disturbed = false;
+                    m.undisturbed_t = p.mag_min_undisturbed_time;
+                }
+            } else {
+                m.candidate_t = 0.0;
+                m.candidate_norm = nd[0];
+                m.candidate_dip = nd[1];
+            }
+        }
+        // The heading that puts the field's horizontal part on +y (north, ENU).
+        let disagreement = wrap(earth.x.atan2(earth.y) - self.delta);
+        let mut k = self.k_mag;
+        if p.mag_rejection {
+            if m.disturbed {
+                if m.reject_t <= p.mag_max_rejection_time {
+                    m.reject_t += ts;
+                    k = 0.0;
+                } else {
+                    k /= p.mag_rejection_factor;
+                }
+            } else {
+                m.reject_t = (m.reject_t - p.mag_rejection_factor * ts).max(0.0);
+            }
+        }
+        // Converge fast at first: a gain of at least 1/N for the N-th sample.
+        if m.k_init != 0.0 {
+            k = k.max(m.k_init);
+            m.k_init /= m.k_init + 1.0;
+            if m.k_init * p.tau_mag < ts {
+                m.k_init = 0.0;
+            }
+        }
+        self.delta = wrap(self.delta + k * disagreement);
+    }
+
+    /// The attitude: 9D once a field has been taken, else 6D.
+    pub fn attitude(&self) -> UnitQuaternion<f64> {
+        if self.mag_seen {
+            self.attitude_9d()
+        } else {
+            self.attitude_6d()
+        }
+    }
+
+    /// The 6D attitude q_a ⊗ q_g, sensor → a z-up frame of arbitrary heading.
+    pub fn attitude_6d(&self) -> UnitQuaternion<f64> {
+        self.q_acc * self.q_gyr
+    }
+
+    /// The 9D attitude (heading from the magnetometer: x east, y north, z up).
+    pub fn attitude_9d(&self) -> UnitQuaternion<f64> {
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), self.delta) * self.attitude_6d()
+    }
+
+    /// The gyro bias estimate, rad/s.
+    pub fn bias(&self) -> Vector3<f64> {
+        self.bias
+    }
+
+    /// The bias estimate's σ in its worst direction (a Gershgorin bound on P's largest
+    /// eigenvalue, at most the initial σ), rad/s.
+    pub fn bias_sd(&self) -> f64 {
+        self.sd_of(&self.bias_p)
+    }
+
+    /// The bias covariance, ((0.01 °/s)²: the paper's scaling).
+    pub fn bias_covariance(&self) -> Matrix3<f64> {
+        self.bias_p
+    }
+
+    /// The bias σ of a covariance `p` in the scaling of [`bias_covariance`](Self::bias_covariance):
+    /// a Gershgorin bound on its largest eigenvalue, at most the initial σ, rad/s.
+    pub fn sd_of(&self, p: &Matrix3<f64>) -> f64 {
+        let worst = (0..3)
+            .map(|i| (0..3).map(|j| p[(i, j)].abs()).sum::<f64>())
+            .fold(0.0f64, f64::max)
+            .min(self.bias_p0);
+        (worst.sqrt() / BIAS_SCALE).to_radians()
+    }
+
+    /// The settings.
+    pub fn params(&self) -> &VqfParams {
+        &self.params
+    }
+
+    /// True while a rest is detected.
+    pub fn at_rest(&self) -> bool {
+        self.rest
+    }
+
+    /// True while the magnetic field is taken as disturbed.
+    pub fn mag_disturbed(&self) -> bool {
+        self.mag.disturbed
+    }
+}
+
+/// `a` in (−π, π].
+pub(crate) fn wrap(a: f64) -> f64 {
+    use std::f64::consts::PI;
+    if a > PI {
+        a - 2.0 * PI
+    } else if a < -PI {
+        a + 2.0 * PI
+    } else {
+        a
+    }
+}
