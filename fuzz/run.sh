@@ -2,7 +2,9 @@
 # Runs every fuzz target for SECONDS each (default 30) with libFuzzer through
 # `cargo fuzz` (nightly toolchain), seeded from the golden cases in tests/cmd.
 # Usage: fuzz/run.sh [SECONDS]. Exit 1 on the first crash, with its input kept
-# under fuzz/artifacts/<target>/.
+# under fuzz/artifacts/<target>/. SANITIZER=none builds without AddressSanitizer (the
+# code is safe Rust but for two libc calls; 3-5x the executions per second) and with
+# debug assertions, so an integer overflow is a crash too.
 set -euo pipefail
 cd "$(dirname "$0")"
 seconds="${1:-30}"
@@ -25,10 +27,13 @@ done
 printf ',start,end\nx_p,0,10\nx_a,10,20\ny_p,20,30\ny_a,30,40\nz_p,40,50\nz_a,50,60\nx_rot,60,70\ny_rot,70,80\nz_rot,80,90\n' \
   > corpus/documents/sections.csv
 
-cargo +nightly fuzz build --release
+sanitizer="${SANITIZER:-address}"
+flags=(--release -s "$sanitizer")
+[ "$sanitizer" = none ] && flags+=(-a)
+cargo +nightly fuzz build "${flags[@]}"
 for t in "${targets[@]}"; do
   echo "== $t: ${seconds} s"
-  cargo +nightly fuzz run --release "$t" "corpus/$t" -- \
+  cargo +nightly fuzz run "${flags[@]}" "$t" "corpus/$t" -- \
     -max_total_time="$seconds" -max_len=8192 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 2>&1 \
     | grep -E '^(stat::number_of_executed_units|stat::peak_rss_mb|==|SUMMARY|Done)' || true
   if [ -n "$(ls -A "artifacts/$t" 2>/dev/null)" ]; then

@@ -25,6 +25,13 @@ Examples:
 /// when both files have qw,qx,qy,qz. `--align` first moves the estimate by the best
 /// rotation about z and translation (Umeyama 1991, restricted to yaw): the absolute
 /// trajectory error of the SLAM and pedestrian-navigation literature.
+///
+/// Attitude alone (`--attitude`, or a truth of t,qw,qx,qy,qz without positions, as
+/// BROAD's): each scored truth row (`--mask`) is matched to the estimate's nearest
+/// sample within half its interval, and the error rotation q_est q_truth⁻¹ split into
+/// inclination (the angle between the true and estimated vertical) and heading (about
+/// the vertical), the BROAD benchmark's metrics (Laidig et al., Data 6(7), 2021), after
+/// removing the mean heading offset unless `--heading-offset keep`.
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
@@ -37,6 +44,17 @@ pub struct Args {
     /// Align the estimate by yaw and translation first.
     #[arg(long)]
     pub align: bool,
+    /// Compare attitudes only (imukit.attitude-eval.v1): inclination and heading error.
+    /// Chosen by itself when the truth has qw,qx,qy,qz and no px,py,pz.
+    #[arg(long)]
+    pub attitude: bool,
+    /// Attitude: score only the truth rows where this column is not 0 (BROAD's `movement`).
+    #[arg(long, value_name = "COLUMN")]
+    pub mask: Option<String>,
+    /// Attitude: `remove` the mean heading offset first (6D estimates, whose heading is
+    /// arbitrary; the default) or `keep` it (9D estimates with a magnetometer).
+    #[arg(long, value_enum, default_value_t = HeadingOffset::Remove)]
+    pub heading_offset: HeadingOffset,
     /// Write to this file instead of standard output.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
@@ -62,12 +80,45 @@ impl Tool for Args {
     }
 }
 
+/// What to do with the mean heading offset between estimate and truth.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum HeadingOffset {
+    /// Remove it (6D estimates).
+    Remove,
+    /// Keep it (9D estimates).
+    Keep,
+}
+
 /// Runs `imu-eval`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    if args.attitude || args.mask.is_some() || attitude_only(&args.truth)? {
+        return run_attitude(args, input, output);
+    }
     let truth = Trajectory::load(super::open(&args.truth)?, &args.truth.display().to_string())?;
     let est = Trajectory::load(input, "estimate")?;
     crate::eval::check_overlap(&truth, &est)?;
     let report = compare(&truth, &est, args.align);
     serde_json::to_writer_pretty(&mut *output, &report)?;
     writeln!(output).map_err(|e| Error::io("writing output", e))
+}
+
+/// True when the truth file's header has an attitude and no position.
+fn attitude_only(truth: &Path) -> Result<bool> {
+    let mut head = vec![0u8; 1 << 16];
+    let mut f = super::open(truth)?;
+    let n = f
+        .read(&mut head)
+        .map_err(|e| Error::io(format!("reading {}", truth.display()), e))?;
+    let names = crate::table::header::peek_names(&head[..n]).unwrap_or_default();
+    let has = |c: &str| names.iter().any(|n| n == c);
+    Ok(crate::schema::QUAT.iter().all(|c| has(c)) && !has("px"))
+}
+
+fn run_attitude(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    use crate::eval::attitude::{Track, compare};
+    let what = args.truth.display().to_string();
+    let truth = Track::load(super::open(&args.truth)?, &what, args.mask.as_deref())?;
+    let est = Track::load(input, "estimate", None)?;
+    let report = compare(&truth, &est, args.heading_offset == HeadingOffset::Remove)?;
+    crate::document::write(&report, output)
 }

@@ -216,3 +216,49 @@ fn broad_trials_score_as_the_peers_or_better() {
         );
     }
 }
+
+#[test]
+fn imu_eval_scores_attitude_as_broad_does() {
+    let trial = "25_disturbed_tapping_B";
+    let Some(imu) = shared(&format!("broad/{trial}.imu.csv")) else {
+        return;
+    };
+    let truth_path = imu.with_file_name(format!("{trial}.truth.csv"));
+    let truth = columns(
+        &std::fs::read(&truth_path).unwrap(),
+        &["t", "qw", "qx", "qy", "qz", "movement"],
+    );
+    let dir = std::env::temp_dir().join(format!("imukit-att-eval-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (args, nine) in [(vec![], false), (vec!["--mag"], true)] {
+        let (incl, head) = score(&imu, &truth, &args, nine);
+        let mut argv = args.clone();
+        argv.push(imu.to_str().unwrap());
+        let est = dir.join("est.csv");
+        std::fs::write(&est, run(ATTITUDE, &argv, None)).unwrap();
+        let offset = if nine { "keep" } else { "remove" };
+        let report = run(
+            env!("CARGO_BIN_EXE_imu-eval"),
+            &[
+                "--mask",
+                "movement",
+                "--heading-offset",
+                offset,
+                truth_path.to_str().unwrap(),
+                est.to_str().unwrap(),
+            ],
+            None,
+        );
+        let r: serde_json::Value = serde_json::from_slice(&report).unwrap();
+        assert_eq!(r["format"], "imukit.attitude-eval.v1");
+        let got = (
+            r["inclination_rmse_deg"].as_f64().unwrap(),
+            r["heading_rmse_deg"].as_f64().unwrap(),
+        );
+        assert!((got.0 - incl).abs() < 1e-9, "{got:?} vs {incl}");
+        if nine {
+            assert!((got.1 - head).abs() < 1e-9, "{got:?} vs {head}");
+        }
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
