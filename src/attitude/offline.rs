@@ -6,10 +6,10 @@
 //! frame low-passed forward and backward (zero phase); and the heading offset filtered
 //! both ways with the forward and backward disturbance flags combined.
 
-use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 use super::lowpass::{LowPass, first_order_gain};
-use super::vqf::{Vqf, VqfParams, wrap};
+use super::vqf::{Vqf, VqfParams, tilt_to_vertical, wrap};
 
 /// What the offline filter gives for each sample.
 #[derive(Debug, Clone)]
@@ -89,13 +89,7 @@ pub fn offline(
     let q6: Vec<UnitQuaternion<f64>> = (0..n)
         .map(|i| {
             let up = (q_acc * inertial[i]).normalize();
-            let qw = ((up.z + 1.0) / 2.0).sqrt();
-            let c = if qw > 1e-6 {
-                Quaternion::new(qw, 0.5 * up.y / qw, -0.5 * up.x / qw, 0.0)
-            } else {
-                Quaternion::new(0.0, 1.0, 0.0, 0.0)
-            };
-            q_acc = UnitQuaternion::new_normalize(c * q_acc.into_inner());
+            q_acc = UnitQuaternion::new_normalize(tilt_to_vertical(&up) * q_acc.into_inner());
             q_acc * q3[i]
         })
         .collect();

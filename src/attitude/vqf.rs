@@ -277,14 +277,7 @@ impl Vqf {
         let inertial = self.q_gyr * acc;
         let lp = Vector3::from(self.acc_lp.step(inertial.into()));
         let up = (self.q_acc * lp).normalize();
-        // The smallest rotation taking `up` to z, applied in one step.
-        let qw = ((up.z + 1.0) / 2.0).sqrt();
-        let correction = if qw > 1e-6 {
-            Quaternion::new(qw, 0.5 * up.y / qw, -0.5 * up.x / qw, 0.0)
-        } else {
-            Quaternion::new(0.0, 1.0, 0.0, 0.0)
-        };
-        self.q_acc = UnitQuaternion::new_normalize(correction * self.q_acc.into_inner());
+        self.q_acc = UnitQuaternion::new_normalize(tilt_to_vertical(&up) * self.q_acc.into_inner());
         if self.params.motion_bias || self.params.rest_bias {
             self.update_bias(&up);
         }
@@ -477,6 +470,17 @@ impl Vqf {
     /// True while the magnetic field is taken as disturbed.
     pub fn mag_disturbed(&self) -> bool {
         self.mag.disturbed
+    }
+}
+
+/// The smallest rotation taking the unit vector `up` to z (about a horizontal axis),
+/// the inclination correction applied in one step; about x when `up` is −z.
+pub(crate) fn tilt_to_vertical(up: &Vector3<f64>) -> Quaternion<f64> {
+    let qw = ((up.z + 1.0) / 2.0).sqrt();
+    if qw > 1e-6 {
+        Quaternion::new(qw, 0.5 * up.y / qw, -0.5 * up.x / qw, 0.0)
+    } else {
+        Quaternion::new(0.0, 1.0, 0.0, 0.0)
     }
 }
 
