@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# imu-attitude's throughput: 10⁶ rows of a 200 Hz walk through each filter, against
+# the canonical passthrough (imu-capture reading and writing the same file) in the same
+# run, and against imufusion called from Python per sample (../shared/bench/peers.py,
+# when a Python with numpy, pandas and imufusion is given as PEER_PY).
+# Aims: VQF at >= 50 % of the passthrough's rows per second, >= 10x imufusion's.
+source "$(dirname "$0")/lib.sh"
+rows=${1:-1000000}
+csv="$dir/walk-$rows.csv"
+if [ ! -s "$csv" ]; then
+  "$bin/imu-sim" walk --steps "$((rows / 212 + 10))" --sensor mpu9250-calibrated \
+    | head -n "$((rows + 1))" > "$csv"
+fi
+pass=$(best "$bin/imu-capture" -q --format csv "$csv")
+awk -v s="$pass" -v n="$rows" 'BEGIN { printf "%-34s %6.2f s %9.0f rows/s\n", "passthrough", s, n / s }'
+for mode in "" "--bias" "--filter madgwick" "--filter mahony" "--offline"; do
+  # shellcheck disable=SC2086
+  s=$(best "$bin/imu-attitude" $mode "$csv")
+  awk -v d="imu-attitude $mode" -v s="$s" -v p="$pass" -v n="$rows" \
+    'BEGIN { printf "%-34s %6.2f s %9.0f rows/s  %5.0f %% of the passthrough\n", d, s, n / s, 100 * p / s }'
+done
+peers=../shared/bench/peers.py
+if [ -n "${PEER_PY:-}" ] && [ -f "$peers" ]; then
+  "$PEER_PY" "$peers" fusion "$csv" | awk -v n="$rows" -v p="$pass" '{
+    match($0, /"compute": [0-9.]+/); c = substr($0, RSTART + 11, RLENGTH - 11);
+    printf "%-34s %6.2f s %9.0f rows/s  (compute alone)\n", "imufusion from Python", c, n / c }'
+fi
