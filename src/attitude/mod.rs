@@ -31,6 +31,7 @@ pub mod madgwick;
 pub mod mahony;
 pub mod offline;
 pub mod vqf;
+pub mod vqf_params;
 
 use nalgebra::{UnitQuaternion, Vector3};
 
