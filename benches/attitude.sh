@@ -3,7 +3,9 @@
 # the canonical passthrough (imu-capture reading and writing the same file) in the same
 # run, and against imufusion called from Python per sample (../shared/bench/peers.py,
 # when a Python with numpy, pandas and imufusion is given as PEER_PY).
-# Aims: VQF at >= 50 % of the passthrough's rows per second, >= 10x imufusion's.
+# Aims: VQF at >= 50 % of the passthrough's rows per second, >= 10x imufusion's
+# per-sample rate (the in-memory figure of examples/attitude_rate.rs against
+# imufusion's compute time).
 source "$(dirname "$0")/lib.sh"
 rows=${1:-1000000}
 csv="$dir/walk-$rows.csv"
@@ -19,9 +21,11 @@ for mode in "" "--bias" "--filter madgwick" "--filter mahony" "--offline"; do
   awk -v d="imu-attitude $mode" -v s="$s" -v p="$pass" -v n="$rows" \
     'BEGIN { printf "%-34s %6.2f s %9.0f rows/s  %5.0f %% of the passthrough\n", d, s, n / s, 100 * p / s }'
 done
+# The filters alone, in memory (no parsing or formatting): the per-sample figure.
+cargo run --quiet --release --example attitude_rate -- "$csv"
 peers=../shared/bench/peers.py
 if [ -n "${PEER_PY:-}" ] && [ -f "$peers" ]; then
   "$PEER_PY" "$peers" fusion "$csv" | awk -v n="$rows" -v p="$pass" '{
     match($0, /"compute": [0-9.]+/); c = substr($0, RSTART + 11, RLENGTH - 11);
-    printf "%-34s %6.2f s %9.0f rows/s  (compute alone)\n", "imufusion from Python", c, n / c }'
+    printf "%-34s %6.2f s %9.0f rows/s  (compute alone, %.0f ns/sample)\n", "imufusion from Python", c, n / c, 1e9 * c / n }'
 fi

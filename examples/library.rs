@@ -68,6 +68,7 @@ fn main() {
             f: s.f,
             w: s.w,
             still,
+            attitude: None,
         })
         .collect();
     let filter = tracker(&Aided::default(), G, &rest, rest.level());

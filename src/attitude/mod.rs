@@ -30,6 +30,7 @@ pub mod lowpass;
 pub mod madgwick;
 pub mod mahony;
 pub mod offline;
+pub mod uncertainty;
 pub mod vqf;
 pub mod vqf_params;
 

@@ -356,6 +356,11 @@ impl Vqf {
         self.bias_p
     }
 
+    /// The bias covariance in rad²/s² (sensor frame).
+    pub fn bias_covariance_si(&self) -> Matrix3<f64> {
+        self.bias_p * (1f64.to_radians() / BIAS_SCALE).powi(2)
+    }
+
     /// The bias σ of a covariance `p` in the scaling of [`bias_covariance`](Self::bias_covariance):
     /// a Gershgorin bound on its largest eigenvalue, at most the initial σ, rad/s.
     pub fn sd_of(&self, p: &Matrix3<f64>) -> f64 {

@@ -7,10 +7,14 @@ use clap::Parser;
 use nalgebra::{UnitQuaternion, Vector3};
 
 use super::IoArgs;
+use super::rest::Head;
+use crate::attitude::uncertainty::AttitudeSd;
 use crate::attitude::vqf::{Vqf, VqfParams};
 use crate::attitude::{AttitudeFilter, FilterKind, madgwick, mahony};
 use crate::error::{Error, Result};
+use crate::nav::finder::{Found, RestWarning};
 use crate::schema;
+use crate::sensor::Sample;
 use crate::table::imu::ImuColumns;
 use crate::table::layout::Layout;
 use crate::table::{ReadOptions, TableReader, TableWriter};
@@ -32,9 +36,6 @@ Examples:
   imu-attitude --filter madgwick --beta 0.033 run.csv
   imu-attitude --filter mahony --kp 1 --ki 0.3 run.csv";
 
-/// Rows read before the first estimate, to find the sample interval.
-const HEAD_ROWS: usize = 256;
-
 /// Estimate orientation from gyroscope, accelerometer and (with `--mag`) magnetometer.
 ///
 /// Conventions: `qw,qx,qy,qz` is a unit quaternion (Hamilton, w first) rotating
@@ -53,15 +54,19 @@ const HEAD_ROWS: usize = 256;
 /// covariances, the accelerometer filtered with zero phase (the record is held in
 /// memory). `--filter madgwick` (Madgwick 2010; gain `--beta`, rad/s, default 0.033 in
 /// 6D and 0.041 in 9D, the `ahrs` package's) and `--filter mahony` (Mahony, Hamel &
-/// Pflimlin 2008; `--kp` 1/s, `--ki` 1/s², default 1 and 0.3) start from the first
-/// sample's gravity, as `ahrs` does.
+/// Pflimlin 2008; `--kp` 1/s, `--ki` 1/s², default 1 and 0.3).
 ///
-/// The sample interval of the filters' coefficients is the median interval of the
-/// first rows (or 1/`--rate`); the gyro is integrated over each row's own interval.
+/// Every filter starts levelled on the initial rest (the same finder as imu-integrate's,
+/// said on stderr; on the first sample when the record starts moving), yaw 0, or at
+/// `--init-rpy`. The sample interval of the filters' coefficients is the mean interval
+/// of the rows read to find the rest (or 1/`--rate`); the gyro is integrated over each
+/// row's own interval.
 ///
-/// Output: every input column, then qw,qx,qy,qz (replacing columns of those names)
-/// and, with `--bias`, the gyro bias estimate bgx,bgy,bgz in rad/s (VQF and Mahony).
-/// Streams, except with `--offline`.
+/// Output: every input column, then qw,qx,qy,qz (replacing columns of those names);
+/// with `--bias` the gyro bias estimate bgx,bgy,bgz in rad/s (VQF and Mahony); with
+/// `--sd` (causal VQF) tilt_sd, the RMS inclination error, and heading_sd, the heading
+/// error's σ, in degrees, from VQF's bias covariance and the data's own spread
+/// (attitude::uncertainty). Streams, except with `--offline`.
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
@@ -80,7 +85,15 @@ pub struct Args {
     /// Add the gyro bias estimate bgx,bgy,bgz, rad/s.
     #[arg(long)]
     pub bias: bool,
-    /// Initial roll,pitch,yaw in degrees (default: levelled on the first sample, yaw 0).
+    /// Add the filter's inclination and heading uncertainty tilt_sd,heading_sd, degrees
+    /// (VQF, causal).
+    #[arg(long)]
+    pub sd: bool,
+    /// Initial rest, s (default: the longest still stretch starting in the first 10 s,
+    /// found in the data; the initial attitude is levelled on it).
+    #[arg(long, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
+    pub init_rest: Option<f64>,
+    /// Initial roll,pitch,yaw in degrees (default: levelled on the initial rest, yaw 0).
     #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true)]
     pub init_rpy: Option<String>,
     /// VQF: what a gyro sample is: `mean` over the interval it ends (real sensors,
@@ -122,15 +135,6 @@ pub enum Rates {
     Instant,
 }
 
-/// One input row as the filters take it.
-struct Row {
-    record: csv::ByteRecord,
-    t: f64,
-    gyr: Vector3<f64>,
-    acc: Vector3<f64>,
-    mag: Option<Vector3<f64>>,
-}
-
 /// Where the inputs are.
 struct Columns {
     imu: ImuColumns,
@@ -150,81 +154,110 @@ impl Columns {
         })
     }
 
-    fn row(&self, r: &TableReader) -> Result<Row> {
+    fn read(&self, r: &TableReader) -> Result<(Sample, Option<Vector3<f64>>)> {
         let s = self.imu.sample(r)?;
         let mag = match self.mag {
             Some(m) => Some(Vector3::new(r.f64(m[0])?, r.f64(m[1])?, r.f64(m[2])?)),
             None => None,
         };
-        Ok(Row {
-            record: r.record().clone(),
-            t: s.t,
-            gyr: s.w,
-            acc: s.f,
-            mag,
+        Ok((s, mag))
+    }
+}
+
+/// The checked settings.
+struct Plan {
+    filter: FilterKind,
+    params: VqfParams,
+    q0: Option<UnitQuaternion<f64>>,
+    init_rest: Option<f64>,
+    outputs: Vec<&'static str>,
+}
+
+impl TryFrom<&Args> for Plan {
+    type Error = Error;
+
+    fn try_from(args: &Args) -> Result<Plan> {
+        if args.offline && args.filter != FilterKind::Vqf {
+            return Err(Error::usage(
+                "--offline is VQF's: drop --filter or --offline",
+            ));
+        }
+        if args.bias && args.filter == FilterKind::Madgwick {
+            return Err(Error::usage(
+                "--bias: Madgwick's filter has no bias estimate (VQF and Mahony do)",
+            ));
+        }
+        if args.sd && (args.filter != FilterKind::Vqf || args.offline) {
+            return Err(Error::usage(
+                "--sd: only the causal VQF has an uncertainty (its bias covariance); \
+                 drop --filter/--offline or --sd",
+            ));
+        }
+        let mut outputs: Vec<&'static str> = schema::QUAT.to_vec();
+        if args.bias {
+            outputs.extend(BIAS);
+        }
+        if args.sd {
+            outputs.extend(SD);
+        }
+        Ok(Plan {
+            filter: args.filter,
+            params: VqfParams {
+                tau_acc: args.tau_acc,
+                tau_mag: args.tau_mag,
+                instant_rates: args.rates == Rates::Instant,
+                ..VqfParams::default()
+            },
+            q0: args
+                .init_rpy
+                .as_deref()
+                .map(|t| super::parse::rpy(t, "--init-rpy"))
+                .transpose()?,
+            init_rest: args.init_rest,
+            outputs,
         })
     }
 }
 
+/// The gyro bias columns, rad/s.
+const BIAS: [&str; 3] = ["bgx", "bgy", "bgz"];
+/// The uncertainty columns, degrees.
+const SD: [&str; 2] = ["tilt_sd", "heading_sd"];
+
 /// Runs `imu-attitude`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
-    if args.offline && args.filter != FilterKind::Vqf {
-        return Err(Error::usage(
-            "--offline is VQF's: drop --filter or --offline",
-        ));
-    }
-    if args.bias && args.filter == FilterKind::Madgwick {
-        return Err(Error::usage(
-            "--bias: Madgwick's filter has no bias estimate (VQF and Mahony do)",
-        ));
-    }
-    let q0 = args
-        .init_rpy
-        .as_deref()
-        .map(|t| super::parse::vec3(t, "--init-rpy", "roll,pitch,yaw in degrees"))
-        .transpose()?
-        .map(|v| {
-            UnitQuaternion::from_euler_angles(
-                v[0].to_radians(),
-                v[1].to_radians(),
-                v[2].to_radians(),
-            )
-        });
+    let plan = Plan::try_from(args)?;
     let mut r = TableReader::new(input, &ReadOptions::default())?;
     let cols = Columns::locate(&r, args.mag)?;
-    let mut outputs: Vec<&str> = schema::QUAT.to_vec();
-    if args.bias {
-        outputs.extend(["bgx", "bgy", "bgz"]);
-    }
-    let layout = Layout::new(r.headers(), &outputs, &[]);
+    let layout = Layout::new(r.headers(), &plan.outputs, &[]);
     let mut w = TableWriter::new(output, args.precision);
     w.header(layout.header())?;
-    // The first rows give the interval, or all of them offline.
-    let mut head = Vec::new();
-    while (args.offline || head.len() < HEAD_ROWS) && r.read()? {
-        head.push(cols.row(&r)?);
+    let config = super::rest::config(plan.init_rest, schema::STANDARD_GRAVITY);
+    let mut head = super::rest::read_head(&mut r, config, 2, |r| cols.read(r))?;
+    if args.offline {
+        while r.read()? {
+            let (s, mag) = cols.read(&r)?;
+            head.rows.push((r.record().clone(), mag));
+            head.samples.push(s);
+        }
     }
-    if head.is_empty() {
-        return Err(Error::input("no data rows"));
-    }
+    let times: Vec<f64> = head.samples.iter().map(|s| s.t).collect();
     let ts = match args.rate {
         Some(hz) => 1.0 / hz,
-        None => interval(&head)?,
+        None => crate::sensor::mean_interval(&times).ok_or_else(|| {
+            Error::input(
+                "the first rows span no time: the sample interval is unknown (give --rate)",
+            )
+        })?,
     };
-    let params = VqfParams {
-        tau_acc: args.tau_acc,
-        tau_mag: args.tau_mag,
-        instant_rates: args.rates == Rates::Instant,
-        ..VqfParams::default()
-    };
+    let start = plan
+        .q0
+        .unwrap_or_else(|| initial_attitude(&head.found, &head.samples));
     if args.offline {
-        return write_offline(args, &layout, &mut w, &head, ts, params, q0);
+        return write_offline(args, &layout, &mut w, &head, ts, plan.params, start);
     }
-    let start = q0.unwrap_or_else(|| crate::attitude::from_gravity(&head[0].acc));
-    let mut filter = match args.filter {
-        FilterKind::Vqf => {
-            AttitudeFilter::Vqf(Box::new(Vqf::new(ts, params, q0.unwrap_or_default())))
-        }
+    let mut filter = match plan.filter {
+        FilterKind::Vqf => AttitudeFilter::Vqf(Box::new(Vqf::new(ts, plan.params, start))),
         FilterKind::Madgwick => {
             let beta = args.beta.unwrap_or(if args.mag {
                 madgwick::BETA_9D
@@ -235,15 +268,26 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         }
         FilterKind::Mahony => AttitudeFilter::Mahony(mahony::Mahony::new(args.kp, args.ki, start)),
     };
+    let mut sd = match (&filter, args.sd) {
+        (AttitudeFilter::Vqf(v), true) => {
+            let gyro_sd = head.found.floor.map_or(0.0, |f| f.sd_g);
+            Some(AttitudeSd::new(v, ts, gyro_sd))
+        }
+        _ => None,
+    };
     let mut last_t: Option<f64> = None;
-    let mut values = Vec::with_capacity(outputs.len());
-    let mut step = |row: &Row, w: &mut TableWriter<_>| -> Result<()> {
-        // The classic filters start at the first sample's attitude, as `ahrs` does.
+    let mut values = Vec::with_capacity(plan.outputs.len());
+    let mut step = |s: &Sample,
+                    mag: Option<&Vector3<f64>>,
+                    record: &csv::ByteRecord,
+                    w: &mut TableWriter<_>|
+     -> Result<()> {
+        // The classic filters start at the initial attitude, as `ahrs` does at its first sample.
         let first = last_t.is_none();
-        let dt = last_t.map_or(ts, |l| row.t - l);
-        last_t = Some(row.t);
-        if !(first && args.filter != FilterKind::Vqf) {
-            filter.update(dt, &row.gyr, &row.acc, row.mag.as_ref());
+        let dt = last_t.map_or(ts, |l| s.t - l);
+        last_t = Some(s.t);
+        if !(first && plan.filter != FilterKind::Vqf) {
+            filter.update(dt, &s.w, &s.f, mag);
         }
         values.clear();
         let q = filter.attitude();
@@ -251,60 +295,72 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         if args.bias {
             values.extend(filter.bias().unwrap_or_default().iter());
         }
-        layout.write(w, &row.record, &values)
+        if let (Some(sd), AttitudeFilter::Vqf(v)) = (sd.as_mut(), &filter) {
+            sd.update(v, dt, &s.f, mag);
+            values.extend([sd.tilt(v).to_degrees(), sd.heading(args.mag).to_degrees()]);
+        }
+        layout.write(w, record, &values)
     };
-    for row in &head {
-        step(row, &mut w)?;
+    for ((record, mag), s) in head.rows.iter().zip(&head.samples) {
+        step(s, mag.as_ref(), record, &mut w)?;
     }
     while r.read()? {
-        let row = cols.row(&r)?;
-        step(&row, &mut w)?;
+        let (s, mag) = cols.read(&r)?;
+        step(&s, mag.as_ref(), r.record(), &mut w)?;
     }
     Ok(())
 }
 
-/// The median interval of the rows, s.
-fn interval(rows: &[Row]) -> Result<f64> {
-    let mut dts: Vec<f64> = rows.windows(2).map(|p| p[1].t - p[0].t).collect();
-    if dts.is_empty() {
-        return Err(Error::input(
-            "one row: the sample interval is unknown (give --rate)",
-        ));
+/// The attitude levelled on the initial rest, said on stderr; on the first sample when
+/// the record starts moving.
+fn initial_attitude(found: &Found, samples: &[Sample]) -> UnitQuaternion<f64> {
+    match (&found.rest, &found.warning) {
+        (
+            Some(rest),
+            None | Some(RestWarning::StartsLate { .. } | RestWarning::NotStill { .. }),
+        ) => {
+            super::rest::report(NAME, found);
+            rest.level()
+        }
+        _ => {
+            super::note(
+                NAME,
+                "no initial rest: the first sample's specific force is taken as gravity",
+            );
+            crate::attitude::from_gravity(&samples[0].f)
+        }
     }
-    dts.sort_unstable_by(f64::total_cmp);
-    Ok(dts[dts.len() / 2])
 }
 
 fn write_offline<W: Write>(
     args: &Args,
     layout: &Layout,
     w: &mut TableWriter<W>,
-    rows: &[Row],
+    head: &Head<Option<Vector3<f64>>>,
     ts: f64,
     params: VqfParams,
-    q0: Option<UnitQuaternion<f64>>,
+    start: UnitQuaternion<f64>,
 ) -> Result<()> {
-    let gyr: Vec<Vector3<f64>> = rows.iter().map(|r| r.gyr).collect();
-    let acc: Vec<Vector3<f64>> = rows.iter().map(|r| r.acc).collect();
-    let mag: Option<Vec<Vector3<f64>>> = rows.iter().map(|r| r.mag).collect();
+    let gyr: Vec<Vector3<f64>> = head.samples.iter().map(|s| s.w).collect();
+    let acc: Vec<Vector3<f64>> = head.samples.iter().map(|s| s.f).collect();
+    let mag: Option<Vec<Vector3<f64>>> = head.rows.iter().map(|r| r.1).collect();
     let est = crate::attitude::offline::offline(ts, params, &gyr, &acc, mag.as_deref());
-    // 6D: the heading turned so that the first sample's is the one asked for (0 by default).
+    // 6D: the heading turned so that the first sample's is the initial one (0 by default).
     let turn = if args.mag {
         UnitQuaternion::identity()
     } else {
         let yaw = |q: &UnitQuaternion<f64>| q.euler_angles().2;
-        let want = q0.map_or(0.0, |q| yaw(&q));
-        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), want - yaw(&est.q[0]))
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw(&start) - yaw(&est.q[0]))
     };
     let mut values = Vec::with_capacity(7);
-    for (i, row) in rows.iter().enumerate() {
+    for (i, (record, _)) in head.rows.iter().enumerate() {
         let q = turn * est.q[i];
         values.clear();
         values.extend([q.w, q.i, q.j, q.k]);
         if args.bias {
             values.extend(est.bias[i].iter());
         }
-        layout.write(w, &row.record, &values)?;
+        layout.write(w, record, &values)?;
     }
     Ok(())
 }

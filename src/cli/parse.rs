@@ -20,6 +20,17 @@ pub fn vec3(text: &str, flag: &str, takes: &str) -> Result<[f64; 3]> {
     }
 }
 
+/// The attitude of an `--init-rpy` value: roll,pitch,yaw in degrees (Z-Y-X Euler
+/// angles, sensor → navigation).
+pub fn rpy(text: &str, flag: &str) -> Result<nalgebra::UnitQuaternion<f64>> {
+    let [r, p, y] = vec3(text, flag, "roll,pitch,yaw in degrees")?;
+    Ok(nalgebra::UnitQuaternion::from_euler_angles(
+        r.to_radians(),
+        p.to_radians(),
+        y.to_radians(),
+    ))
+}
+
 /// `v` when it is finite and above zero.
 pub fn positive(v: f64, flag: &str) -> Result<f64> {
     if v.is_finite() && v > 0.0 {

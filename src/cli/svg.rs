@@ -24,7 +24,10 @@ Examples:
   # The noise figures (thesis 3.6, 3.7) and the Allan deviation:
   imu-noise hist static.csv | imu-svg --plot hist > hist.svg
   imu-noise acf static.csv | imu-svg --plot acf > acf.svg
-  imu-noise allan --fit static.csv | imu-svg --plot allan > allan.svg";
+  imu-noise allan --fit static.csv | imu-svg --plot allan > allan.svg
+
+  # Roll, pitch and yaw of an attitude estimate over the truth's:
+  imu-attitude run.csv | imu-svg --plot attitude --overlay truth.csv > attitude.svg";
 
 /// Draw any imukit CSV as a clean SVG on stdout.
 ///
@@ -54,7 +57,8 @@ pub struct Args {
     /// Legend label of each input, in order (default: the file name).
     #[arg(long)]
     pub label: Vec<String>,
-    /// A reference trajectory drawn under the others (e.g. imu-sim --truth).
+    /// A reference drawn with the others (e.g. imu-sim --truth): a trajectory (xy, xz,
+    /// yz) or an attitude with t,qw..qz (attitude).
     #[arg(long, value_name = "FILE")]
     pub overlay: Option<PathBuf>,
     /// Label of the vertical axis (loglog).
@@ -196,6 +200,13 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                 .collect();
             plot::time_series(time, &cols, args.stack, shade, &fig)?
         }
+        Kind::Attitude => {
+            let reference = match &args.overlay {
+                Some(o) => Some(read_table(args, kind, super::open(o)?)?),
+                None => None,
+            };
+            attitude_figure(&tables[0], reference.as_ref(), &fig)?
+        }
         Kind::Hist => {
             let t = &tables[0];
             let panels: Vec<(String, Column, Column, Column)> = t
@@ -242,4 +253,29 @@ fn path_of(t: &Table, a: &str, b: &str, label: String, reference: bool) -> plot:
         y: t.get(b).map(|c| c.values.clone()).unwrap_or_default(),
         reference,
     }
+}
+
+/// Roll, pitch and yaw of `t`'s quaternions, one panel each, with `reference`'s
+/// (resampled onto `t`'s times) in the same panels.
+fn attitude_figure(t: &Table, reference: Option<&Table>, fig: &Figure) -> Result<String> {
+    fn quat(t: &Table) -> [&Column; 4] {
+        crate::schema::QUAT.map(|c| t.get(c).expect("selected"))
+    }
+    let time = t.get("t").expect("selected");
+    let est = plot::attitude::euler_columns(quat(t), "");
+    let truth = reference.map(|r| {
+        let rt = &r.get("t").expect("selected").values;
+        plot::attitude::euler_columns(quat(r), ".truth").map(|c| Column {
+            values: plot::attitude::resample(rt, &c.values, &time.values),
+            name: c.name,
+        })
+    });
+    let groups: Vec<Vec<&Column>> = (0..3)
+        .map(|k| {
+            let mut g = vec![&est[k]];
+            g.extend(truth.as_ref().map(|c| &c[k]));
+            g
+        })
+        .collect();
+    plot::panels(time, &groups, None, fig)
 }

@@ -18,7 +18,7 @@
 //! let config = Config { aided: Some(Aided::default()), ..Config::default() };
 //! let mut nav = Navigator::new(&config, &rest, rest.level());
 //! for r in &readings {
-//!     let (state, sd) = nav.step(&Sample { t: r.t, f: r.f, w: r.w, still: true });
+//!     let (state, sd) = nav.step(&Sample { t: r.t, f: r.f, w: r.w, still: true, attitude: None });
 //!     assert!(state.p.norm() < 1e-9 && sd.is_some());
 //! }
 //! ```
@@ -132,7 +132,14 @@ impl Navigator {
                 strapdown,
                 bias_a,
                 bias_g,
-            } => (*strapdown.step(s.t, s.f - *bias_a, s.w - *bias_g), None),
+            } => {
+                let f = s.f - *bias_a;
+                let state = match &s.attitude {
+                    Some(given) => strapdown.step_at(s.t, f, given.q),
+                    None => strapdown.step(s.t, f, s.w - *bias_g),
+                };
+                (*state, None)
+            }
             Navigator::Aided(t) => {
                 t.step(s);
                 (t.state().nav, Some(position_velocity_sd(t.covariance())))

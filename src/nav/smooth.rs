@@ -222,6 +222,7 @@ mod tests {
                     f: Vector3::new(0.3 * phase, 0.01, 9.8 + 0.2 * phase),
                     w: Vector3::new(0.0, 0.5 * phase, 0.01),
                     still: (k / 40) % 3 == 0,
+                    attitude: None,
                 }
             })
             .collect()

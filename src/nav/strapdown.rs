@@ -98,6 +98,16 @@ pub fn advance(
     s.q *= UnitQuaternion::from_scaled_axis(phi);
     s.q.renormalize();
     let a = nav_acc(&s.q, f);
+    translate(s, before, last, t, &a);
+    Knot { t, w, a }
+}
+
+/// The velocity and position part of [`advance`]: the navigation-frame acceleration
+/// `a` at time `t` integrated from knot `last` (through `before` to third order).
+fn translate(s: &mut State, before: Option<&Knot>, last: &Knot, t: f64, a: &Vector3<f64>) {
+    let h = (t - last.t).max(0.0);
+    let h0 = before.map_or(0.0, |b| last.t - b.t);
+    let a = *a;
     let mut dv = (last.a + a) * (0.5 * h);
     let mut dp = s.v * h + (last.a * 2.0 + a) * (h * h / 6.0);
     if let Some(b) = before {
@@ -108,7 +118,6 @@ pub fn advance(
     }
     s.p += dp;
     s.v += dv;
-    Knot { t, w, a }
 }
 
 /// A strapdown integrator fed one sample at a time.
@@ -170,6 +179,34 @@ impl Strapdown {
                 Knot { t, w, a }
             }
         };
+        self.advance_knots(last, knot)
+    }
+
+    /// Takes a sample whose attitude `q` (sensor → navigation) another filter gave:
+    /// the specific force `f` (m/s², bias-free) rotated by it and integrated as in
+    /// [`step`](Self::step); no gyro involved.
+    pub fn step_at(&mut self, t: f64, f: Vector3<f64>, q: UnitQuaternion<f64>) -> &State {
+        let a = Self::nav_acc(self.g, self.planar, &q, &f);
+        let w = Vector3::zeros();
+        self.state.q = q;
+        let Some(last) = self.knots[1] else {
+            self.knots[1] = Some(Knot { t, w, a });
+            return &self.state;
+        };
+        let s = &mut self.state;
+        match self.method {
+            Method::Quadratic => translate(s, self.knots[0].as_ref(), &last, t, &a),
+            Method::Trapezoid => translate(s, None, &last, t, &a),
+            Method::Thesis => {
+                let dt = (t - last.t).max(0.0);
+                s.v += a * dt;
+                s.p += a * (0.5 * dt * dt) + s.v * dt;
+            }
+        }
+        self.advance_knots(last, Knot { t, w, a })
+    }
+
+    fn advance_knots(&mut self, last: Knot, knot: Knot) -> &State {
         self.knots = [Some(last), Some(knot)];
         if self.planar {
             self.state.v.z = 0.0;

@@ -4,7 +4,7 @@
 //! pseudo-measurements — zero velocity, optionally zero angular rate, and optionally
 //! the flat-floor height of gaitmap's level-walking update.
 
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 
 use super::eskf::{Filter, Mat15, Nominal, Transition, Vec15, idx};
 
@@ -19,6 +19,19 @@ pub struct Sample {
     pub w: Vector3<f64>,
     /// True where the sensor is at rest.
     pub still: bool,
+    /// Another filter's attitude for this sample, taken as a measurement.
+    pub attitude: Option<GivenAttitude>,
+}
+
+/// An attitude from another filter (imu-attitude's, say) with its uncertainty.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GivenAttitude {
+    /// Sensor → navigation.
+    pub q: UnitQuaternion<f64>,
+    /// σ of each horizontal component of the attitude error (tilt), rad.
+    pub tilt_sd: f64,
+    /// σ of the heading error, rad.
+    pub heading_sd: f64,
 }
 
 /// The pseudo-measurements applied at rest, with their standard deviations.
@@ -80,15 +93,22 @@ impl Tracker {
     pub fn step(&mut self, s: &Sample) -> Step {
         let transition = self.filter.predict(s.t, s.f, s.w);
         let prior = self.filter.cov;
-        let mut correction = Vec15::zeros();
+        // Up to 10 rows: zero velocity, zero rate, height, attitude; no allocation per sample.
+        let mut rows = [(0usize, 0.0f64, 0.0f64); 10];
+        let mut n = 0;
+        let mut push = |row: (usize, f64, f64)| {
+            rows[n] = row;
+            n += 1;
+        };
+        if let Some(given) = &s.attitude {
+            // q_given = exp(δθ) ⊗ q_nominal, δθ in the navigation frame (Nominal::inject).
+            let dtheta = (given.q * self.filter.x.nav.q.inverse()).scaled_axis();
+            let var = [given.tilt_sd, given.tilt_sd, given.heading_sd].map(|v| v * v);
+            for k in 0..3 {
+                push((idx::TH + k, dtheta[k], var[k]));
+            }
+        }
         if s.still {
-            // Up to 7 rows: zero velocity, zero rate, height; no allocation per sample.
-            let mut rows = [(0usize, 0.0f64, 0.0f64); 7];
-            let mut n = 0;
-            let mut push = |row: (usize, f64, f64)| {
-                rows[n] = row;
-                n += 1;
-            };
             let v = self.filter.x.nav.v;
             let zupt_var = self.aiding.zupt_sd * self.aiding.zupt_sd;
             for k in 0..3 {
@@ -103,11 +123,15 @@ impl Tracker {
             if let Some(sd) = self.aiding.level_sd {
                 push((idx::P + 2, self.floor - self.filter.x.nav.p.z, sd * sd));
             }
-            correction = self.filter.observe(&rows[..n]);
         } else if self.resting {
             // A rest just ended: its height is the next rest's floor.
             self.floor = self.filter.x.nav.p.z;
         }
+        let correction = if n > 0 {
+            self.filter.observe(&rows[..n])
+        } else {
+            Vec15::zeros()
+        };
         self.resting = s.still;
         Step {
             transition,

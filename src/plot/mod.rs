@@ -2,6 +2,7 @@
 //! autocorrelation, PSD and Allan deviation. Functions take columns and return the SVG
 //! text; large inputs are decimated to the drawing's resolution.
 
+pub mod attitude;
 pub mod decimate;
 mod lines;
 pub mod select;
@@ -9,7 +10,7 @@ mod series;
 mod trajectory;
 
 pub use lines::{Lines, NoiseFigure, lines, noise_lines};
-pub use series::{histogram, time_series};
+pub use series::{histogram, panels, time_series};
 pub use trajectory::trajectory;
 
 use plotters::coord::Shift;

@@ -15,6 +15,9 @@ pub enum Kind {
     Yz,
     /// Columns against t.
     Time,
+    /// Roll, pitch and yaw (degrees) of `t,qw,qx,qy,qz` against t, one panel each,
+    /// the `--overlay` table's (the truth) drawn in the same panels.
+    Attitude,
     /// `imu-noise hist` output: bars and the fitted normal.
     Hist,
     /// `imu-noise acf` output, with the ±1.96/√N band.
@@ -103,6 +106,13 @@ pub fn columns_for(kind: Kind, headers: &[String], asked: &Selection) -> Result<
             if let Some(s) = &asked.shade {
                 w.push(s.to_string());
             }
+            let refs: Vec<&str> = w.iter().map(String::as_str).collect();
+            need(kind, &refs, headers)?;
+            w
+        }
+        Kind::Attitude => {
+            let mut w = vec!["t".to_string()];
+            w.extend(schema::QUAT.iter().map(|c| c.to_string()));
             let refs: Vec<&str> = w.iter().map(String::as_str).collect();
             need(kind, &refs, headers)?;
             w

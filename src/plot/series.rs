@@ -20,6 +20,18 @@ pub fn time_series(
     } else {
         vec![columns.iter().collect()]
     };
+    panels(t, &groups, shade, fig)
+}
+
+/// Columns against `t` in panels, one per group (one axis each), the last with the
+/// time axis, optionally shaded where `shade` is 1.
+pub fn panels(
+    t: &Column,
+    groups: &[Vec<&Column>],
+    shade: Option<&Column>,
+    fig: &Figure,
+) -> Result<String> {
+    let all: Vec<&Column> = groups.iter().flatten().copied().collect();
     let tr = range(t.values.iter().copied()).ok_or_else(|| Error::input("no rows to draw"))?;
     let bins = fig.width.saturating_sub(2 * MARGIN + Y_LABEL_AREA).max(50) as usize;
     let shaded = shade
@@ -61,7 +73,7 @@ pub fn time_series(
                 }))
                 .map_err(draw_err)?;
             for c in group {
-                let k = columns.iter().position(|x| x.name == c.name).unwrap_or(0);
+                let k = all.iter().position(|x| x.name == c.name).unwrap_or(0);
                 let col = color(k);
                 chart
                     .draw_series(LineSeries::new(

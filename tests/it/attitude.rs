@@ -77,19 +77,19 @@ fn an_ideal_sensor_turning_in_place_keeps_its_attitude() {
     }
 }
 
-#[test]
-fn vqf_finds_a_constant_gyro_bias_from_the_rests() {
-    // 0.5, −0.3 and 0.4 °/s, with white noise; the session's holds are rests.
-    let dir = std::env::temp_dir().join(format!("imukit-att-bias-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+/// A sensor file: imu-sim's ideal sensor with gyro bias `bias` (°/s) and a little
+/// white noise, written under `dir`.
+fn biased_sensor(dir: &std::path::Path, bias: [f64; 3]) -> std::path::PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
     let params = dir.join("ideal.json");
+    let p = params.to_str().unwrap();
     run(
         SIM,
         &[
             "--sensor",
             "ideal",
             "--params",
-            params.to_str().unwrap(),
+            p,
             "static",
             "--duration",
             "0.1",
@@ -98,12 +98,20 @@ fn vqf_finds_a_constant_gyro_bias_from_the_rests() {
     );
     let mut p: serde_json::Value =
         serde_json::from_slice(&std::fs::read(&params).unwrap()).unwrap();
-    let bias = [0.5f64, -0.3, 0.4];
     p["gyro"]["O"] = serde_json::json!(bias.map(f64::to_radians));
     p["gyro"]["noise_density"] = serde_json::json!(1e-4);
     p["accel"]["noise_density"] = serde_json::json!(2e-3);
     let sensor = dir.join("biased.json");
     std::fs::write(&sensor, serde_json::to_vec(&p).unwrap()).unwrap();
+    sensor
+}
+
+#[test]
+fn vqf_finds_a_constant_gyro_bias_from_the_rests() {
+    // 0.5, −0.3 and 0.4 °/s, with white noise; the session's holds are rests.
+    let dir = std::env::temp_dir().join(format!("imukit-att-bias-{}", std::process::id()));
+    let bias = [0.5f64, -0.3, 0.4];
+    let sensor = biased_sensor(&dir, bias);
     let (data, _) = simulate(
         sensor.to_str().unwrap(),
         &["multipos", "--seed", "4"],
@@ -122,6 +130,78 @@ fn vqf_finds_a_constant_gyro_bias_from_the_rests() {
         }
     }
     assert!(rows.last().unwrap()[0] > 60.0);
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn vqf_uncertainty_covers_its_errors() {
+    // A hand-held tumble (±50° roll, ±40° pitch, ±120° yaw, a few cm of sway) after a
+    // 3 s rest, by a biased sensor: the inclination error stays within 3 tilt_sd and
+    // the heading error from the start within 3 heading_sd, on 95 % of the samples,
+    // and neither σ is idle (more than 10× the RMS error).
+    let dir = std::env::temp_dir().join(format!("imukit-att-sd-{}", std::process::id()));
+    let sensor = biased_sensor(&dir, [0.5, -0.3, 0.4]);
+    let mut waypoints = String::from("t,px,py,pz,roll,pitch,yaw\n");
+    for k in 0..=180 {
+        let t = k as f64 * 0.5;
+        let a = if t < 3.0 { 0.0 } else { 1.0 };
+        waypoints += &format!(
+            "{t},{},{},0,{},{},{}\n",
+            0.05 * a * (0.7 * t).sin(),
+            0.05 * a * (0.9 * t + 1.0).sin(),
+            a * 50.0 * (0.31 * t).sin(),
+            a * 40.0 * (0.23 * t + 0.5).sin(),
+            a * 120.0 * (0.11 * t + 0.2).sin(),
+        );
+    }
+    let path = dir.join("tumble.csv");
+    std::fs::write(&path, waypoints).unwrap();
+    let (data, truth) = simulate(
+        sensor.to_str().unwrap(),
+        &["waypoints", path.to_str().unwrap()],
+        "sd",
+    );
+    let (roll, pitch, yaw) = truth[0].euler_angles();
+    let init = format!(
+        "{},{},{}",
+        roll.to_degrees(),
+        pitch.to_degrees(),
+        yaw.to_degrees()
+    );
+    let out = run(
+        ATTITUDE,
+        &["--sd", "--rates", "instant", "--init-rpy", &init],
+        Some(&data),
+    );
+    let rows = columns(
+        &out,
+        &["t", "qw", "qx", "qy", "qz", "tilt_sd", "heading_sd"],
+    );
+    let est = quaternions(&rows, 1);
+    let e = errors(&est, &truth, false);
+    let scored: Vec<usize> = (0..rows.len()).filter(|&i| rows[i][0] >= 5.0).collect();
+    for (name, err, sd) in [("inclination", 0usize, 5usize), ("heading", 1, 6)] {
+        let pick = |k: usize| -> (f64, f64) {
+            let i = scored[k];
+            (if err == 0 { e[i].0 } else { e[i].1 }, rows[i][sd])
+        };
+        let covered = (0..scored.len())
+            .filter(|&k| {
+                let (x, s) = pick(k);
+                x <= 3.0 * s
+            })
+            .count() as f64
+            / scored.len() as f64;
+        let rms = |f: &dyn Fn(usize) -> f64| {
+            ((0..scored.len()).map(|k| f(k).powi(2)).sum::<f64>() / scored.len() as f64).sqrt()
+        };
+        let (rms_err, rms_sd) = (rms(&|k| pick(k).0), rms(&|k| pick(k).1));
+        assert!(
+            covered >= 0.95 && rms_sd <= 10.0 * rms_err,
+            "{name}: {:.1} % within 3σ, RMS error {rms_err:.3}°, RMS σ {rms_sd:.3}°",
+            100.0 * covered
+        );
+    }
     std::fs::remove_dir_all(dir).ok();
 }
 
@@ -261,4 +341,55 @@ fn imu_eval_scores_attitude_as_broad_does() {
         }
     }
     std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn imu_integrate_takes_its_attitude_from_columns() {
+    // An ideal figure-eight with the true attitude pasted in as qw..qz: the strapdown
+    // then only integrates acceleration, exactly to the quadrature's error; its own
+    // attitude starts at yaw 0 and misses the truth's 45° heading.
+    let integrate = env!("CARGO_BIN_EXE_imu-integrate");
+    let truth_path =
+        std::env::temp_dir().join(format!("imukit-att-cols-{}.csv", std::process::id()));
+    let data = run(
+        SIM,
+        &[
+            "--sensor",
+            "ideal",
+            "--truth",
+            truth_path.to_str().unwrap(),
+            "figure8",
+        ],
+        None,
+    );
+    let truth_text = std::fs::read(&truth_path).unwrap();
+    std::fs::remove_file(&truth_path).ok();
+    let truth = columns(&truth_text, &["px", "py", "pz", "qw", "qx", "qy", "qz"]);
+    let mut input = String::new();
+    for (k, line) in String::from_utf8(data).unwrap().lines().enumerate() {
+        input += line;
+        match k {
+            0 => input += ",qw,qx,qy,qz\n",
+            _ => {
+                let q = &truth[k - 1][3..];
+                input += &format!(",{},{},{},{}\n", q[0], q[1], q[2], q[3]);
+            }
+        }
+    }
+    let worst = |args: &[&str]| {
+        let out = run(integrate, args, Some(input.as_bytes()));
+        let est = columns(&out, &["px", "py", "pz"]);
+        assert_eq!(est.len(), truth.len());
+        est.iter()
+            .zip(&truth)
+            .map(|(e, t)| (0..3).map(|k| (e[k] - t[k]).powi(2)).sum::<f64>().sqrt())
+            .fold(0.0, f64::max)
+    };
+    let given = worst(&["--attitude", "columns"]);
+    let own = worst(&[]);
+    assert!(given < 1e-6, "with the true attitude: {given:.3e} m");
+    assert!(
+        own > 0.1,
+        "its own attitude should miss the heading: {own:.3e} m"
+    );
 }

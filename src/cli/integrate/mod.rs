@@ -7,8 +7,7 @@ use clap::Parser;
 use nalgebra::UnitQuaternion;
 
 use super::{IoArgs, NoiseArgs};
-use crate::detect::auto;
-use crate::detect::labeller::{self, Labeller, Threshold, WindowLength};
+use crate::detect::labeller::{self, Threshold, WindowLength};
 use crate::detect::stats::Detector;
 use crate::error::{Error, Result};
 use crate::nav::finder::{self, Found};
@@ -20,10 +19,15 @@ use crate::nav::zupt::Sample;
 use crate::schema;
 use crate::sensor::Sample as Reading;
 use crate::table::header;
-use crate::table::imu::ImuColumns;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
+mod columns;
+mod labels;
 mod output;
+
+pub use columns::AttitudeSource;
+use columns::{Columns, reading};
+use labels::auto_labels;
 
 use output::Output;
 
@@ -68,6 +72,11 @@ Examples:
 /// covariance checkpointed every √N samples); the last smoothed state is the filtered
 /// one. `--sd`: standard deviations of position and velocity from the covariance.
 ///
+/// `--attitude columns`: the attitude is the input's qw..qz (imu-attitude's, or any
+/// filter's) instead of the gyro's: the strapdown rotates the specific force by it;
+/// the ZUPT filter keeps its own attitude and takes the input's as a measurement with
+/// the input's tilt_sd,heading_sd (degrees; imu-attitude --sd) or `--attitude-sd`.
+///
 /// Output: every input column, then px,py,pz,vx,vy,vz,qw,qx,qy,qz (and
 /// px_sd..vz_sd with `--sd`, roll,pitch,yaw in degrees with `--euler`). Without
 /// `--smooth` it streams after the initial rest.
@@ -87,6 +96,15 @@ pub struct Args {
     /// Initial roll,pitch,yaw in degrees instead of levelling.
     #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true)]
     pub init_rpy: Option<String>,
+    /// Where the attitude comes from: `own` (the gyro's; with --zupt, the filter's) or
+    /// `columns`, the input's qw..qz (e.g. from imu-attitude), with --zupt taken as
+    /// measurements of σ tilt_sd,heading_sd (input columns) or --attitude-sd.
+    #[arg(long, value_enum, default_value_t = AttitudeSource::Own)]
+    pub attitude: AttitudeSource,
+    /// σ of the input attitude where it has no tilt_sd,heading_sd columns: RMS tilt and
+    /// heading, degrees (with --attitude columns --zupt).
+    #[arg(long, value_name = "TILT,HEADING", default_value = "1,3")]
+    pub attitude_sd: String,
     /// Planar: vertical acceleration and velocity forced to zero (thesis 3.3).
     #[arg(long = "2d")]
     pub planar: bool,
@@ -143,6 +161,9 @@ struct Plan {
     labels: labeller::Config,
     init_rest: Option<f64>,
     q0: Option<UnitQuaternion<f64>>,
+    /// With `--attitude columns`: σ of the input attitude without σ columns (tilt per
+    /// axis, heading), rad.
+    attitude: Option<[f64; 2]>,
     smooth: bool,
     sd: bool,
     euler: bool,
@@ -185,99 +206,31 @@ impl TryFrom<&Args> for Plan {
             q0: args
                 .init_rpy
                 .as_deref()
-                .map(|t| super::parse::vec3(t, "--init-rpy", "roll,pitch,yaw in degrees"))
-                .transpose()?
-                .map(|v| {
-                    UnitQuaternion::from_euler_angles(
-                        v[0].to_radians(),
-                        v[1].to_radians(),
-                        v[2].to_radians(),
-                    )
-                }),
+                .map(|t| super::parse::rpy(t, "--init-rpy"))
+                .transpose()?,
+            attitude: match args.attitude {
+                AttitudeSource::Own => None,
+                AttitudeSource::Columns => {
+                    let [tilt, heading] = super::parse::numbers(
+                        &args.attitude_sd,
+                        "--attitude-sd",
+                        "TILT,HEADING in degrees",
+                    )?[..] else {
+                        return Err(Error::usage(format!(
+                            "--attitude-sd takes TILT,HEADING in degrees, not {:?}",
+                            args.attitude_sd
+                        )));
+                    };
+                    let tilt = super::parse::positive(tilt, "--attitude-sd")?;
+                    let heading = super::parse::positive(heading, "--attitude-sd")?;
+                    Some([(tilt / 2f64.sqrt()).to_radians(), heading.to_radians()])
+                }
+            },
             smooth: args.smooth,
             sd: args.sd,
             euler: args.euler,
             precision: args.precision,
         })
-    }
-}
-
-/// Labels the rests of a whole record: foot-mounted records with OpenShoe's foot
-/// settings, others with the attitude-aided test over 0.2 s at the noise floor, whose
-/// stretches that are not at rest are then called moving (detect::auto).
-fn auto_labels(plan: &Plan, rest: &Rest, samples: &[Reading]) -> Result<Vec<(bool, f64)>> {
-    let g = plan.nav.g;
-    let kind = auto::kind_of(samples, g);
-    let config = match kind {
-        auto::Kind::FootMounted => labeller::Config {
-            g,
-            ..labeller::Config::foot()
-        },
-        auto::Kind::Other => plan.labels,
-    };
-    let mut labeller: Labeller<()> = Labeller::new(&config, rest, rest.gyro_bias())
-        .map_err(|e| super::not_still(plan.init_rest.unwrap_or(rest.duration()), e))?;
-    let mut out = Vec::with_capacity(samples.len());
-    for s in samples {
-        labeller.push(*s, ());
-        out.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
-    }
-    labeller.finish();
-    out.extend(std::iter::from_fn(|| labeller.pop()).map(|l| (l.still, l.stat)));
-    let mut still: Vec<bool> = out.iter().map(|x| x.0).collect();
-    let dropped = match kind {
-        auto::Kind::FootMounted => 0,
-        auto::Kind::Other => auto::verify(samples, &mut still, g, rest.gyro_bias()),
-    };
-    let share = still.iter().filter(|&&s| s).count() as f64 / still.len().max(1) as f64;
-    let what = match kind {
-        auto::Kind::FootMounted => {
-            "for a foot-mounted sensor (glrt over 0.025 s, OpenShoe's threshold)"
-        }
-        auto::Kind::Other => "by the attitude-aided test over 0.2 s at the noise floor",
-    };
-    let mut line = format!(
-        "rests labelled {what}: {:.1} % of the samples still",
-        100.0 * share
-    );
-    if dropped > 0 {
-        line.push_str(&format!(" ({dropped} stretches that were moving left out)"));
-    }
-    super::note(NAME, &line);
-    if let Some(why) = implausible(samples, &still, rest, g) {
-        super::warn(
-            NAME,
-            &format!("{why}: label the rests with imu-detect and check them"),
-        );
-    }
-    Ok(still
-        .into_iter()
-        .zip(out)
-        .map(|(s, (_, stat))| (s, stat))
-        .collect())
-}
-
-/// Why a labelling cannot be right, if it cannot: no rest after the initial one, or
-/// nearly everything still while the accelerometer shows motion.
-fn implausible(samples: &[Reading], still: &[bool], rest: &Rest, g: f64) -> Option<String> {
-    let share = still.iter().filter(|&&s| s).count() as f64 / still.len().max(1) as f64;
-    let moving = samples
-        .iter()
-        .any(|s| (s.f.norm() - g).abs() > 10.0 * rest.sd_a().max(0.01));
-    let after: usize = samples
-        .iter()
-        .zip(still)
-        .filter(|(s, st)| **st && s.t > rest.end + 1.0)
-        .count();
-    if share > 0.9 && moving {
-        Some(format!(
-            "{:.0} % of the samples are called still while the accelerometer shows motion",
-            100.0 * share
-        ))
-    } else if after == 0 && samples.last().is_some_and(|s| s.t > rest.end + 5.0) {
-        Some("no rest after the initial one: the trajectory drifts freely".to_string())
-    } else {
-        None
     }
 }
 
@@ -307,44 +260,6 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     )
 }
 
-/// The inertial columns and the optional `still` column, located once.
-struct Columns {
-    imu: ImuColumns,
-    still: Option<usize>,
-}
-
-impl Columns {
-    fn locate(r: &TableReader) -> Result<Columns> {
-        Ok(Columns {
-            imu: ImuColumns::locate(r)?,
-            still: r.column(schema::STILL),
-        })
-    }
-
-    /// The sample of the current row; not still when the table has no `still` column.
-    fn read(&self, r: &TableReader) -> Result<Sample> {
-        let s = self.imu.sample(r)?;
-        let still = match self.still {
-            Some(i) => r.f64(i)? > 0.5,
-            None => false,
-        };
-        Ok(Sample {
-            t: s.t,
-            f: s.f,
-            w: s.w,
-            still,
-        })
-    }
-}
-
-fn reading(s: &Sample) -> Reading {
-    Reading {
-        t: s.t,
-        f: s.f,
-        w: s.w,
-    }
-}
-
 /// The initial attitude: given, or levelled on the rest, which must then read gravity
 /// (a rest of |a| ≈ 0 is free fall or empty columns, and levels to NaN).
 fn initial_attitude(plan: &Plan, rest: &Rest) -> Result<nalgebra::UnitQuaternion<f64>> {
@@ -364,6 +279,23 @@ fn initial_attitude(plan: &Plan, rest: &Rest) -> Result<nalgebra::UnitQuaternion
     Ok(rest.level())
 }
 
+/// Says which σ the ZUPT filter gives the input attitude when the input has none.
+fn say_attitude_sd(plan: &Plan, cols: &Columns) {
+    if let (Some([tilt, heading]), Some(_)) = (plan.attitude, &plan.nav.aided)
+        && !cols.has_attitude_sd()
+    {
+        super::note(
+            NAME,
+            &format!(
+                "no tilt_sd,heading_sd columns: the input attitude is taken with σ {:.2}° \
+                 tilt, {:.2}° heading (--attitude-sd)",
+                (tilt * 2f64.sqrt()).to_degrees(),
+                heading.to_degrees()
+            ),
+        );
+    }
+}
+
 fn found_rest(found: &Found) -> Result<&Rest> {
     found
         .rest
@@ -374,7 +306,8 @@ fn found_rest(found: &Found) -> Result<&Rest> {
 /// Integrates row by row after buffering the initial rest; without a `still` column
 /// under `--zupt`, the built-in labeller marks the rests on the way (a delay of its window).
 fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> {
-    let cols = Columns::locate(&r)?;
+    let cols = Columns::locate(&r, plan.attitude)?;
+    say_attitude_sd(plan, &cols);
     let config = super::rest::config(plan.init_rest, plan.nav.g);
     let head = super::rest::read_head(&mut r, config, 2, |r| {
         let s = cols.read(r)?;
@@ -402,7 +335,8 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
 /// record, then writes it.
 fn whole(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
     let mut r = TableReader::new(data, &ReadOptions::default())?;
-    let cols = Columns::locate(&r)?;
+    let cols = Columns::locate(&r, plan.attitude)?;
+    say_attitude_sd(plan, &cols);
     let mut samples: Vec<Sample> = Vec::new();
     while r.read()? {
         samples.push(cols.read(&r)?);
