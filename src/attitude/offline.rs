@@ -1,4 +1,4 @@
-//! The offline counterpart of [`Vqf`](super::vqf::Vqf), for a record processed after
+//! The offline counterpart of [`Vqf`], for a record processed after
 //! the fact (Laidig & Seel 2023, section 3.5): the causal filter run forward and, on
 //! the time-reversed record (rates negated), backward; the two bias estimates fused by
 //! their covariances, b = (P₁⁻¹ + P₂⁻¹)⁻¹ (P₁⁻¹ b₁ − P₂⁻¹ b₂) (the backward run sees

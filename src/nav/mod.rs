@@ -3,6 +3,7 @@
 
 pub mod eskf;
 pub mod finder;
+pub mod found;
 pub mod navigator;
 pub mod rest;
 pub mod smooth;
