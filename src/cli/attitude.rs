@@ -233,7 +233,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     let mut w = TableWriter::new(output, args.precision);
     w.header(layout.header())?;
     let config = super::rest::config(plan.init_rest, schema::STANDARD_GRAVITY);
-    let mut head = super::rest::read_head(&mut r, config, 2, |r| cols.read(r))?;
+    let mut head = super::rest::read_head(&mut r, config, 1, |r| cols.read(r))?;
     if args.offline {
         while r.read()? {
             let (s, mag) = cols.read(&r)?;

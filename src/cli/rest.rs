@@ -36,7 +36,8 @@ pub fn config(init_rest: Option<f64>, g: f64) -> FinderConfig {
 }
 
 /// Reads rows of `r` until the initial rest is decided; `read` parses each row into its
-/// sample and whatever else the tool keeps. Fewer than `min_rows` rows is an error.
+/// sample and whatever else the tool keeps. Fewer than `min_rows` rows (at least one)
+/// is an error.
 pub fn read_head<T>(
     r: &mut TableReader,
     config: FinderConfig,
@@ -52,11 +53,11 @@ pub fn read_head<T>(
             break;
         }
     }
-    if rows.len() < min_rows.max(2) {
+    if rows.len() < min_rows.max(1) {
         return Err(Error::input(format!(
             "{} rows are too few: an initial rest needs at least {}",
             rows.len(),
-            min_rows.max(2)
+            min_rows.max(1)
         )));
     }
     let found = finder.finish();
