@@ -13,6 +13,7 @@ pub mod calib;
 pub mod capture;
 #[cfg(feature = "cli")]
 pub mod cli;
+pub mod collect;
 pub mod detect;
 pub mod document;
 pub mod error;

@@ -232,13 +232,15 @@ impl Vqf {
         }
         if let Some((e, r, w)) = measurement {
             let e = e.map(|v| v.clamp(-clip, clip));
-            let s = Matrix3::from_diagonal(&w) + r * self.bias_p * r.transpose();
+            // P rᵀ once: S = r P rᵀ + W, K = P rᵀ S⁻¹, and r P = (P rᵀ)ᵀ (P symmetric).
+            let pr = self.bias_p * r.transpose();
+            let s = Matrix3::from_diagonal(&w) + r * pr;
             let Some(s_inv) = s.try_inverse() else {
                 return;
             };
-            let k = self.bias_p * r.transpose() * s_inv;
+            let k = pr * s_inv;
             self.bias += k * e;
-            self.bias_p -= k * r * self.bias_p;
+            self.bias_p -= k * pr.transpose();
             self.bias = self.bias.map(|v| v.clamp(-clip, clip));
         }
     }

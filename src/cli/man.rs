@@ -17,6 +17,7 @@ pub fn commands() -> Vec<clap::Command> {
         super::eval::Args::command(),
         super::fuse::Args::command(),
         super::design::Args::command(),
+        super::collect::Args::command(),
         super::repl::Args::command(),
     ]
 }

@@ -7,6 +7,7 @@
 pub mod attitude;
 pub mod calib;
 pub mod capture;
+pub mod collect;
 pub mod design;
 pub mod detect;
 pub mod est;

@@ -5,6 +5,7 @@ mod common;
 mod attitude;
 mod calib;
 mod cli;
+mod collect;
 mod detect;
 mod est;
 mod ferraris;

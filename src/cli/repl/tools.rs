@@ -69,6 +69,7 @@ pub fn all() -> Vec<Entry> {
         entry!("eval", eval),
         entry!("fuse", fuse),
         entry!("design", design),
+        entry!("collect", collect),
     ]
 }
 
