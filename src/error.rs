@@ -64,6 +64,9 @@ pub enum Error {
     /// A capture that cannot be made as asked.
     #[error(transparent)]
     Capture(#[from] crate::capture::table::Error),
+    /// Stopped on request (Ctrl-C in the `imu` shell; see [`crate::interrupt`]).
+    #[error("interrupted")]
+    Interrupted,
     /// Reading or writing failed.
     #[error("{context}: {source}")]
     Io {
@@ -145,12 +148,14 @@ impl Error {
         matches!(self, Error::Io { source, .. } if source.kind() == io::ErrorKind::BrokenPipe)
     }
 
-    /// The process exit code: 2 for usage errors, 1 for everything else.
+    /// The process exit code: 2 for usage errors, 130 when interrupted, 1 for everything
+    /// else.
     pub fn exit_code(&self) -> u8 {
         match self {
             Error::Usage(_) => 2,
             Error::Calib(c) if c.is_usage() => 2,
             Error::Capture(c) => c.exit_code(),
+            Error::Interrupted => 130,
             _ => 1,
         }
     }

@@ -19,6 +19,7 @@ pub mod document;
 pub mod error;
 pub mod est;
 pub mod eval;
+pub mod interrupt;
 pub mod nav;
 pub mod network;
 pub mod noise;

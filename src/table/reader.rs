@@ -132,6 +132,9 @@ impl<'a> TableReader<'a> {
             Ok(more) => {
                 if more {
                     self.rows += 1;
+                    if self.rows.is_multiple_of(crate::interrupt::POLL_ROWS) {
+                        crate::interrupt::check()?;
+                    }
                 }
                 Ok(more)
             }

@@ -116,7 +116,11 @@ impl<W: Write> TableWriter<W> {
         self.line.clear();
         self.fields = 0;
         self.rows += 1;
-        r.map_err(|e| Error::io("writing output", e))
+        r.map_err(|e| Error::io("writing output", e))?;
+        if self.rows.is_multiple_of(crate::interrupt::POLL_ROWS) {
+            crate::interrupt::check()?;
+        }
+        Ok(())
     }
 
     /// The number errors give the row being written (1 for the first data row after

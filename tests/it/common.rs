@@ -34,6 +34,18 @@ pub fn output(bin: impl AsRef<std::ffi::OsStr>, args: &[&str], input: &[u8]) -> 
     out
 }
 
+/// Says that a cross-check is skipped and why, in the test run's output (written to
+/// the process's stderr, which the harness does not capture, so the line shows without
+/// `--nocapture`); with `IMUKIT_NO_SKIP=1` (CI sets it) the skip is a failure instead, so
+/// a run cannot pass having checked nothing.
+pub fn skip(why: &str) {
+    use std::io::Write as _;
+    if std::env::var_os("IMUKIT_NO_SKIP").is_some_and(|v| v == "1") {
+        panic!("{why}: IMUKIT_NO_SKIP=1 forbids skipping this check");
+    }
+    let _ = writeln!(std::io::stderr(), "skipped: {why}");
+}
+
 /// A file of the real recordings in `../shared/data`, or `None` (with a message) when
 /// that folder is absent: it is beside the checkout in CI, not on a user's machine.
 pub fn shared(rel: &str) -> Option<PathBuf> {
@@ -43,10 +55,10 @@ pub fn shared(rel: &str) -> Option<PathBuf> {
     if p.exists() {
         Some(p)
     } else {
-        eprintln!(
-            "skipped: {} is absent (it is only beside the checkout in CI)",
+        skip(&format!(
+            "{} is absent (it is only beside the checkout in CI)",
             p.display()
-        );
+        ));
         None
     }
 }

@@ -158,10 +158,10 @@ fn allan_deviation_matches_allantools() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !ok {
-        eprintln!(
-            "skipped: no Python with allantools at {} (set IMUKIT_PEER_PY)",
+        crate::common::skip(&format!(
+            "no Python with allantools at {} (set IMUKIT_PEER_PY)",
             py.display()
-        );
+        ));
         return;
     }
     let dir = std::env::temp_dir().join(format!("imukit-allan-{}", std::process::id()));

@@ -82,7 +82,7 @@ fn tab_completes_a_tools_flags_in_a_terminal() {
     let mut p = match rexpect::session::spawn_command(cmd, Some(10_000)) {
         Ok(p) => p,
         Err(e) => {
-            eprintln!("skipped: no pseudo-terminal here ({e})");
+            crate::common::skip(&format!("no pseudo-terminal here ({e})"));
             return;
         }
     };
@@ -102,6 +102,40 @@ fn tab_completes_a_tools_flags_in_a_terminal() {
     let history = std::fs::read_to_string(home.join("data/imukit/history.txt")).unwrap();
     assert!(
         history.contains("sq = sim static --duration 1"),
+        "{history}"
+    );
+}
+
+#[test]
+fn ctrl_c_stops_a_long_command_and_keeps_the_session() {
+    let home = temp_dir().join("home-ctrl-c");
+    std::fs::create_dir_all(&home).unwrap();
+    let mut cmd = Command::new(IMU);
+    cmd.env("HOME", &home)
+        .env("XDG_DATA_HOME", home.join("data"));
+    let mut p = match rexpect::session::spawn_command(cmd, Some(20_000)) {
+        Ok(p) => p,
+        Err(e) => {
+            crate::common::skip(&format!("no pseudo-terminal here ({e})"));
+            return;
+        }
+    };
+    p.exp_string("imu> ").unwrap();
+    p.send_line("small = sim static --duration 1").unwrap();
+    p.exp_string("imu> ").unwrap();
+    // Ten hours at 200 Hz: minutes of work, stopped after a moment.
+    p.send_line("big = sim static --duration 36000").unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    p.send_control('c').unwrap();
+    p.exp_string("interrupted").unwrap();
+    p.exp_string("imu> ").unwrap();
+    p.send_line("tables").unwrap();
+    p.exp_regex(r"small\s+201 rows").unwrap();
+    p.send_line("quit").unwrap();
+    p.exp_eof().unwrap();
+    let history = std::fs::read_to_string(home.join("data/imukit/history.txt")).unwrap();
+    assert!(
+        history.contains("big = sim static --duration 36000"),
         "{history}"
     );
 }

@@ -122,7 +122,7 @@ fn chromium() -> Option<PathBuf> {
 #[test]
 fn figures_render_in_a_browser_and_are_not_blank() {
     let Some(browser) = chromium() else {
-        eprintln!("skipped: no chromium installed (.ci/run installs Debian's chromium)");
+        crate::common::skip("no chromium installed (.ci/run installs Debian's chromium)");
         return;
     };
     let dir = std::env::temp_dir().join(format!("imukit-render-{}", std::process::id()));

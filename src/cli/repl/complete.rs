@@ -152,9 +152,15 @@ pub fn interactive(session: &mut Session, out: &mut dyn Write) -> Result<()> {
     if let Some(h) = &history {
         let _ = editor.load_history(h);
     }
+    catch_ctrl_c();
     loop {
         match editor.readline(&format!("{NAME}> ")) {
             Ok(text) => {
+                // Saved before it runs: a command that is interrupted stays in the history.
+                if let Some(h) = &history {
+                    let _ = editor.append_history(h);
+                }
+                crate::interrupt::clear();
                 match session.execute(&text, out) {
                     Ok(Flow::Quit) => break,
                     Ok(Flow::Continue) => {}
@@ -168,10 +174,20 @@ pub fn interactive(session: &mut Session, out: &mut dyn Write) -> Result<()> {
             Err(e) => return Err(Error::input(format!("terminal: {e}"))),
         }
     }
-    if let Some(h) = &history {
-        let _ = editor.save_history(h);
-    }
     Ok(())
+}
+
+/// While a command runs (the terminal is not in rustyline's raw mode, so Ctrl-C is a
+/// signal), SIGINT asks it to stop instead of ending the session.
+fn catch_ctrl_c() {
+    extern "C" fn on_sigint(_: libc::c_int) {
+        crate::interrupt::request();
+    }
+    #[cfg(unix)]
+    // SAFETY: the handler only stores to an atomic, which is async-signal-safe.
+    unsafe {
+        libc::signal(libc::SIGINT, on_sigint as *const () as libc::sighandler_t);
+    }
 }
 
 #[cfg(test)]
