@@ -93,6 +93,9 @@ fn tab_completes_a_tools_flags_in_a_terminal() {
     // The only flag starting so is completed in place.
     p.exp_string("--duration").unwrap();
     p.send_line(" 1").unwrap();
+    // Binding says what was bound.
+    p.exp_regex(r"sq: 201 rows, 7 columns, t 0\.000 .+ 1\.000 s")
+        .unwrap();
     p.exp_string("imu> ").unwrap();
     p.send_line("tables").unwrap();
     p.exp_regex(r"sq\s+201 rows").unwrap();

@@ -63,16 +63,32 @@ impl Completion {
         } else {
             tools::find(head)
         };
-        if word.starts_with('-') {
-            if let Some(t) = tool {
-                let cmd = (t.command)();
-                // The flags of the tool and of the subcommand named so far.
-                let mut cmds = vec![cmd.clone()];
-                for w in &earlier {
-                    if let Some(sub) = cmds.last().and_then(|c| c.find_subcommand(w)).cloned() {
-                        cmds.push(sub);
-                    }
+        // The tool's command and those of the subcommands named so far.
+        let cmds: Vec<clap::Command> = tool.as_ref().map_or_else(Vec::new, |t| {
+            let mut cmds = vec![(t.command)()];
+            for w in &earlier {
+                if let Some(sub) = cmds.last().and_then(|c| c.find_subcommand(w)).cloned() {
+                    cmds.push(sub);
                 }
+            }
+            cmds
+        });
+        // After a flag with a fixed set of values (`--method <TAB>`): those values.
+        if let Some(flag) = earlier.last().and_then(|w| w.strip_prefix("--")) {
+            let values: Vec<String> = cmds
+                .iter()
+                .flat_map(|c| c.get_arguments())
+                .filter(|a| a.get_long() == Some(flag) && a.get_action().takes_values())
+                .flat_map(|a| a.get_possible_values())
+                .filter(|v| !v.is_hide_set())
+                .map(|v| v.get_name().to_string())
+                .collect();
+            if !values.is_empty() {
+                return (start, starting(values));
+            }
+        }
+        if word.starts_with('-') {
+            if tool.is_some() {
                 let flags: Vec<String> = cmds
                     .iter()
                     .flat_map(|c| c.get_arguments().filter_map(|a| a.get_long()))
@@ -153,6 +169,7 @@ pub fn interactive(session: &mut Session, out: &mut dyn Write) -> Result<()> {
         let _ = editor.load_history(h);
     }
     catch_ctrl_c();
+    session.set_interactive(true);
     loop {
         match editor.readline(&format!("{NAME}> ")) {
             Ok(text) => {
@@ -232,5 +249,13 @@ mod tests {
         );
         let text = "sweep est --mod";
         assert_eq!(c.candidates(text, text.len()).1, ["--model"]);
+        // A flag's values.
+        let text = "square | integrate --method ";
+        assert_eq!(
+            c.candidates(text, text.len()).1,
+            ["quadratic", "thesis", "trapezoid"]
+        );
+        let text = "square | est --model q";
+        assert_eq!(c.candidates(text, text.len()).1, ["quad"]);
     }
 }

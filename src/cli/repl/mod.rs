@@ -115,6 +115,8 @@ pub struct Session {
     /// Private (0700, an unpredictable name made by mkdir, so no link is followed),
     /// made when first needed and removed with the session.
     scratch: std::cell::RefCell<Option<tempfile::TempDir>>,
+    /// At a terminal: binding a table prints a line about it.
+    interactive: bool,
 }
 
 impl Default for Session {
@@ -133,11 +135,18 @@ pub enum Flow {
 }
 
 impl Session {
+    /// Whether the session runs at a terminal (binding then prints one line: rows,
+    /// columns, time span).
+    pub fn set_interactive(&mut self, on: bool) {
+        self.interactive = on;
+    }
+
     /// An empty session.
     pub fn new() -> Session {
         Session {
             tables: BTreeMap::new(),
             scratch: std::cell::RefCell::new(None),
+            interactive: false,
         }
     }
 
@@ -239,6 +248,10 @@ impl Session {
     /// Binds, writes or prints a pipeline's result.
     fn deliver(&mut self, p: &line::Pipeline, result: Vec<u8>, out: &mut dyn Write) -> Result<()> {
         if let Some(name) = &p.bind {
+            if self.interactive {
+                writeln!(out, "{}", show::bound(name, &result))
+                    .map_err(|e| Error::io("writing output", e))?;
+            }
             self.tables.insert(name.clone(), result);
         } else if let Some(file) = &p.redirect {
             crate::cli::output::write_file(Path::new(file), &result)?;

@@ -60,12 +60,51 @@ pub(super) fn show(data: &[u8], n: usize) -> Result<String> {
             s.push_str(&format!("{name:<12} {unit:>8} {:>14}\n", "(text)"));
         } else {
             s.push_str(&format!(
-                "{name:<12} {unit:>8} {:>14.6e} {:>14.6e} {:>14.6e}\n",
-                c.min, c.mean, c.max
+                "{name:<12} {unit:>8} {:>14} {:>14} {:>14}\n",
+                plain(c.min),
+                plain(c.mean),
+                plain(c.max)
             ));
         }
     }
     Ok(s)
+}
+
+/// A number for a column of figures: six significant digits in plain notation where
+/// that stays short (1e-4 ≤ |v| < 1e7, or 0), scientific otherwise.
+fn plain(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        "0".to_string()
+    } else if (1e-4..1e7).contains(&a) {
+        let decimals = (5 - a.log10().floor() as i32).clamp(0, 9) as usize;
+        format!("{v:.decimals$}")
+    } else {
+        format!("{v:.5e}")
+    }
+}
+
+/// One line about a table just bound: rows, columns and the time it spans.
+pub(super) fn bound(name: &str, data: &[u8]) -> String {
+    let (rows, cols) = shape(data);
+    let mut line = format!("{name}: {rows} rows, {cols} columns");
+    let mut r = match TableReader::new(data, &ReadOptions::default()) {
+        Ok(r) => r,
+        Err(_) => return line,
+    };
+    if let Some(t) = r.column("t") {
+        let (mut first, mut last) = (None, None);
+        while let Ok(true) = r.read() {
+            if let Ok(v) = r.f64(t) {
+                first.get_or_insert(v);
+                last = Some(v);
+            }
+        }
+        if let (Some(a), Some(b)) = (first, last) {
+            line.push_str(&format!(", t {a:.3} – {b:.3} s"));
+        }
+    }
+    line
 }
 
 pub(super) fn help(topic: &str) -> Result<String> {

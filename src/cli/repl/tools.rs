@@ -37,8 +37,12 @@ fn run_tool<T: Tool>(argv: &[String], input: &mut dyn Read, output: &mut dyn Wri
                     .skip_while(|l| l.is_empty())
                     .take_while(|l| !l.is_empty())
                     .collect();
-                let msg = first.join(" ");
-                Err(Error::usage(msg.trim_start_matches("error: ").to_string()))
+                let mut msg = first.join(" ").trim_start_matches("error: ").to_string();
+                // Keep clap's "did you mean" hint, which follows the first blank line.
+                if let Some(tip) = text.lines().map(str::trim).find(|l| l.starts_with("tip: ")) {
+                    msg.push_str(&format!(" ({tip})"));
+                }
+                Err(Error::usage(msg))
             }
         },
     }
