@@ -16,6 +16,7 @@ pub mod fuse;
 pub mod integrate;
 pub mod man;
 pub mod noise;
+mod noise_ar;
 pub mod output;
 pub mod parse;
 pub mod progress;

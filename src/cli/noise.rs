@@ -12,6 +12,7 @@ use crate::error::{Error, Result};
 use crate::noise::NoiseReport;
 use crate::noise::acf::autocorrelation;
 use crate::noise::allan::{self, AllanFit};
+use crate::noise::ar::{Criterion, Method};
 use crate::noise::hist::{Bin, histogram};
 use crate::noise::kalibr::KalibrModel;
 use crate::noise::psd::welch;
@@ -106,6 +107,29 @@ pub enum Mode {
         #[arg(long, default_value_t = 100, value_parser = crate::cli::parse::count::<1, 1000000>)]
         lags: usize,
     },
+    /// AR(p) model per column (JSON imukit.ar.v1): coefficients, standard errors,
+    /// innovation σ, roots, the order chosen by --criterion; --curve: the criterion per
+    /// order as CSV.
+    Ar {
+        /// The options every mode shares.
+        #[command(flatten)]
+        common: Common,
+        /// Estimator: Burg, or Yule–Walker (Levinson–Durbin).
+        #[arg(long, value_enum, default_value_t = Method::Burg)]
+        method: Method,
+        /// Order selection.
+        #[arg(long, value_enum, default_value_t = Criterion::Aicc)]
+        criterion: Criterion,
+        /// Largest order tried.
+        #[arg(long, default_value_t = 20, value_parser = crate::cli::parse::count::<1, 1000>)]
+        max_order: usize,
+        /// Fit this order instead of choosing one.
+        #[arg(long, value_parser = crate::cli::parse::count::<0, 1000>)]
+        order: Option<usize>,
+        /// Write order,<criterion>_<col> (CSV) instead of the models.
+        #[arg(long)]
+        curve: bool,
+    },
     /// Welch PSD (Hann, 50 % overlap, one-sided): f, psd_<col> in units²/Hz.
     Psd {
         /// The options every mode shares.
@@ -157,6 +181,7 @@ impl Args {
                 Mode::Allan { common, .. }
                 | Mode::Hist { common, .. }
                 | Mode::Acf { common, .. }
+                | Mode::Ar { common, .. }
                 | Mode::Psd { common, .. },
             ) => common,
         }
@@ -222,6 +247,16 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         Some(Mode::Hist { bins, .. }) => hist_mode(&series, *bins, output),
         Some(Mode::Acf { lags, .. }) => acf_mode(&series, *lags, output),
         Some(Mode::Psd { segment, .. }) => psd_mode(&series, &timing, *segment, output),
+        Some(Mode::Ar {
+            method,
+            criterion,
+            max_order,
+            order,
+            curve,
+            ..
+        }) => super::noise_ar::ar_mode(
+            &series, *method, *criterion, *max_order, *order, *curve, output,
+        ),
     }
 }
 

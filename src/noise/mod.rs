@@ -4,6 +4,7 @@
 
 pub mod acf;
 pub mod allan;
+pub mod ar;
 pub mod hist;
 pub mod kalibr;
 pub mod levels;

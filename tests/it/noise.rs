@@ -3,6 +3,7 @@
 
 use std::process::Command;
 
+use crate::common::run;
 use imukit::noise::moments::Moments;
 use imukit::noise::normality::{anderson_darling, jarque_bera};
 use imukit::noise::report::{Options, analyze};
@@ -242,4 +243,65 @@ print(json.dumps(out))
         }
     }
     std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn imu_noise_ar_finds_the_order_and_coefficients_of_an_ar2_column() {
+    // x_t = 0.6 x_{t-1} − 0.3 x_{t-2} + e_t (σ 0.02) on ax, white noise on gx: AICc picks
+    // 2 and 0, and the coefficients lie within 3 standard errors of the truth.
+    let mut state = 12345u64;
+    let mut gauss = || {
+        // Box–Muller on a 64-bit LCG: enough for a test series.
+        let mut u = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+        };
+        let (a, b) = (u(), u());
+        (-2.0 * a.ln()).sqrt() * (2.0 * std::f64::consts::PI * b).cos()
+    };
+    let mut csv = String::from("t,ax,gx\n");
+    let (mut x1, mut x2) = (0.0, 0.0);
+    for k in 0..6000 {
+        let x = 0.6 * x1 - 0.3 * x2 + 0.02 * gauss();
+        (x2, x1) = (x1, x);
+        csv += &format!("{},{},{}\n", k as f64 * 0.005, x, 0.001 * gauss());
+    }
+    let out = run(
+        env!("CARGO_BIN_EXE_imu-noise"),
+        &["ar", "--columns", "ax,gx"],
+        Some(csv.as_bytes()),
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(doc["format"], "imukit.ar.v1");
+    let ax = &doc["columns"]["ax"];
+    assert_eq!(ax["order"], 2, "{ax}");
+    for (k, truth) in [0.6, -0.3].iter().enumerate() {
+        let (a, se) = (
+            ax["coefficients"][k].as_f64().unwrap(),
+            ax["standard_errors"][k].as_f64().unwrap(),
+        );
+        assert!((a - truth).abs() < 3.0 * se, "a{}: {a} ± {se}", k + 1);
+    }
+    assert!((ax["innovation_sd"].as_f64().unwrap() / 0.02 - 1.0).abs() < 0.05);
+    assert_eq!(doc["columns"]["gx"]["order"], 0);
+    // The criterion curve as CSV, one row per order.
+    let curve = run(
+        env!("CARGO_BIN_EXE_imu-noise"),
+        &[
+            "ar",
+            "--curve",
+            "--max-order",
+            "5",
+            "--criterion",
+            "bic",
+            "--columns",
+            "ax",
+        ],
+        Some(csv.as_bytes()),
+    );
+    let text = String::from_utf8(curve).unwrap();
+    assert_eq!(text.lines().next(), Some("order,bic_ax"));
+    assert_eq!(text.lines().count(), 7);
 }
