@@ -241,14 +241,16 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             head.samples.push(s);
         }
     }
-    let times: Vec<f64> = head.samples.iter().map(|s| s.t).collect();
+    let span = head.samples.last().map_or(0.0, |l| l.t - head.samples[0].t);
     let ts = match args.rate {
         Some(hz) => 1.0 / hz,
-        None => crate::sensor::mean_interval(&times).ok_or_else(|| {
-            Error::input(
-                "the first rows span no time: the sample interval is unknown (give --rate)",
-            )
-        })?,
+        None => crate::sensor::rate_over(head.samples.len(), span)
+            .map(|hz| 1.0 / hz)
+            .ok_or_else(|| {
+                Error::input(
+                    "the first rows span no time: the sample interval is unknown (give --rate)",
+                )
+            })?,
     };
     let start = plan
         .q0
@@ -270,7 +272,16 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     };
     let mut sd = match (&filter, args.sd) {
         (AttitudeFilter::Vqf(v), true) => {
-            let gyro_sd = head.found.floor.map_or(0.0, |f| f.sd_g);
+            let gyro_sd = match head.found.floor {
+                Some(f) => f.sd_g,
+                None => {
+                    super::note(
+                        NAME,
+                        "too few rows for a noise floor: heading_sd leaves out the gyro's white noise",
+                    );
+                    0.0
+                }
+            };
             Some(AttitudeSd::new(v, ts, gyro_sd))
         }
         _ => None,

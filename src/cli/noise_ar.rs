@@ -47,11 +47,9 @@ pub(super) fn ar_mode(
     if curve {
         let mut w = TableWriter::new(output, None);
         let mut header = vec!["order".to_string()];
-        header.extend(
-            columns
-                .keys()
-                .map(|k| format!("{}_{k}", name_of(criterion))),
-        );
+        let prefix = clap::ValueEnum::to_possible_value(&criterion)
+            .map_or_else(String::new, |v| v.get_name().to_string());
+        header.extend(columns.keys().map(|k| format!("{prefix}_{k}")));
         w.header(&header)?;
         let len = columns
             .values()
@@ -76,12 +74,4 @@ pub(super) fn ar_mode(
         columns,
     };
     crate::document::write(&doc, output)
-}
-
-fn name_of(c: Criterion) -> &'static str {
-    match c {
-        Criterion::Aic => "aic",
-        Criterion::Aicc => "aicc",
-        Criterion::Bic => "bic",
-    }
 }
