@@ -159,9 +159,8 @@ impl Vqf {
             w * dt
         };
         self.last_gyr = Some(*gyr);
-        if phi.norm() > f64::EPSILON * dt {
-            self.q_gyr *= UnitQuaternion::from_scaled_axis(phi);
-            self.q_gyr.renormalize();
+        if phi.norm_squared() > (f64::EPSILON * dt).powi(2) {
+            self.q_gyr = renormalized(self.q_gyr.into_inner() * rotation_of(&phi));
         }
     }
 
@@ -186,7 +185,7 @@ impl Vqf {
         let inertial = self.q_gyr * acc;
         let lp = Vector3::from(self.acc_lp.step(inertial.into()));
         let up = (self.q_acc * lp).normalize();
-        self.q_acc = UnitQuaternion::new_normalize(tilt_to_vertical(&up) * self.q_acc.into_inner());
+        self.q_acc = renormalized(tilt_to_vertical(&up) * self.q_acc.into_inner());
         if self.params.motion_bias || self.params.rest_bias {
             self.update_bias(&up);
         }
@@ -232,16 +231,9 @@ impl Vqf {
         }
         if let Some((e, r, w)) = measurement {
             let e = e.map(|v| v.clamp(-clip, clip));
-            // P rᵀ once: S = r P rᵀ + W, K = P rᵀ S⁻¹, and r P = (P rᵀ)ᵀ (P symmetric).
-            let pr = self.bias_p * r.transpose();
-            let s = Matrix3::from_diagonal(&w) + r * pr;
-            let Some(s_inv) = s.try_inverse() else {
-                return;
-            };
-            let k = pr * s_inv;
-            self.bias += k * e;
-            self.bias_p -= k * pr.transpose();
-            self.bias = self.bias.map(|v| v.clamp(-clip, clip));
+            if kalman_update(&mut self.bias_p, &mut self.bias, &r, &e, &w) {
+                self.bias = self.bias.map(|v| v.clamp(-clip, clip));
+            }
         }
     }
 
@@ -387,6 +379,81 @@ impl Vqf {
     pub fn mag_disturbed(&self) -> bool {
         self.mag.disturbed
     }
+}
+
+/// One Kalman measurement update of the bias (3.3) written out for 3 × 3: innovation
+/// `e` = H b's residual with H = `r`, measurement variances `w` (diagonal), P symmetric.
+/// S = r P rᵀ + W, K = P rᵀ S⁻¹, b += K e, P −= K (P rᵀ)ᵀ. False when S is singular.
+fn kalman_update(
+    p: &mut Matrix3<f64>,
+    b: &mut Vector3<f64>,
+    r: &Matrix3<f64>,
+    e: &Vector3<f64>,
+    w: &Vector3<f64>,
+) -> bool {
+    let p0 = *p;
+    let p_ = |i: usize, j: usize| p0[(i, j)];
+    let r_ = |i: usize, j: usize| r[(i, j)];
+    let pr: [[f64; 3]; 3] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| p_(i, 0) * r_(j, 0) + p_(i, 1) * r_(j, 1) + p_(i, 2) * r_(j, 2))
+    });
+    let s = |i: usize, j: usize| r_(i, 0) * pr[0][j] + r_(i, 1) * pr[1][j] + r_(i, 2) * pr[2][j];
+    let (s00, s01, s02) = (s(0, 0) + w[0], s(0, 1), s(0, 2));
+    let (s11, s12, s22) = (s(1, 1) + w[1], s(1, 2), s(2, 2) + w[2]);
+    let c00 = s11 * s22 - s12 * s12;
+    let c01 = s02 * s12 - s01 * s22;
+    let c02 = s01 * s12 - s02 * s11;
+    let det = s00 * c00 + s01 * c01 + s02 * c02;
+    if det == 0.0 || !det.is_finite() {
+        return false;
+    }
+    let d = 1.0 / det;
+    let inv = [
+        [c00 * d, c01 * d, c02 * d],
+        [
+            c01 * d,
+            (s00 * s22 - s02 * s02) * d,
+            (s01 * s02 - s00 * s12) * d,
+        ],
+        [
+            c02 * d,
+            (s01 * s02 - s00 * s12) * d,
+            (s00 * s11 - s01 * s01) * d,
+        ],
+    ];
+    let k: [[f64; 3]; 3] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| pr[i][0] * inv[0][j] + pr[i][1] * inv[1][j] + pr[i][2] * inv[2][j])
+    });
+    for i in 0..3 {
+        b[i] += k[i][0] * e[0] + k[i][1] * e[1] + k[i][2] * e[2];
+        for j in i..3 {
+            let v = p_(i, j) - (k[i][0] * pr[j][0] + k[i][1] * pr[j][1] + k[i][2] * pr[j][2]);
+            p[(i, j)] = v;
+            p[(j, i)] = v;
+        }
+    }
+    true
+}
+
+/// The unit quaternion exp(φ/2) of the rotation vector `phi` (rad). A sample's angle is
+/// small: below 0.1 rad the series of cos(θ/2) and sin(θ/2)/θ to θ⁸ (truncation under
+/// 1e-17) replaces the square root, the division and sin/cos.
+fn rotation_of(phi: &Vector3<f64>) -> Quaternion<f64> {
+    let t2 = phi.norm_squared();
+    if t2 < 0.01 {
+        let h2 = 0.25 * t2;
+        let w = 1.0 - h2 / 2.0 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0)));
+        let s = 0.5 * (1.0 - h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0))));
+        Quaternion::new(w, s * phi.x, s * phi.y, s * phi.z)
+    } else {
+        UnitQuaternion::from_scaled_axis(*phi).into_inner()
+    }
+}
+
+/// `q`, a product of unit quaternions whose norm has drifted by rounding only, back on
+/// the unit sphere by one Newton step of 1/|q| (error O(ε²), no square root).
+fn renormalized(q: Quaternion<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::new_unchecked(q * (1.5 - 0.5 * q.norm_squared()))
 }
 
 /// The smallest rotation taking the unit vector `up` to z (about a horizontal axis),
