@@ -368,9 +368,14 @@ fn hist_mode(s: &Series, bins: usize, output: &mut dyn Write) -> Result<()> {
             format!("gauss_{name}"),
         ]);
     }
-    let tables: Vec<Vec<Bin>> = s.data.iter().map(|x| histogram(x, bins)).collect();
+    // Quantised columns have whole levels per bin, so fewer bins than asked, perhaps.
+    let mut tables: Vec<Vec<Bin>> = s.data.iter().map(|x| histogram(x, bins)).collect();
+    let rows = tables.iter().map(Vec::len).max().unwrap_or(0);
+    for (t, x) in tables.iter_mut().zip(&s.data) {
+        crate::noise::hist::pad(t, x, rows);
+    }
     w.header(&header)?;
-    for b in 0..bins {
+    for b in 0..rows {
         for t in &tables {
             w.f64(t[b].centre);
             w.int(t[b].count as i64);

@@ -26,6 +26,29 @@ pub struct Lines<'a> {
 
 /// Draws [`Lines`].
 pub fn lines(spec: &Lines, fig: &Figure) -> Result<String> {
+    stacked_lines(std::slice::from_ref(spec), fig)
+}
+
+/// Draws several [`Lines`] in panels one above the other (one unit per panel), the
+/// shared x axis labelled on the last.
+pub fn stacked_lines(specs: &[Lines], fig: &Figure) -> Result<String> {
+    if specs.is_empty() {
+        return Err(Error::input("no columns to draw"));
+    }
+    render(fig, |area| {
+        let panels = area.split_evenly((specs.len(), 1));
+        for (k, (spec, panel)) in specs.iter().zip(&panels).enumerate() {
+            lines_panel(spec, panel, k + 1 == specs.len())?;
+        }
+        Ok(())
+    })
+}
+
+fn lines_panel(
+    spec: &Lines,
+    area: &DrawingArea<SVGBackend, plotters::coord::Shift>,
+    last: bool,
+) -> Result<()> {
     let keep = |v: f64| v.is_finite() && (!spec.log || v > 0.0);
     let xr = range(spec.x.values.iter().copied().filter(|v| keep(*v)))
         .ok_or_else(|| Error::input("no rows to draw"))?;
@@ -54,81 +77,140 @@ pub fn lines(spec: &Lines, fig: &Figure) -> Result<String> {
             .map(|(a, b)| (*a, *b))
             .collect()
     };
-    render(fig, |area| {
-        macro_rules! body {
-            ($chart:expr) => {{
-                let mut chart = $chart;
-                chart
-                    .configure_mesh()
-                    .x_desc(label(&spec.x.name))
-                    .y_desc(spec.y_label.clone())
-                    .x_label_formatter(&|v| tick(*v))
-                    .y_label_formatter(&|v| tick(*v))
-                    .label_style(("sans-serif", 14))
-                    .draw()
-                    .map_err(draw_err)?;
-                for (k, y) in spec.y.iter().enumerate() {
-                    let c = color(k);
-                    if let Some(Some((lo, hi))) = spec.bands.get(k) {
-                        let mut poly = pairs(lo);
-                        let mut upper = pairs(hi);
-                        upper.reverse();
-                        poly.extend(upper);
-                        chart
-                            .draw_series([Polygon::new(poly, c.mix(0.2).filled())])
-                            .map_err(draw_err)?;
-                    }
+    let (xr, yr) = if spec.log {
+        ((xr.0 / 1.2, xr.1 * 1.2), (yr.0 / 1.5, yr.1 * 1.5))
+    } else {
+        (xr, padded(yr))
+    };
+    // Everything the panel draws, for the legend's place.
+    let mut drawn = legend::Drawn::default();
+    let mut labels = Vec::new();
+    for (k, y) in spec.y.iter().enumerate() {
+        drawn.line(&pairs(y));
+        labels.push(y.name.clone());
+        if let Some(Some((lo, hi))) = spec.bands.get(k) {
+            drawn.band(&pairs(lo), &pairs(hi));
+        }
+        if let Some(Some(f)) = spec.fits.get(k) {
+            drawn.line(&pairs(f));
+            labels.push(f.name.clone());
+        }
+    }
+    if let Some(b) = spec.plus_minus {
+        for v in [b, -b] {
+            drawn.line(&[(xr.0, v), (xr.1, v)]);
+        }
+        labels.push("±1.96/√N".into());
+    }
+    let x_label = if last { X_LABEL_AREA } else { 24 };
+    let (w, h) = legend::plot_size(area, MARGIN, x_label, Y_LABEL_AREA);
+    let frame = legend::Frame {
+        x: xr,
+        y: yr,
+        log_x: spec.log,
+        log_y: spec.log,
+        w,
+        h,
+    };
+    let placed = legend::place(frame, &drawn, legend::box_size(&labels, 13));
+    let yr = placed.y;
+    macro_rules! body {
+        ($chart:expr) => {{
+            let mut chart = $chart;
+            let mut mesh = chart.configure_mesh();
+            mesh.y_desc(spec.y_label.clone())
+                .x_label_formatter(&|v| tick(*v))
+                .y_label_formatter(&|v| tick(*v))
+                .label_style(("sans-serif", 14));
+            if last {
+                mesh.x_desc(label(&spec.x.name));
+            }
+            mesh.draw().map_err(draw_err)?;
+            for (k, y) in spec.y.iter().enumerate() {
+                let c = color(k);
+                if let Some(Some((lo, hi))) = spec.bands.get(k) {
+                    let mut poly = pairs(lo);
+                    let mut upper = pairs(hi);
+                    upper.reverse();
+                    poly.extend(upper);
                     chart
-                        .draw_series(LineSeries::new(pairs(y), c.stroke_width(2)))
+                        .draw_series([Polygon::new(poly, c.mix(0.2).filled())])
+                        .map_err(draw_err)?;
+                }
+                chart
+                    .draw_series(LineSeries::new(pairs(y), c.stroke_width(2)))
+                    .map_err(draw_err)?
+                    .label(y.name.clone())
+                    .legend(move |(x, yy)| {
+                        PathElement::new(vec![(x, yy), (x + 20, yy)], c.stroke_width(2))
+                    });
+                if let Some(Some(f)) = spec.fits.get(k) {
+                    chart
+                        .draw_series(DashedLineSeries::new(pairs(f), 6, 4, c.stroke_width(1)))
                         .map_err(draw_err)?
-                        .label(y.name.clone())
-                        .legend(move |(x, yy)| {
-                            PathElement::new(vec![(x, yy), (x + 20, yy)], c.stroke_width(2))
-                        });
-                    if let Some(Some(f)) = spec.fits.get(k) {
-                        chart
-                            .draw_series(DashedLineSeries::new(pairs(f), 6, 4, c.stroke_width(1)))
-                            .map_err(draw_err)?;
+                        .label(f.name.clone())
+                        .legend(move |p| legend::dashed_sample(p, c.stroke_width(1)));
+                }
+            }
+            if let Some(b) = spec.plus_minus {
+                for (i, v) in [b, -b].into_iter().enumerate() {
+                    let drawn = chart
+                        .draw_series(DashedLineSeries::new(
+                            [(xr.0, v), (xr.1, v)],
+                            6,
+                            4,
+                            REFERENCE.stroke_width(1),
+                        ))
+                        .map_err(draw_err)?;
+                    if i == 0 {
+                        drawn
+                            .label("±1.96/√N")
+                            .legend(|p| legend::dashed_sample(p, REFERENCE.stroke_width(1)));
                     }
                 }
-                if let Some(b) = spec.plus_minus {
-                    for v in [b, -b] {
-                        chart
-                            .draw_series(DashedLineSeries::new(
-                                [(xr.0, v), (xr.1, v)],
-                                6,
-                                4,
-                                REFERENCE.stroke_width(1),
-                            ))
-                            .map_err(draw_err)?;
-                    }
-                }
-                legend(&mut chart, 13)?;
-            }};
+            }
+            if placed.right == 0 {
+                legend::draw(&mut chart, 13, placed.at)?;
+            }
+        }};
+    }
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .margin(MARGIN)
+        .x_label_area_size(x_label)
+        .y_label_area_size(Y_LABEL_AREA)
+        .margin_right(MARGIN + placed.right);
+    if spec.log {
+        body!(
+            builder
+                .build_cartesian_2d((xr.0..xr.1).log_scale(), (yr.0..yr.1).log_scale())
+                .map_err(draw_err)?
+        );
+    } else {
+        body!(
+            builder
+                .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+                .map_err(draw_err)?
+        );
+    }
+    if placed.right > 0 {
+        let mut entries: Vec<legend::Entry> = Vec::new();
+        for (k, y) in spec.y.iter().enumerate() {
+            entries.push((y.name.clone(), color(k), 2, false));
+            if let Some(Some(f)) = spec.fits.get(k) {
+                entries.push((f.name.clone(), color(k), 1, true));
+            }
         }
-        let mut builder = ChartBuilder::on(area);
-        builder
-            .margin(MARGIN)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA);
-        if spec.log {
-            let (x0, x1) = (xr.0 / 1.2, xr.1 * 1.2);
-            let (y0, y1) = (yr.0 / 1.5, yr.1 * 1.5);
-            body!(
-                builder
-                    .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
-                    .map_err(draw_err)?
-            );
-        } else {
-            let yr = padded(yr);
-            body!(
-                builder
-                    .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-                    .map_err(draw_err)?
-            );
+        if spec.plus_minus.is_some() {
+            entries.push(("±1.96/√N".into(), REFERENCE, 1, true));
         }
-        Ok(())
-    })
+        let at = (
+            (MARGIN + Y_LABEL_AREA) as i32 + placed.at.0,
+            MARGIN as i32 + placed.at.1,
+        );
+        legend::draw_on(area, &entries, 13, at)?;
+    }
+    Ok(())
 }
 
 /// The figures of `imu-noise`'s tables.
@@ -158,35 +240,46 @@ pub fn noise_lines(kind: NoiseFigure, columns: &[Column], fig: &Figure) -> Resul
         })
         .collect();
     let base = |c: &Column| c.name.trim_start_matches(prefix).to_string();
-    let units: Vec<&str> = ys
-        .iter()
-        .filter_map(|c| crate::schema::unit_of(&base(c)))
+    // The autocorrelation has no unit: one panel.
+    let unit_of = |c: &Column| match kind {
+        NoiseFigure::Acf => None,
+        _ => crate::schema::unit_of(&base(c)),
+    };
+    // One panel per unit, in the columns' order (accelerometer, then gyroscope).
+    let mut groups: Vec<(Option<&str>, Vec<&Column>)> = Vec::new();
+    for c in ys {
+        let u = unit_of(c);
+        match groups.iter_mut().find(|(g, _)| *g == u) {
+            Some((_, v)) => v.push(c),
+            None => groups.push((u, vec![c])),
+        }
+    }
+    let specs: Vec<Lines> = groups
+        .into_iter()
+        .map(|(unit, ys)| {
+            let y_label = match (kind, unit) {
+                (NoiseFigure::Acf, _) => "autocorrelation".to_string(),
+                (NoiseFigure::Psd, Some(u)) => format!("PSD (({u})²/Hz)"),
+                (NoiseFigure::Psd, None) => "PSD (units²/Hz)".to_string(),
+                (_, Some(u)) => format!("Allan deviation ({u})"),
+                (_, None) => "Allan deviation".to_string(),
+            };
+            Lines {
+                x: &columns[0],
+                bands: ys
+                    .iter()
+                    .map(|c| get(&format!("{}_lo", c.name)).zip(get(&format!("{}_hi", c.name))))
+                    .collect(),
+                fits: ys
+                    .iter()
+                    .map(|c| get(&format!("fit_{}", base(c))))
+                    .collect(),
+                y: ys,
+                plus_minus: get("band").and_then(|b| b.values.first().copied()),
+                log,
+                y_label,
+            }
+        })
         .collect();
-    let unit = units
-        .first()
-        .copied()
-        .filter(|u| units.iter().all(|v| v == u));
-    let y_label = match (kind, unit) {
-        (NoiseFigure::Acf, _) => "autocorrelation".to_string(),
-        (NoiseFigure::Psd, Some(u)) => format!("PSD (({u})²/Hz)"),
-        (NoiseFigure::Psd, None) => "PSD (units²/Hz)".to_string(),
-        (_, Some(u)) => format!("Allan deviation ({u})"),
-        (_, None) => "Allan deviation".to_string(),
-    };
-    let spec = Lines {
-        x: &columns[0],
-        bands: ys
-            .iter()
-            .map(|c| get(&format!("{}_lo", c.name)).zip(get(&format!("{}_hi", c.name))))
-            .collect(),
-        fits: ys
-            .iter()
-            .map(|c| get(&format!("fit_{}", base(c))))
-            .collect(),
-        y: ys,
-        plus_minus: get("band").and_then(|b| b.values.first().copied()),
-        log,
-        y_label,
-    };
-    lines(&spec, fig)
+    stacked_lines(&specs, fig)
 }

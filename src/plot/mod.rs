@@ -4,12 +4,13 @@
 
 pub mod attitude;
 pub mod decimate;
+mod legend;
 mod lines;
 pub mod select;
 mod series;
 mod trajectory;
 
-pub use lines::{Lines, NoiseFigure, lines, noise_lines};
+pub use lines::{Lines, NoiseFigure, lines, noise_lines, stacked_lines};
 pub use series::{histogram, panels, time_series};
 pub use trajectory::trajectory;
 
@@ -73,21 +74,6 @@ pub(crate) fn color(i: usize) -> RGBColor {
 
 pub(crate) fn draw_err<E: std::fmt::Debug>(e: E) -> Error {
     Error::input(format!("drawing the figure failed: {e:?}"))
-}
-
-/// Draws the series labels of `chart`: a white box with a black border, text of
-/// `size` px.
-pub(crate) fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
-    chart: &mut ChartContext<'a, DB, CT>,
-    size: u32,
-) -> Result<()> {
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", size))
-        .draw()
-        .map_err(draw_err)
 }
 
 /// An axis label from a column name and its unit (`ax (m/s²)`).

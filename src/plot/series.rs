@@ -6,7 +6,8 @@ use super::decimate::min_max_envelope;
 use super::*;
 use crate::error::Result;
 
-/// Time series of `columns` against `t`: one panel, or one per column with `stack`;
+/// Time series of `columns` against `t`: one panel per unit, or one per column with
+/// `stack`;
 /// `shade` marks the spans where that 0/1 column is 1.
 pub fn time_series(
     t: &Column,
@@ -18,7 +19,16 @@ pub fn time_series(
     let groups: Vec<Vec<&Column>> = if stack {
         columns.iter().map(|c| vec![c]).collect()
     } else {
-        vec![columns.iter().collect()]
+        // Never two units on one axis: one panel per unit, in the columns' order.
+        let mut groups: Vec<(Option<&str>, Vec<&Column>)> = Vec::new();
+        for c in columns {
+            let u = crate::schema::unit_of(&c.name);
+            match groups.iter_mut().find(|(g, _)| *g == u) {
+                Some((_, v)) => v.push(c),
+                None => groups.push((u, vec![c])),
+            }
+        }
+        groups.into_iter().map(|(_, g)| g).collect()
     };
     panels(t, &groups, shade, fig)
 }
@@ -44,10 +54,35 @@ pub fn panels(
                 range(group.iter().flat_map(|c| c.values.iter().copied())).unwrap_or((0.0, 1.0));
             let yr = padded(yr);
             let last = gi + 1 == groups.len();
+            let x_label = if last { X_LABEL_AREA } else { 24 };
+            let envelopes: Vec<Vec<(f64, f64)>> = group
+                .iter()
+                .map(|c| min_max_envelope(&t.values, &c.values, bins))
+                .collect();
+            let with_legend = group.len() > 1 || shade.is_some();
+            let placed = if with_legend {
+                let mut drawn = legend::Drawn::default();
+                envelopes.iter().for_each(|e| drawn.line(e));
+                let labels: Vec<String> = group.iter().map(|c| c.name.clone()).collect();
+                let (w, h) = legend::plot_size(panel, MARGIN, x_label, Y_LABEL_AREA);
+                let frame = legend::Frame {
+                    x: tr,
+                    y: yr,
+                    log_x: false,
+                    log_y: false,
+                    w,
+                    h,
+                };
+                Some(legend::place(frame, &drawn, legend::box_size(&labels, 13)))
+            } else {
+                None
+            };
+            let yr = placed.map_or(yr, |p| p.y);
             let mut chart = ChartBuilder::on(panel)
                 .margin(MARGIN)
-                .x_label_area_size(if last { X_LABEL_AREA } else { 24 })
+                .x_label_area_size(x_label)
                 .y_label_area_size(Y_LABEL_AREA)
+                .margin_right(MARGIN + placed.map_or(0, |p| p.right))
                 .build_cartesian_2d(tr.0..tr.1, yr.0..yr.1)
                 .map_err(draw_err)?;
             let names: Vec<&str> = group.iter().map(|c| c.name.as_str()).collect();
@@ -72,22 +107,34 @@ pub fn panels(
                     )
                 }))
                 .map_err(draw_err)?;
-            for c in group {
+            for (c, envelope) in group.iter().zip(envelopes) {
                 let k = all.iter().position(|x| x.name == c.name).unwrap_or(0);
                 let col = color(k);
                 chart
-                    .draw_series(LineSeries::new(
-                        min_max_envelope(&t.values, &c.values, bins),
-                        col.stroke_width(1),
-                    ))
+                    .draw_series(LineSeries::new(envelope, col.stroke_width(1)))
                     .map_err(draw_err)?
                     .label(c.name.clone())
                     .legend(move |(x, y)| {
                         PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(2))
                     });
             }
-            if group.len() > 1 || shade.is_some() {
-                legend(&mut chart, 13)?;
+            match placed {
+                Some(p) if p.right > 0 => {
+                    let entries: Vec<legend::Entry> = group
+                        .iter()
+                        .map(|c| {
+                            let k = all.iter().position(|x| x.name == c.name).unwrap_or(0);
+                            (c.name.clone(), color(k), 2, false)
+                        })
+                        .collect();
+                    let at = (
+                        (MARGIN + Y_LABEL_AREA) as i32 + p.at.0,
+                        MARGIN as i32 + p.at.1,
+                    );
+                    legend::draw_on(panel, &entries, 13, at)?;
+                }
+                Some(p) => legend::draw(&mut chart, 13, p.at)?,
+                None => {}
             }
         }
         Ok(())

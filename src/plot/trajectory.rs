@@ -13,7 +13,7 @@ pub fn trajectory(paths: &[Path], axes: (&str, &str), fig: &Figure) -> Result<St
         .ok_or_else(|| Error::input("no points to draw"))?;
     let yr = range(paths.iter().flat_map(|p| p.y.iter().copied()))
         .ok_or_else(|| Error::input("no points to draw"))?;
-    let (xr, yr) = (padded(xr), padded(yr));
+    let (xr, mut yr) = (padded(xr), padded(yr));
     // Equal scale: the pixel area is known exactly, so widen the tighter axis.
     let pw = f64::from(fig.width.saturating_sub(2 * MARGIN + Y_LABEL_AREA).max(10));
     let ph = f64::from(
@@ -21,11 +21,58 @@ pub fn trajectory(paths: &[Path], axes: (&str, &str), fig: &Figure) -> Result<St
             .saturating_sub(TITLE_HEIGHT + 2 * MARGIN + X_LABEL_AREA)
             .max(10),
     );
-    let scale = ((xr.1 - xr.0) / pw).max((yr.1 - yr.0) / ph);
-    let (cx, cy) = (0.5 * (xr.0 + xr.1), 0.5 * (yr.0 + yr.1));
-    let xr = (cx - 0.5 * scale * pw, cx + 0.5 * scale * pw);
-    let yr = (cy - 0.5 * scale * ph, cy + 0.5 * scale * ph);
+    let equal = |xr: (f64, f64), yr: (f64, f64)| {
+        let scale = ((xr.1 - xr.0) / pw).max((yr.1 - yr.0) / ph);
+        let (cx, cy) = (0.5 * (xr.0 + xr.1), 0.5 * (yr.0 + yr.1));
+        (
+            scale,
+            (cx - 0.5 * scale * pw, cx + 0.5 * scale * pw),
+            (cy - 0.5 * scale * ph, cy + 0.5 * scale * ph),
+        )
+    };
+    let mut order: Vec<&Path> = paths.iter().collect();
+    order.sort_by_key(|p| !p.reference);
+    let labels: Vec<String> = order.iter().map(|p| p.label.clone()).collect();
+    let dim = legend::box_size(&labels, 14);
+    // Room for the legend: the data's range grows upwards (equal scale kept) until a
+    // place is free; the paths are thinned at the final scale.
+    let (mut scale, mut fx, mut fy) = equal(xr, yr);
+    for _ in 0..8 {
+        let mut drawn = legend::Drawn::default();
+        for p in &order {
+            drawn.line(&thin_path(&p.x, &p.y, 0.5 * scale));
+        }
+        let frame = legend::Frame {
+            x: fx,
+            y: fy,
+            log_x: false,
+            log_y: false,
+            w: pw as i32,
+            h: ph as i32,
+        };
+        if legend::fits(frame, &drawn, dim) {
+            break;
+        }
+        yr.1 += f64::from(dim.1 + 20) * scale;
+        (scale, fx, fy) = equal(xr, yr);
+    }
+    let (xr, yr) = (fx, fy);
     let min_step = 0.5 * scale;
+    let thinned: Vec<Vec<(f64, f64)>> = order
+        .iter()
+        .map(|p| thin_path(&p.x, &p.y, min_step))
+        .collect();
+    let mut drawn = legend::Drawn::default();
+    thinned.iter().for_each(|p| drawn.line(p));
+    let frame = legend::Frame {
+        x: xr,
+        y: yr,
+        log_x: false,
+        log_y: false,
+        w: pw as i32,
+        h: ph as i32,
+    };
+    let at = legend::place(frame, &drawn, dim).at;
     render(fig, |area| {
         let mut chart = ChartBuilder::on(area)
             .margin(MARGIN)
@@ -42,11 +89,8 @@ pub fn trajectory(paths: &[Path], axes: (&str, &str), fig: &Figure) -> Result<St
             .label_style(("sans-serif", 14))
             .draw()
             .map_err(draw_err)?;
-        let mut order: Vec<&Path> = paths.iter().collect();
-        order.sort_by_key(|p| !p.reference);
         let mut k = 0;
-        for p in order {
-            let pts = thin_path(&p.x, &p.y, min_step);
+        for (p, pts) in order.iter().zip(thinned) {
             let c = if p.reference {
                 REFERENCE
             } else {
@@ -59,7 +103,7 @@ pub fn trajectory(paths: &[Path], axes: (&str, &str), fig: &Figure) -> Result<St
                     .draw_series(DashedLineSeries::new(pts.clone(), 6, 4, style))
                     .map_err(draw_err)?
                     .label(p.label.clone())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+                    .legend(move |p| legend::dashed_sample(p, c.stroke_width(1)));
             } else {
                 chart
                     .draw_series(LineSeries::new(pts.clone(), style))
@@ -80,7 +124,7 @@ pub fn trajectory(paths: &[Path], axes: (&str, &str), fig: &Figure) -> Result<St
                     .map_err(draw_err)?;
             }
         }
-        legend(&mut chart, 14)?;
+        legend::draw(&mut chart, 14, at)?;
         Ok(())
     })
 }

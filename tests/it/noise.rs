@@ -305,3 +305,48 @@ fn imu_noise_ar_finds_the_order_and_coefficients_of_an_ar2_column() {
     assert_eq!(text.lines().next(), Some("order,bic_ax"));
     assert_eq!(text.lines().count(), 7);
 }
+
+#[test]
+fn histogram_bins_of_quantised_data_hold_whole_levels() {
+    // imu-sim's MPU-9250 preset quantises to its LSB: every bin edge falls half-way
+    // between two levels and every bin is a whole number of levels wide.
+    let data = run(
+        env!("CARGO_BIN_EXE_imu-sim"),
+        &["static", "--duration", "60"],
+        None,
+    );
+    let table = run(
+        env!("CARGO_BIN_EXE_imu-noise"),
+        &["hist", "--bins", "25"],
+        Some(&data),
+    );
+    let text = String::from_utf8(data).unwrap();
+    let hist = String::from_utf8(table).unwrap();
+    let col = |csv: &str, k: usize| -> Vec<f64> {
+        csv.lines()
+            .skip(1)
+            .map(|l| l.split(',').nth(k).unwrap().parse().unwrap())
+            .collect()
+    };
+    for axis in 0..6 {
+        let x = col(&text, axis + 1);
+        let q = imukit::noise::hist::quantisation_step(&x).expect("quantised column");
+        let centres = col(&hist, 3 * axis);
+        let counts = col(&hist, 3 * axis + 1);
+        let width = centres[1] - centres[0];
+        let levels = width / q;
+        assert!(
+            (levels - levels.round()).abs() < 1e-6,
+            "axis {axis}: {levels} levels per bin"
+        );
+        assert!(centres.len() <= 25, "axis {axis}: {} bins", centres.len());
+        for c in &centres {
+            let edge = (c - 0.5 * width - x[0]) / q;
+            assert!(
+                ((edge - edge.floor()) - 0.5).abs() < 1e-6,
+                "axis {axis}: an edge {edge} levels from a sample"
+            );
+        }
+        assert_eq!(counts.iter().sum::<f64>() as usize, x.len(), "axis {axis}");
+    }
+}
