@@ -18,6 +18,7 @@ complete -c imu-detect -l min-move -d 'Moving runs shorter than this are called 
 complete -c imu-detect -l preset -d 'Settings for a use: its detector, window, σ and threshold, each replaced by the flag that gives it' -r -f -a "foot\t'Foot-mounted walking: glrt, 0.025 s window, σₐ = 0.01 m/s², σ_g = 0.1 °/s, γ = 3·10⁵ (OpenShoe\'s values, γ raised for the real stances\' micro-motion)'"
 complete -c imu-detect -l tune -d 'A truth file with t and still: print detection and false-alarm rates over γ (CSV)' -r -F
 complete -c imu-detect -l g -d 'Gravity, m/s²' -r
-complete -c imu-detect -l events -d 'Write one row per event instead of the labelled rows'
+complete -c imu-detect -l events -d 'Write one row per event instead of the labelled rows: still/moving segments, and the rotations, translations and taps within them'
+complete -c imu-detect -l events-json -d 'The events as JSON (`imukit.events.v1`: the same fields, nulls where one does not apply) instead of CSV'
 complete -c imu-detect -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-detect -s V -l version -d 'Print version'

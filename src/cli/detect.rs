@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 
 use super::rest::Head;
 use super::{IoArgs, NoiseArgs};
-use crate::detect::events::{Event, Segmenter};
+use crate::detect::events::{self, Event};
 use crate::detect::labeller::{Config, Labelled, Labeller, Threshold, WindowLength};
 use crate::detect::roc::roc;
 use crate::detect::stats::Detector;
@@ -67,9 +67,21 @@ pub enum Preset {
 ///
 /// Output: every input row plus `still` (0/1) and `stat` (T), streaming with a delay of
 /// W samples (W/2 for the centred window, W/2 more because a sample is still when any
-/// window containing it is; plus `--min-still`/`--min-move` when given). `--events`: one row per
-/// event (still, moving, rotating, impact) with its duration, peak and RMS dynamic
-/// acceleration (|‖a‖ − g|), mean rate, angle turned and mean axis.
+/// window containing it is; plus `--min-still`/`--min-move` when given).
+///
+/// `--events`: one row per event, in time order, of two layers. The still/moving
+/// segments; within the motions, rotations and translations by the effective lever arm
+/// r_eff = ‖a_free‖/√(ω⁴ + α²) over 0.5 s (the distance from the sensor at which a pure
+/// rotation's centre would explain the free acceleration a_free, from the VQF attitude):
+/// under 0.2 m a rotation (a wrist, a joint, a turntable's arm), above it a translation;
+/// and taps, anywhere: a jump of ‖a‖ within one sample above 1 g and above 20 times the
+/// median jump of the surrounding second (hand and body motion change by a small
+/// fraction of their size per sample, a knock by all of it), jumps within 50 ms one
+/// tap. Columns: duration; peak and RMS free acceleration (taps: peak |‖a‖ − g|); mean
+/// and peak rate, angle turned and principal axis; for a translation between two rests
+/// the displacement (zero velocity at both rests) with its σ from the still samples'
+/// noise; for a tap its peak jerk. Empty where a parameter does not apply. The whole
+/// recording is held in memory for `--events`.
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
 pub struct Args {
@@ -111,9 +123,14 @@ pub struct Args {
     /// flag that gives it.
     #[arg(long, value_enum)]
     pub preset: Option<Preset>,
-    /// Write one row per event instead of the labelled rows.
+    /// Write one row per event instead of the labelled rows: still/moving segments, and
+    /// the rotations, translations and taps within them.
     #[arg(long)]
     pub events: bool,
+    /// The events as JSON (`imukit.events.v1`: the same fields, nulls where one does
+    /// not apply) instead of CSV.
+    #[arg(long)]
+    pub events_json: bool,
     /// A truth file with t and still: print detection and false-alarm rates over γ (CSV).
     #[arg(long, value_name = "TRUTH")]
     pub tune: Option<PathBuf>,
@@ -244,10 +261,13 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
 struct Sink<W: Write> {
     w: TableWriter<W>,
     layout: Layout,
-    events: Option<Segmenter>,
+    /// In events mode, every sample and its label (events need the whole motion).
+    events: Option<(Vec<Sample>, Vec<bool>)>,
+    json: bool,
+    g: f64,
 }
 
-const EVENT_COLUMNS: [&str; 11] = [
+const EVENT_COLUMNS: [&str; 15] = [
     "start",
     "end",
     "duration",
@@ -255,25 +275,32 @@ const EVENT_COLUMNS: [&str; 11] = [
     "peak_acc",
     "rms_acc",
     "mean_rate",
+    "peak_rate",
     "rotation_deg",
     "axis_x",
     "axis_y",
     "axis_z",
+    "displacement",
+    "displacement_sd",
+    "peak_jerk",
 ];
 
 impl<W: Write> Sink<W> {
     fn new(args: &Args, r: &TableReader, output: W) -> Result<Sink<W>> {
         let mut w = TableWriter::new(output, None);
         let layout = Layout::new(r.headers(), &[schema::STILL, "stat"], &[schema::STILL]);
-        if args.events {
+        let events = args.events || args.events_json;
+        if args.events && !args.events_json {
             w.header(&EVENT_COLUMNS)?;
-        } else {
+        } else if !events {
             w.header(layout.header())?;
         }
         Ok(Sink {
             w,
             layout,
-            events: args.events.then(|| Segmenter::new(args.g)),
+            events: events.then(|| (Vec::new(), Vec::new())),
+            json: args.events_json,
+            g: args.g,
         })
     }
 
@@ -285,10 +312,9 @@ impl<W: Write> Sink<W> {
     }
 
     fn emit(&mut self, l: &Labelled<ByteRecord>) -> Result<()> {
-        if let Some(seg) = self.events.as_mut() {
-            if let Some(e) = seg.push(l.sample.t, l.still, l.sample.f, l.sample.w) {
-                write_event(&mut self.w, &e)?;
-            }
+        if let Some((samples, still)) = self.events.as_mut() {
+            samples.push(l.sample);
+            still.push(l.still);
             return Ok(());
         }
         let values = [f64::from(u8::from(l.still)), l.stat];
@@ -296,8 +322,19 @@ impl<W: Write> Sink<W> {
     }
 
     fn finish(&mut self) -> Result<()> {
-        if let Some(e) = self.events.as_mut().and_then(Segmenter::finish) {
-            write_event(&mut self.w, &e)?;
+        if let Some((samples, still)) = self.events.take() {
+            let found = events::describe(&samples, &still, self.g, &events::Options::default());
+            if self.json {
+                let doc = serde_json::json!({ "schema": "imukit.events.v1", "events": found });
+                let text = serde_json::to_string_pretty(&doc)
+                    .map_err(|e| Error::input(format!("writing the events: {e}")))?;
+                let out = self.w.get_mut();
+                writeln!(out, "{text}").map_err(|e| Error::io("writing output", e))?;
+            } else {
+                for e in &found {
+                    write_event(&mut self.w, e)?;
+                }
+            }
         }
         self.w.flush()
     }
@@ -308,16 +345,17 @@ fn write_event<W: Write>(w: &mut TableWriter<W>, e: &Event) -> Result<()> {
     w.f64(e.end);
     w.f64(e.end - e.start);
     w.text(e.kind.name().as_bytes());
-    for v in [
-        e.peak_acc,
-        e.rms_acc,
-        e.mean_rate,
-        e.rotation_deg,
-        e.axis[0],
-        e.axis[1],
-        e.axis[2],
-    ] {
-        w.f64(v);
+    w.f64(e.peak_acc);
+    let axis = e.axis.map(|a| a.map(Some)).unwrap_or([None; 3]);
+    for v in [e.rms_acc, e.mean_rate, e.peak_rate, e.rotation_deg]
+        .into_iter()
+        .chain(axis)
+        .chain([e.displacement, e.displacement_sd, e.peak_jerk])
+    {
+        match v {
+            Some(v) => w.f64(v),
+            None => w.text(b""),
+        }
     }
     w.end_row()
 }

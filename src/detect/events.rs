@@ -1,20 +1,29 @@
-//! Segmentation of a labelled recording into events, with the parameters of each.
+//! Events of a labelled recording as a layered description: the still/moving
+//! segmentation (the stillness detectors' labels), and within and across it rotations,
+//! translations and taps, each with its parameters ([`describe`]).
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use serde::Serialize;
 
+use super::motion::{MotionOptions, Part, lever_arm, split};
+use super::taps::{TapOptions, find_taps};
+use crate::attitude::vqf::{Vqf, VqfParams};
+use crate::sensor::Sample;
+
 /// What an event is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Kind {
-    /// At rest.
+    /// At rest (a segment of the still/moving layer).
     Still,
-    /// Translation, or motion of both kinds.
+    /// In motion (a segment of the still/moving layer).
     Moving,
-    /// Turning with little dynamic acceleration (rotation dominant).
-    Rotating,
-    /// A short spike of acceleration.
-    Impact,
+    /// Turning about a point near the sensor, within a motion.
+    Rotation,
+    /// Carried, within a motion.
+    Translation,
+    /// A knock: a jump of the specific force within one sample.
+    Tap,
 }
 
 impl Kind {
@@ -23,145 +32,265 @@ impl Kind {
         match self {
             Kind::Still => "still",
             Kind::Moving => "moving",
-            Kind::Rotating => "rotating",
-            Kind::Impact => "impact",
+            Kind::Rotation => "rotation",
+            Kind::Translation => "translation",
+            Kind::Tap => "tap",
         }
     }
 }
 
-/// One event and its measured parameters.
+/// One event and its parameters; None where a parameter does not apply to its kind.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Event {
-    /// Start time, s.
+    /// Start time (the first sample), s.
     pub start: f64,
-    /// End time (time of the last sample), s.
+    /// End time (the last sample), s.
     pub end: f64,
     /// Kind.
     pub kind: Kind,
-    /// Largest |‖a‖ − g|, m/s².
+    /// Largest free acceleration ‖q·a − g‖ (taps: largest |‖a‖ − g|), m/s².
     pub peak_acc: f64,
-    /// RMS of ‖a‖ − g, m/s².
-    pub rms_acc: f64,
-    /// Mean ‖ω‖, rad/s.
-    pub mean_rate: f64,
+    /// RMS free acceleration, m/s².
+    pub rms_acc: Option<f64>,
+    /// Mean ‖ω‖ (gyro bias removed), rad/s.
+    pub mean_rate: Option<f64>,
+    /// Largest ‖ω‖, rad/s.
+    pub peak_rate: Option<f64>,
     /// Angle turned, ∫‖ω‖dt, degrees.
-    pub rotation_deg: f64,
-    /// Principal axis of rotation (unit, sensor frame; the sign of the net rotation),
-    /// zero when there is none.
-    pub axis: [f64; 3],
+    pub rotation_deg: Option<f64>,
+    /// Principal axis of rotation (unit, sensor frame, the sign of the net rotation).
+    pub axis: Option<[f64; 3]>,
+    /// Translations between two rests: the distance travelled, m, from the free
+    /// acceleration integrated with zero velocity at both rests.
+    pub displacement: Option<f64>,
+    /// Its σ from the accelerometer's white noise (the velocity error pinned to zero at
+    /// both rests: σ = √3·σₐ√Δt·T^{3/2}/√12), m.
+    pub displacement_sd: Option<f64>,
+    /// Taps: the largest jump of ‖a‖ per second, m/s³.
+    pub peak_jerk: Option<f64>,
 }
 
-/// Above this angle with RMS dynamic acceleration below [`ROTATING_MAX_RMS`], a motion
-/// is rotating.
-pub const ROTATING_MIN_DEG: f64 = 30.0;
-/// m/s².
-pub const ROTATING_MAX_RMS: f64 = 1.0;
-/// A motion shorter than this (s) whose peak exceeds [`IMPACT_MIN_PEAK`] is an impact.
-pub const IMPACT_MAX_DURATION: f64 = 0.1;
-/// m/s² (2 g).
-pub const IMPACT_MIN_PEAK: f64 = 19.6;
-
-/// Accumulates samples into the current event and closes it when the label changes.
-#[derive(Debug, Clone)]
-pub struct Segmenter {
-    g: f64,
-    current: Option<(bool, Acc)>,
+/// Settings of [`describe`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Options {
+    /// Taps.
+    pub taps: TapOptions,
+    /// Rotation or translation.
+    pub motion: MotionOptions,
 }
 
-#[derive(Debug, Clone, Copy)]
-struct Acc {
-    start: f64,
-    last: f64,
-    n: usize,
-    peak: f64,
-    sq: f64,
-    rate: f64,
-    angle: f64,
-    axis: Vector3<f64>,
-    spread: Matrix3<f64>,
-}
-
-impl Segmenter {
-    /// A segmenter for gravity `g`.
-    pub fn new(g: f64) -> Self {
-        Segmenter { g, current: None }
+/// Every event of a recording: `samples` with their still labels `still`, gravity `g`
+/// (m/s²). Rows in time order, a segment before the events that start with it.
+pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<Event> {
+    let n = samples.len().min(still.len());
+    if n == 0 {
+        return Vec::new();
     }
-
-    /// Adds a sample; returns the event that the sample closed, if any.
-    pub fn push(
-        &mut self,
-        t: f64,
-        still: bool,
-        acc: Vector3<f64>,
-        gyro: Vector3<f64>,
-    ) -> Option<Event> {
-        let closed = match &self.current {
-            Some((s, _)) if *s != still => self.finish(),
-            _ => None,
-        };
-        let dyn_acc = acc.norm() - self.g;
-        let entry = self.current.get_or_insert((
-            still,
-            Acc {
-                start: t,
-                last: t,
-                n: 0,
-                peak: 0.0,
-                sq: 0.0,
-                rate: 0.0,
-                angle: 0.0,
-                axis: Vector3::zeros(),
-                spread: Matrix3::zeros(),
-            },
-        ));
-        let a = &mut entry.1;
-        let dt = (t - a.last).max(0.0);
-        a.last = t;
-        a.n += 1;
-        a.peak = a.peak.max(dyn_acc.abs());
-        a.sq += dyn_acc * dyn_acc;
-        a.rate += gyro.norm();
-        a.angle += gyro.norm() * dt;
-        a.axis += gyro * dt;
-        a.spread += gyro * gyro.transpose() * dt;
-        closed
-    }
-
-    /// Closes the current event (at the end of the input).
-    pub fn finish(&mut self) -> Option<Event> {
-        let (still, a) = self.current.take()?;
-        let duration = a.last - a.start;
-        let rms = (a.sq / a.n as f64).sqrt();
-        let rotation_deg = a.angle.to_degrees();
-        let kind = if still {
-            Kind::Still
-        } else if duration < IMPACT_MAX_DURATION && a.peak > IMPACT_MIN_PEAK {
-            Kind::Impact
-        } else if rotation_deg >= ROTATING_MIN_DEG && rms < ROTATING_MAX_RMS {
-            Kind::Rotating
-        } else {
-            Kind::Moving
-        };
-        // The principal axis of ωωᵀ: a back-and-forth swing has no net rotation but one
-        // axis; the sign follows the net rotation.
-        let eig = a.spread.symmetric_eigen();
-        let k = eig.eigenvalues.imax();
-        let mut axis: Vector3<f64> = eig.eigenvectors.column(k).into_owned();
-        if axis.dot(&a.axis) < 0.0 {
-            axis = -axis;
-        }
-        if eig.eigenvalues[k] <= 0.0 {
-            axis = Vector3::zeros();
-        }
-        Some(Event {
-            start: a.start,
-            end: a.last,
-            kind,
-            peak_acc: a.peak,
-            rms_acc: rms,
-            mean_rate: a.rate / a.n as f64,
-            rotation_deg,
-            axis: [axis[0], axis[1], axis[2]],
+    let t: Vec<f64> = samples[..n].iter().map(|s| s.t).collect();
+    let norm: Vec<f64> = samples[..n].iter().map(|s| s.f.norm()).collect();
+    let taps = find_taps(&t, &norm, g, &o.taps);
+    let (mut a_free, w) = free_motion(&samples[..n], g);
+    let mut events: Vec<Event> = segments(&still[..n])
+        .map(|(s, first, last)| {
+            let kind = if s { Kind::Still } else { Kind::Moving };
+            stretch(kind, &t, &a_free, &w, first, last)
         })
+        .collect();
+    for tap in &taps {
+        events.push(Event {
+            start: t[tap.first],
+            end: t[tap.last],
+            kind: Kind::Tap,
+            peak_acc: tap.peak_acc,
+            rms_acc: None,
+            mean_rate: None,
+            peak_rate: None,
+            rotation_deg: None,
+            axis: None,
+            displacement: None,
+            displacement_sd: None,
+            peak_jerk: Some(tap.peak_jerk),
+        });
+        // A knock is not motion: the sample before it stands in for it.
+        let from = tap.first.saturating_sub(1);
+        for k in tap.first..=(tap.last + 2).min(n - 1) {
+            a_free[k] = a_free[from];
+        }
     }
+    let moving: Vec<bool> = still[..n].iter().map(|s| !s).collect();
+    let r_eff = lever_arm(&t, &a_free, &w, o.motion.window);
+    let (positions, durations) = zero_velocity_positions(&t, &a_free, &still[..n]);
+    let sigma = displacement_sd_per_t32(&t, &samples[..n], &still[..n]);
+    for (part, first, last) in split(&t, &moving, &r_eff, &o.motion) {
+        let kind = match part {
+            Part::Rotation => Kind::Rotation,
+            Part::Translation => Kind::Translation,
+        };
+        let mut e = stretch(kind, &t, &a_free, &w, first, last);
+        if kind == Kind::Translation
+            && let Some(duration) = durations[first]
+        {
+            // From the rest before to the rest after when the translation is the
+            // whole motion, else over its own samples.
+            let (a, b) = (first.saturating_sub(1), (last + 1).min(n - 1));
+            e.displacement = Some((positions[b] - positions[a]).norm());
+            e.displacement_sd = sigma.map(|s| s * duration.powf(1.5));
+        }
+        events.push(e);
+    }
+    events.sort_by(|a, b| a.start.total_cmp(&b.start).then(a.kind.cmp(&b.kind)));
+    events
+}
+
+/// Runs of one label: (still, first index, last index).
+fn segments(still: &[bool]) -> impl Iterator<Item = (bool, usize, usize)> + '_ {
+    let mut k = 0;
+    std::iter::from_fn(move || {
+        let first = k;
+        let s = *still.get(k)?;
+        while k < still.len() && still[k] == s {
+            k += 1;
+        }
+        Some((s, first, k - 1))
+    })
+}
+
+/// The free acceleration q·a − g·z (navigation frame, m/s²) and the rate less the gyro
+/// bias (rad/s) of every sample, the attitude and bias from the VQF filter started
+/// level on the first sample.
+fn free_motion(samples: &[Sample], g: f64) -> (Vec<Vector3<f64>>, Vec<Vector3<f64>>) {
+    let n = samples.len();
+    let ts = if n > 1 {
+        ((samples[n - 1].t - samples[0].t) / (n - 1) as f64).max(1e-6)
+    } else {
+        0.01
+    };
+    let q0: UnitQuaternion<f64> = crate::attitude::from_gravity(&samples[0].f);
+    let mut filter = Vqf::new(ts, VqfParams::default(), q0);
+    let mut last_t = samples[0].t - ts;
+    let mut a_free = Vec::with_capacity(n);
+    let mut rate = Vec::with_capacity(n);
+    for s in samples {
+        let dt = (s.t - last_t).max(0.0);
+        last_t = s.t;
+        filter.update(dt, &s.w, &s.f, None);
+        a_free.push(filter.attitude() * s.f - Vector3::new(0.0, 0.0, g));
+        rate.push(s.w - filter.bias());
+    }
+    (a_free, rate)
+}
+
+/// An event over samples `first..=last` with the free-acceleration and rate statistics.
+fn stretch(
+    kind: Kind,
+    t: &[f64],
+    a_free: &[Vector3<f64>],
+    w: &[Vector3<f64>],
+    first: usize,
+    last: usize,
+) -> Event {
+    let (mut peak, mut sq, mut rate, mut peak_rate, mut angle) = (0.0f64, 0.0, 0.0, 0.0f64, 0.0);
+    let mut net = Vector3::zeros();
+    let mut spread = Matrix3::zeros();
+    for k in first..=last {
+        let dt = if k > first { t[k] - t[k - 1] } else { 0.0 };
+        let a = a_free[k].norm();
+        peak = peak.max(a);
+        sq += a * a;
+        let r = w[k].norm();
+        rate += r;
+        peak_rate = peak_rate.max(r);
+        angle += r * dt;
+        net += w[k] * dt;
+        spread += w[k] * w[k].transpose() * dt;
+    }
+    let count = (last - first + 1) as f64;
+    Event {
+        start: t[first],
+        end: t[last],
+        kind,
+        peak_acc: peak,
+        rms_acc: Some((sq / count).sqrt()),
+        mean_rate: Some(rate / count),
+        peak_rate: Some(peak_rate),
+        rotation_deg: Some(angle.to_degrees()),
+        axis: Some(principal_axis(&spread, &net)),
+        displacement: None,
+        displacement_sd: None,
+        peak_jerk: None,
+    }
+}
+
+/// The principal axis of ∫ωωᵀdt: a back-and-forth swing has no net rotation but one
+/// axis; the sign follows the net rotation `net`; zero without any rotation.
+fn principal_axis(spread: &Matrix3<f64>, net: &Vector3<f64>) -> [f64; 3] {
+    let eig = spread.symmetric_eigen();
+    let k = eig.eigenvalues.imax();
+    if eig.eigenvalues[k] <= 0.0 {
+        return [0.0; 3];
+    }
+    let mut axis: Vector3<f64> = eig.eigenvectors.column(k).into_owned();
+    if axis.dot(net) < 0.0 {
+        axis = -axis;
+    }
+    [axis.x, axis.y, axis.z]
+}
+
+/// The positions (m) of the samples of every motion with a rest on both sides, from its
+/// free acceleration integrated with zero velocity at both rests (the velocity's drift
+/// removed linearly in time), and for each of its samples the motion's duration (s).
+fn zero_velocity_positions(
+    t: &[f64],
+    a_free: &[Vector3<f64>],
+    still: &[bool],
+) -> (Vec<Vector3<f64>>, Vec<Option<f64>>) {
+    let n = t.len();
+    let mut p = vec![Vector3::zeros(); n];
+    let mut durations = vec![None; n];
+    for (s, first, last) in segments(still) {
+        if s || first == 0 || last + 1 >= n {
+            continue;
+        }
+        // From the last still sample to the first still one after.
+        let (a, b) = (first - 1, last + 1);
+        let mut v = vec![Vector3::zeros(); b - a + 1];
+        for k in a + 1..=b {
+            let dt = t[k] - t[k - 1];
+            v[k - a] = v[k - a - 1] + (a_free[k] + a_free[k - 1]) * (0.5 * dt);
+        }
+        let duration = t[b] - t[a];
+        let end = v[b - a];
+        let drift = |j: usize| end * ((t[j] - t[a]) / duration);
+        let mut pos = Vector3::zeros();
+        for k in a + 1..=b {
+            let dt = t[k] - t[k - 1];
+            let (v0, v1) = (v[k - a - 1] - drift(k - 1), v[k - a] - drift(k));
+            pos += (v0 + v1) * (0.5 * dt);
+            p[k] = pos;
+        }
+        p[a] = Vector3::zeros();
+        for d in &mut durations[first..=last] {
+            *d = Some(duration);
+        }
+    }
+    (p, durations)
+}
+
+/// √3·σₐ√Δt/√12, the displacement σ per s^{3/2} of a motion pinned to zero velocity at
+/// both ends (m/s^{3/2}), σₐ from successive differences of the still samples; None
+/// without two successive still samples.
+fn displacement_sd_per_t32(t: &[f64], samples: &[Sample], still: &[bool]) -> Option<f64> {
+    let (mut sum, mut count) = (0.0, 0usize);
+    for k in 1..samples.len() {
+        if still[k] && still[k - 1] {
+            sum += (samples[k].f - samples[k - 1].f).norm_squared();
+            count += 1;
+        }
+    }
+    if count == 0 || t.len() < 2 {
+        return None;
+    }
+    let sigma_a = (sum / count as f64 / 6.0).sqrt();
+    let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
+    Some(3f64.sqrt() * sigma_a * dt.sqrt() / 12f64.sqrt())
 }

@@ -195,7 +195,13 @@ fn each_threshold_gives_the_false_alarm_rate_it_promises() {
 fn events_of_a_turntable_run() {
     let out = detect(
         &["--events"],
-        &sim(&["circle", "--sensor", "mpu9250-calibrated"]),
+        &sim(&[
+            "circle",
+            "--radius",
+            "0.11",
+            "--sensor",
+            "mpu9250-calibrated",
+        ]),
     );
     let text = String::from_utf8(out).unwrap();
     let rows: Vec<Vec<&str>> = text
@@ -204,12 +210,19 @@ fn events_of_a_turntable_run() {
         .map(|l| l.split(',').collect())
         .collect();
     let kinds: Vec<&str> = rows.iter().map(|r| r[3]).collect();
-    assert_eq!(kinds, ["still", "rotating", "still"], "{text}");
+    // The spin is one motion, all of it a rotation: the arm's 0.11 m is the effective
+    // lever arm, under the 0.2 m of a rotation.
+    assert_eq!(kinds, ["still", "moving", "rotation", "still"], "{text}");
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let at = |name: &str| header.iter().position(|h| *h == name).unwrap();
     // 3 turns at full speed plus the two ramps (each half a ramp of full speed): 4 turns.
-    let angle: f64 = rows[1][7].parse().unwrap();
+    let angle: f64 = rows[2][at("rotation_deg")].parse().unwrap();
     assert!((angle / 1440.0 - 1.0).abs() < 0.02, "angle {angle}°");
-    let axis_z: f64 = rows[1][10].parse().unwrap();
+    let axis_z: f64 = rows[2][at("axis_z")].parse().unwrap();
     assert!(axis_z > 0.999);
+    // No tap in a smooth spin, and the rotation spans the motion.
+    assert_eq!(rows[1][0], rows[2][0]);
+    assert_eq!(rows[1][1], rows[2][1]);
 }
 
 #[test]
@@ -228,7 +241,7 @@ fn the_foot_preset_gives_every_stance_of_the_real_walk_a_rest() {
         .lines()
         .skip(1)
         .map(|l| l.split(',').collect::<Vec<_>>())
-        .filter(|r| r[3] != "still")
+        .filter(|r| r[3] == "moving")
         .map(|r| r[2].parse().unwrap())
         .collect();
     // About 16 strides between the rests at 0.1–15.4 s and 33.9–41.5 s; no motion

@@ -8,6 +8,7 @@ mod cli;
 mod collect;
 mod detect;
 mod est;
+mod events;
 mod ferraris;
 mod hostile;
 mod integrate;
