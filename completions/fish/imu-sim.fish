@@ -1,6 +1,6 @@
 # Print an optspec for argparse to handle cmd's options that are independent of any subcommand.
 function __fish_imu_sim_global_optspecs
-    string join \n rate= seed= sensor= format= truth= params= accel-range= gyro-range= g= jitter= precision= o/output= h/help V/version
+    string join \n rate= seed= sensor= format= truth= params= accel-range= gyro-range= g= jitter= precision= o/output= taps= tap-amplitude= vibration= free-fall= truth-events= h/help V/version
 end
 
 function __fish_imu_sim_needs_command
@@ -37,6 +37,11 @@ complete -c imu-sim -n "__fish_imu_sim_needs_command" -l g -d 'Gravity, m/s²' -
 complete -c imu-sim -n "__fish_imu_sim_needs_command" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_needs_command" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_needs_command" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_needs_command" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_needs_command" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_needs_command" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_needs_command" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_needs_command" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_needs_command" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_needs_command" -s V -l version -d 'Print version'
 complete -c imu-sim -n "__fish_imu_sim_needs_command" -f -a "static" -d 'Held still in one orientation (noise studies); streams in constant memory'
@@ -64,6 +69,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -l g -d 'Gravity
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand static" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l positions -d 'Number of orientations (the first is level)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l hold -d 'Time held in each orientation, s' -r
@@ -82,6 +92,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l g -d 'Gravi
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand multipos" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l rest -d 'Initial rest with +z up, s' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l hold -d 'Time held on each face and after each turn, s' -r
@@ -101,6 +116,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l g -d 'Gravi
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand ferraris" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l side -d 'Side, m' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l leg -d 'Time per side, s (minimum-jerk legs)' -r
@@ -120,6 +140,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l g -d 'Gravity
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand square" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l radius -d 'Arm radius, m' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l turns -d 'Turns at full speed' -r
@@ -139,6 +164,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l g -d 'Gravity
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand circle" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l size -d 'Half-width of the figure, m' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l laps -d 'Laps at full speed' -r
@@ -158,6 +188,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l g -d 'Gravit
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand figure8" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l steps -d 'Steps of this foot' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l stride -d 'Forward distance per step, m' -r
@@ -180,6 +215,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l g -d 'Gravity, 
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand walk" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l rate -d 'Sample rate, Hz' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l seed -d 'Seed of every random choice (noise, clock jitter, orientations)' -r
@@ -194,6 +234,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l g -d 'Grav
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand waypoints" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l geometry -d 'The array: grid4x4x2, tetra, cube, line:N, point:N, or an imukit.array.v1 file' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l spacing -d 'Pitch (grid, line) or edge (tetra, cube) of a preset, m' -r
@@ -212,6 +257,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_se
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -l common-bias -d 'Share one bias among all sensors (the preset\'s offsets and Gauss–Markov bias, in the body frame); each sensor keeps its white noise and bias random walk. Default: each sensor draws its own offsets (the preset\'s per axis times a standard normal) and biases'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and not __fish_seen_subcommand_from static multipos ferraris square circle figure8 walk waypoints help" -f -a "static" -d 'Held still in one orientation (noise studies); streams in constant memory'
@@ -238,6 +288,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_s
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from static" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from static" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from static" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from static" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from static" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from static" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from static" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from static" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from static" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -l positions -d 'Number of orientations (the first is level)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -l hold -d 'Time held in each orientation, s' -r
@@ -256,6 +311,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_s
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from multipos" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -l rest -d 'Initial rest with +z up, s' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -l hold -d 'Time held on each face and after each turn, s' -r
@@ -275,6 +335,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_s
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from ferraris" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -l side -d 'Side, m' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -l leg -d 'Time per side, s (minimum-jerk legs)' -r
@@ -294,6 +359,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_s
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from square" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -l radius -d 'Arm radius, m' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -l turns -d 'Turns at full speed' -r
@@ -313,6 +383,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_s
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from circle" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -l size -d 'Half-width of the figure, m' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -l laps -d 'Laps at full speed' -r
@@ -332,6 +407,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_s
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from figure8" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -l steps -d 'Steps of this foot' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -l stride -d 'Forward distance per step, m' -r
@@ -354,6 +434,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_s
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from walk" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -l rate -d 'Sample rate, Hz' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -l seed -d 'Seed of every random choice (noise, clock jitter, orientations)' -r
@@ -368,6 +453,11 @@ complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_s
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -l jitter -d 'Standard deviation of the sample interval, ms (a polled logger loop; 0: none)' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -l precision -d 'Write floats with this many decimals' -r
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -s o -l output -d 'Write to this file instead of standard output' -r -F
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -l taps -d 'Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a one-sample impulse of --tap-amplitude in a random direction' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -l tap-amplitude -d 'Size of each tap\'s impulse, m/s²' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -l vibration -d 'A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the gyroscope), from START to END (s; default: the whole record). Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -l free-fall -d 'A free fall from T for DURATION (s): the specific force removed, the sensor\'s own errors kept. Repeatable' -r
+complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -l truth-events -d 'Write the injected events here: kind,start,end,amplitude,frequency (CSV; s, m/s², Hz) — the truth `imu-eval --events` scores a detection against' -r -F
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from waypoints" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from help" -f -a "static" -d 'Held still in one orientation (noise studies); streams in constant memory'
 complete -c imu-sim -n "__fish_imu_sim_using_subcommand array; and __fish_seen_subcommand_from help" -f -a "multipos" -d 'Static orientations spread over the sphere joined by smooth rotations (thesis 3.2.3)'

@@ -10,6 +10,7 @@ allan\t'`imu-noise allan` output, log–log, with bounds and fitted lines when p
 loglog\t'Any table, log–log: the first column against the others (or --columns), e.g. `imu-design --sweep n`'"
 complete -c imu-svg -l columns -d 'Columns to draw (time: default the ax … gz present; hist/acf/psd/allan: default all)' -r
 complete -c imu-svg -l shade -d 'Shade the rows where this 0/1 column is 1 (time), e.g. `still`' -r
+complete -c imu-svg -l events -d 'Draw these events over the signals (time): imu-detect --events output or any `kind,start,end` list; spans shaded by kind, taps as lines (still and moving segments are left to --shade)' -r -F
 complete -c imu-svg -l label -d 'Legend label of each input, in order (default: the file name)' -r
 complete -c imu-svg -l overlay -d 'A reference drawn with the others (e.g. imu-sim --truth): a trajectory (xy, xz, yz) or an attitude with t,qw..qz (attitude)' -r -F
 complete -c imu-svg -l ylabel -d 'Label of the vertical axis (loglog)' -r

@@ -267,7 +267,7 @@ struct Sink<W: Write> {
     g: f64,
 }
 
-const EVENT_COLUMNS: [&str; 15] = [
+const EVENT_COLUMNS: [&str; 18] = [
     "start",
     "end",
     "duration",
@@ -283,6 +283,9 @@ const EVENT_COLUMNS: [&str; 15] = [
     "displacement",
     "displacement_sd",
     "peak_jerk",
+    "frequency",
+    "amplitude",
+    "drop_height",
 ];
 
 impl<W: Write> Sink<W> {
@@ -351,6 +354,7 @@ fn write_event<W: Write>(w: &mut TableWriter<W>, e: &Event) -> Result<()> {
         .into_iter()
         .chain(axis)
         .chain([e.displacement, e.displacement_sd, e.peak_jerk])
+        .chain([e.frequency, e.amplitude, e.drop_height])
     {
         match v {
             Some(v) => w.f64(v),

@@ -55,6 +55,14 @@ pub struct Args {
     /// arbitrary; the default) or `keep` it (9D estimates with a magnetometer).
     #[arg(long, value_enum, default_value_t = HeadingOffset::Remove)]
     pub heading_offset: HeadingOffset,
+    /// Compare event lists (imukit.events-eval.v1): the truth `kind,start,end[,frequency]`
+    /// (imu-sim --truth-events), the estimate imu-detect --events. Chosen by itself
+    /// when the truth has a `kind` column.
+    #[arg(long)]
+    pub events: bool,
+    /// Events: a found point event (a tap) matches a true one within this many s.
+    #[arg(long, default_value_t = 0.05, value_name = "SECONDS", value_parser = crate::cli::parse::above_zero)]
+    pub tolerance: f64,
     /// Write to this file instead of standard output.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,
@@ -91,6 +99,15 @@ pub enum HeadingOffset {
 
 /// Runs `imu-eval`.
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
+    if args.events || has_column(&args.truth, "kind")? {
+        let truth = crate::eval::events::load(
+            super::open(&args.truth)?,
+            &args.truth.display().to_string(),
+        )?;
+        let found = crate::eval::events::load(input, "estimate")?;
+        let report = crate::eval::events::compare(&truth, &found, args.tolerance);
+        return crate::document::write(&report, output);
+    }
     if args.attitude || args.mask.is_some() || attitude_only(&args.truth)? {
         return run_attitude(args, input, output);
     }
@@ -102,14 +119,24 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     writeln!(output).map_err(|e| Error::io("writing output", e))
 }
 
-/// True when the truth file's header has an attitude and no position.
-fn attitude_only(truth: &Path) -> Result<bool> {
+/// True when the truth file's header names `column`.
+fn has_column(truth: &Path, column: &str) -> Result<bool> {
+    Ok(header_names(truth)?.iter().any(|n| n == column))
+}
+
+/// The names of the truth file's header.
+fn header_names(truth: &Path) -> Result<Vec<String>> {
     let mut head = vec![0u8; 1 << 16];
     let mut f = super::open(truth)?;
     let n = f
         .read(&mut head)
         .map_err(|e| Error::io(format!("reading {}", truth.display()), e))?;
-    let names = crate::table::header::peek_names(&head[..n]).unwrap_or_default();
+    Ok(crate::table::header::peek_names(&head[..n]).unwrap_or_default())
+}
+
+/// True when the truth file's header has an attitude and no position.
+fn attitude_only(truth: &Path) -> Result<bool> {
+    let names = header_names(truth)?;
     let has = |c: &str| names.iter().any(|n| n == c);
     Ok(crate::schema::QUAT.iter().all(|c| has(c)) && !has("px"))
 }

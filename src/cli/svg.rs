@@ -54,6 +54,11 @@ pub struct Args {
     /// Shade the rows where this 0/1 column is 1 (time), e.g. `still`.
     #[arg(long, value_name = "COL")]
     pub shade: Option<String>,
+    /// Draw these events over the signals (time): imu-detect --events output or any
+    /// `kind,start,end` list; spans shaded by kind, taps as lines (still and moving
+    /// segments are left to --shade).
+    #[arg(long, value_name = "FILE")]
+    pub events: Option<PathBuf>,
     /// Legend label of each input, in order (default: the file name).
     #[arg(long)]
     pub label: Vec<String>,
@@ -198,7 +203,19 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                 .filter(|c| c.name != "t" && Some(c.name.as_str()) != args.shade.as_deref())
                 .cloned()
                 .collect();
-            plot::time_series(time, &cols, args.stack, shade, &fig)?
+            let marks = match &args.events {
+                Some(p) => crate::eval::events::load(super::open(p)?, &p.display().to_string())?
+                    .into_iter()
+                    .filter(|e| e.kind != "still" && e.kind != "moving")
+                    .map(|e| plot::Mark {
+                        kind: e.kind,
+                        start: e.start,
+                        end: e.end,
+                    })
+                    .collect(),
+                None => Vec::new(),
+            };
+            plot::time_series(time, &cols, args.stack, shade, &marks, &fig)?
         }
         Kind::Attitude => {
             let reference = match &args.overlay {

@@ -7,12 +7,13 @@ use serde::Serialize;
 
 use super::motion::{MotionOptions, Part, lever_arm, split};
 use super::taps::{TapOptions, find_taps};
+use super::vibration::{VibrationOptions, find_free_falls, find_vibrations};
 use crate::attitude::vqf::{Vqf, VqfParams};
 use crate::sensor::Sample;
 
 /// What an event is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum Kind {
     /// At rest (a segment of the still/moving layer).
     Still,
@@ -24,6 +25,10 @@ pub enum Kind {
     Translation,
     /// A knock: a jump of the specific force within one sample.
     Tap,
+    /// A tone above the body's frequencies (a phone buzzing, a motor).
+    Vibration,
+    /// The specific force near zero: falling.
+    FreeFall,
 }
 
 impl Kind {
@@ -35,6 +40,8 @@ impl Kind {
             Kind::Rotation => "rotation",
             Kind::Translation => "translation",
             Kind::Tap => "tap",
+            Kind::Vibration => "vibration",
+            Kind::FreeFall => "free_fall",
         }
     }
 }
@@ -68,6 +75,12 @@ pub struct Event {
     pub displacement_sd: Option<f64>,
     /// Taps: the largest jump of ‖a‖ per second, m/s³.
     pub peak_jerk: Option<f64>,
+    /// Vibration: the dominant frequency, Hz.
+    pub frequency: Option<f64>,
+    /// Vibration: the amplitude of that tone, m/s².
+    pub amplitude: Option<f64>,
+    /// Free fall: the height of a drop that long, g·T²/2, m.
+    pub drop_height: Option<f64>,
 }
 
 /// Settings of [`describe`].
@@ -77,6 +90,8 @@ pub struct Options {
     pub taps: TapOptions,
     /// Rotation or translation.
     pub motion: MotionOptions,
+    /// Vibration and free fall.
+    pub vibration: VibrationOptions,
 }
 
 /// Every event of a recording: `samples` with their still labels `still`, gravity `g`
@@ -88,7 +103,21 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
     }
     let t: Vec<f64> = samples[..n].iter().map(|s| s.t).collect();
     let norm: Vec<f64> = samples[..n].iter().map(|s| s.f.norm()).collect();
-    let taps = find_taps(&t, &norm, g, &o.taps);
+    let dt = if n > 1 {
+        (t[n - 1] - t[0]) / (n - 1) as f64
+    } else {
+        0.0
+    };
+    let falls = find_free_falls(&t, &norm, g, &o.vibration);
+    // The specific force drops by g within a sample at a fall's start and returns at
+    // its end: those jumps are the fall, not taps.
+    let taps: Vec<_> = find_taps(&t, &norm, g, &o.taps)
+        .into_iter()
+        .filter(|tap| {
+            let near = |edge: usize| tap.first + 1 >= edge && tap.first <= edge + 1;
+            !falls.iter().any(|&(a, b)| near(a) || near(b + 1))
+        })
+        .collect();
     let (mut a_free, w) = free_motion(&samples[..n], g);
     let mut events: Vec<Event> = segments(&still[..n])
         .map(|(s, first, last)| {
@@ -98,24 +127,56 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
         .collect();
     for tap in &taps {
         events.push(Event {
-            start: t[tap.first],
-            end: t[tap.last],
-            kind: Kind::Tap,
-            peak_acc: tap.peak_acc,
-            rms_acc: None,
-            mean_rate: None,
-            peak_rate: None,
-            rotation_deg: None,
-            axis: None,
-            displacement: None,
-            displacement_sd: None,
             peak_jerk: Some(tap.peak_jerk),
+            ..bare(Kind::Tap, t[tap.first], t[tap.last], tap.peak_acc)
         });
         // A knock is not motion: the sample before it stands in for it.
         let from = tap.first.saturating_sub(1);
         for k in tap.first..=(tap.last + 2).min(n - 1) {
             a_free[k] = a_free[from];
         }
+    }
+    for &(first, last) in &falls {
+        let duration = t[last] - t[first] + dt;
+        events.push(Event {
+            drop_height: Some(0.5 * g * duration * duration),
+            ..bare(
+                Kind::FreeFall,
+                t[first],
+                t[last] + dt,
+                norm[first..=last]
+                    .iter()
+                    .map(|v| (v - g).abs())
+                    .fold(0.0, f64::max),
+            )
+        });
+    }
+    // A knock is broadband: it would hide a vibration's tone in its window, so the
+    // samples around it are bridged by a straight line.
+    let mut acc: Vec<[f64; 3]> = samples[..n].iter().map(|s| [s.f.x, s.f.y, s.f.z]).collect();
+    // A fall's steps are broadband too: it is bridged the same way.
+    let bridges = taps
+        .iter()
+        .map(|tap| (tap.first, tap.last))
+        .chain(falls.iter().copied());
+    for (first, last) in bridges {
+        let (a, b) = (first.saturating_sub(2), (last + 2).min(n - 1));
+        for k in a + 1..b {
+            let f = (k - a) as f64 / (b - a) as f64;
+            acc[k] = std::array::from_fn(|i| acc[a][i] + f * (acc[b][i] - acc[a][i]));
+        }
+    }
+    for v in find_vibrations(&acc, dt, &o.vibration) {
+        events.push(Event {
+            frequency: Some(v.frequency),
+            amplitude: Some(v.amplitude),
+            ..bare(
+                Kind::Vibration,
+                t[v.first],
+                t[v.last.min(n - 1)],
+                v.amplitude,
+            )
+        });
     }
     let moving: Vec<bool> = still[..n].iter().map(|s| !s).collect();
     let r_eff = lever_arm(&t, &a_free, &w, o.motion.window);
@@ -140,6 +201,27 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
     }
     events.sort_by(|a, b| a.start.total_cmp(&b.start).then(a.kind.cmp(&b.kind)));
     events
+}
+
+/// An event with only its span and peak acceleration (m/s²).
+fn bare(kind: Kind, start: f64, end: f64, peak_acc: f64) -> Event {
+    Event {
+        start,
+        end,
+        kind,
+        peak_acc,
+        rms_acc: None,
+        mean_rate: None,
+        peak_rate: None,
+        rotation_deg: None,
+        axis: None,
+        displacement: None,
+        displacement_sd: None,
+        peak_jerk: None,
+        frequency: None,
+        amplitude: None,
+        drop_height: None,
+    }
 }
 
 /// Runs of one label: (still, first index, last index).
@@ -206,18 +288,12 @@ fn stretch(
     }
     let count = (last - first + 1) as f64;
     Event {
-        start: t[first],
-        end: t[last],
-        kind,
-        peak_acc: peak,
         rms_acc: Some((sq / count).sqrt()),
         mean_rate: Some(rate / count),
         peak_rate: Some(peak_rate),
         rotation_deg: Some(angle.to_degrees()),
         axis: Some(principal_axis(&spread, &net)),
-        displacement: None,
-        displacement_sd: None,
-        peak_jerk: None,
+        ..bare(kind, t[first], t[last], peak)
     }
 }
 

@@ -10,5 +10,6 @@ pub mod motion;
 pub mod roc;
 pub mod stats;
 pub mod taps;
+pub mod vibration;
 
 pub use labeller::{Config, Labelled, Labeller};

@@ -92,7 +92,8 @@ pub fn lever_arm(t: &[f64], a_free: &[Vector3<f64>], w: &[Vector3<f64>], window:
 /// Cuts the moving samples (`moving[k]`) into rotations and translations by their
 /// effective lever arm `r_eff` (from [`lever_arm`]): stretches of one kind as
 /// (kind, first index, last index), in order, none crossing a still sample; stretches
-/// shorter than `min_duration` join the longer of their neighbours in the same motion.
+/// shorter than `min_duration` join the longer of their neighbours in the same motion;
+/// motions shorter than that are left out.
 pub fn split(
     t: &[f64],
     moving: &[bool],
@@ -111,7 +112,10 @@ pub fn split(
         while k < n && moving[k] {
             k += 1;
         }
-        out.extend(split_motion(t, &r_eff[..k], start, k - 1, o));
+        // A motion too short to measure (a knock on a resting sensor) has no kind.
+        if t[k - 1] - t[start] >= o.min_duration {
+            out.extend(split_motion(t, &r_eff[..k], start, k - 1, o));
+        }
     }
     out
 }

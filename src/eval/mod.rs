@@ -1,6 +1,7 @@
 //! Trajectory comparison against ground truth.
 
 pub mod attitude;
+pub mod events;
 
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};

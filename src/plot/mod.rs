@@ -11,7 +11,7 @@ mod series;
 mod trajectory;
 
 pub use lines::{Lines, NoiseFigure, lines, noise_lines, stacked_lines};
-pub use series::{histogram, panels, time_series};
+pub use series::{Mark, histogram, marked_panels, panels, time_series};
 pub use trajectory::trajectory;
 
 use plotters::coord::Shift;

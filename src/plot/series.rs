@@ -14,6 +14,7 @@ pub fn time_series(
     columns: &[Column],
     stack: bool,
     shade: Option<&Column>,
+    marks: &[Mark],
     fig: &Figure,
 ) -> Result<String> {
     let groups: Vec<Vec<&Column>> = if stack {
@@ -30,7 +31,31 @@ pub fn time_series(
         }
         groups.into_iter().map(|(_, g)| g).collect()
     };
-    panels(t, &groups, shade, fig)
+    marked_panels(t, &groups, shade, marks, fig)
+}
+
+/// An event drawn over time series: a span shaded in its kind's colour, or a vertical
+/// line where it has no length (a tap).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mark {
+    /// Kind, the legend label.
+    pub kind: String,
+    /// Start, s.
+    pub start: f64,
+    /// End, s.
+    pub end: f64,
+}
+
+/// The colour of a kind of event.
+fn mark_colour(kind: &str) -> RGBColor {
+    match kind {
+        "rotation" => RGBColor(31, 119, 180),
+        "translation" => RGBColor(44, 160, 44),
+        "vibration" => RGBColor(255, 127, 14),
+        "free_fall" => RGBColor(148, 103, 189),
+        "tap" => RGBColor(214, 39, 40),
+        _ => RGBColor(140, 140, 140),
+    }
 }
 
 /// Columns against `t` in panels, one per group (one axis each), the last with the
@@ -39,6 +64,18 @@ pub fn panels(
     t: &Column,
     groups: &[Vec<&Column>],
     shade: Option<&Column>,
+    fig: &Figure,
+) -> Result<String> {
+    marked_panels(t, groups, shade, &[], fig)
+}
+
+/// [`panels`] with events drawn under the series (spans translucent, taps as lines),
+/// each kind once in the legend.
+pub fn marked_panels(
+    t: &Column,
+    groups: &[Vec<&Column>],
+    shade: Option<&Column>,
+    marks: &[Mark],
     fig: &Figure,
 ) -> Result<String> {
     let all: Vec<&Column> = groups.iter().flatten().copied().collect();
@@ -59,11 +96,17 @@ pub fn panels(
                 .iter()
                 .map(|c| min_max_envelope(&t.values, &c.values, bins))
                 .collect();
-            let with_legend = group.len() > 1 || shade.is_some();
+            let with_legend = group.len() > 1 || shade.is_some() || !marks.is_empty();
             let placed = if with_legend {
                 let mut drawn = legend::Drawn::default();
                 envelopes.iter().for_each(|e| drawn.line(e));
-                let labels: Vec<String> = group.iter().map(|c| c.name.clone()).collect();
+                let mut labels: Vec<String> = Vec::new();
+                for m in marks {
+                    if !labels.contains(&m.kind) {
+                        labels.push(m.kind.clone());
+                    }
+                }
+                labels.extend(group.iter().map(|c| c.name.clone()));
                 let (w, h) = legend::plot_size(panel, MARGIN, x_label, Y_LABEL_AREA);
                 let frame = legend::Frame {
                     x: tr,
@@ -107,6 +150,32 @@ pub fn panels(
                     )
                 }))
                 .map_err(draw_err)?;
+            let mut kinds: Vec<&str> = Vec::new();
+            for m in marks {
+                let colour = mark_colour(&m.kind);
+                let first = !kinds.contains(&m.kind.as_str());
+                let drawn = if m.end > m.start {
+                    chart
+                        .draw_series([Rectangle::new(
+                            [(m.start, yr.0), (m.end, yr.1)],
+                            colour.mix(0.18).filled(),
+                        )])
+                        .map_err(draw_err)?
+                } else {
+                    chart
+                        .draw_series([PathElement::new(
+                            vec![(m.start, yr.0), (m.start, yr.1)],
+                            colour.mix(0.6).stroke_width(1),
+                        )])
+                        .map_err(draw_err)?
+                };
+                if first {
+                    kinds.push(&m.kind);
+                    drawn.label(m.kind.clone()).legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 4), (x + 20, y + 4)], colour.mix(0.5).filled())
+                    });
+                }
+            }
             for (c, envelope) in group.iter().zip(envelopes) {
                 let k = all.iter().position(|x| x.name == c.name).unwrap_or(0);
                 let col = color(k);
@@ -120,13 +189,14 @@ pub fn panels(
             }
             match placed {
                 Some(p) if p.right > 0 => {
-                    let entries: Vec<legend::Entry> = group
+                    let mut entries: Vec<legend::Entry> = kinds
                         .iter()
-                        .map(|c| {
-                            let k = all.iter().position(|x| x.name == c.name).unwrap_or(0);
-                            (c.name.clone(), color(k), 2, false)
-                        })
+                        .map(|k| (k.to_string(), mark_colour(k), 6, false))
                         .collect();
+                    entries.extend(group.iter().map(|c| {
+                        let k = all.iter().position(|x| x.name == c.name).unwrap_or(0);
+                        (c.name.clone(), color(k), 2, false)
+                    }));
                     let at = (
                         (MARGIN + Y_LABEL_AREA) as i32 + p.at.0,
                         MARGIN as i32 + p.at.1,

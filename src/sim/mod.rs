@@ -7,6 +7,7 @@
 
 pub mod array;
 pub mod clock;
+pub mod inject;
 pub mod kinematics;
 pub mod motions;
 pub mod profile;
@@ -28,6 +29,9 @@ pub const STREAM_NOISE: u64 = 1;
 pub const STREAM_CLOCK: u64 = 2;
 /// Random-number stream of motion choices (orientations of `multipos`).
 pub const STREAM_MOTION: u64 = 3;
+/// Random-number stream of injected events (tap times and directions); the next one
+/// draws the vibration's direction.
+pub const STREAM_EVENTS: u64 = 4;
 
 /// A seeded generator for one stream.
 pub fn rng(seed: u64, stream: u64) -> ChaCha8Rng {

@@ -228,3 +228,92 @@ fn square_legs_are_translations_of_their_length() {
         }
     }
 }
+
+#[test]
+fn simulated_taps_vibrations_and_falls_are_found_with_their_parameters() {
+    // imu-sim injects 8 taps (3 g, random times and directions), a vibration of
+    // 0.3 m/s² at a different frequency each run and a 0.25 s free fall; imu-eval
+    // scores the events imu-detect finds against the list imu-sim wrote.
+    let dir = std::env::temp_dir().join(format!("imukit-events-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let truth = dir.join("truth-events.csv");
+    let found = dir.join("events.csv");
+    let (mut hits, mut taps_true, mut taps_found) = (0usize, 0usize, 0usize);
+    let motions: [&[&str]; 4] = [
+        &["square"],
+        &["figure8"],
+        &["walk", "--steps", "20"],
+        &["multipos"],
+    ];
+    for (m, motion) in motions.iter().enumerate() {
+        for (s, sensor) in ["mpu9250-calibrated", "ideal"].iter().enumerate() {
+            let seed = (1 + m * 2 + s).to_string();
+            let freq = format!("{},0.3,4,9", 20 + 9 * (m * 2 + s));
+            let mut args: Vec<&str> = motion.to_vec();
+            args.extend([
+                "--seed",
+                &seed,
+                "--sensor",
+                sensor,
+                "--taps",
+                "8",
+                "--vibration",
+                &freq,
+                "--free-fall",
+                "2.5,0.25",
+                "--truth-events",
+                truth.to_str().unwrap(),
+            ]);
+            let data = common::run(env!("CARGO_BIN_EXE_imu-sim"), &args, None);
+            let events = common::run(env!("CARGO_BIN_EXE_imu-detect"), &["--events"], Some(&data));
+            std::fs::write(&found, &events).unwrap();
+            let report = common::run(
+                env!("CARGO_BIN_EXE_imu-eval"),
+                &[
+                    "--tolerance",
+                    "0.01",
+                    truth.to_str().unwrap(),
+                    found.to_str().unwrap(),
+                ],
+                None,
+            );
+            let r: serde_json::Value = serde_json::from_slice(&report).unwrap();
+            let kind = |k: &str| {
+                r["kinds"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .find(|x| x["kind"] == k)
+                    .unwrap()
+                    .clone()
+            };
+            let case = format!("{motion:?} seed {seed} {sensor}");
+            let tap = kind("tap");
+            hits += tap["matched"].as_u64().unwrap() as usize;
+            taps_true += tap["truth"].as_u64().unwrap() as usize;
+            taps_found += tap["found"].as_u64().unwrap() as usize;
+            let vib = kind("vibration");
+            assert_eq!(vib["matched"], 1, "{case}: {vib}");
+            let fe = vib["frequency_error_max"].as_f64().unwrap();
+            assert!(
+                fe < 0.02,
+                "{case}: vibration frequency off by {:.2} %",
+                100.0 * fe
+            );
+            let fall = kind("free_fall");
+            assert_eq!(fall["matched"], 1, "{case}: {fall}");
+            let de = fall["duration_error_max"].as_f64().unwrap();
+            assert!(de <= 0.01, "{case}: free fall {de} s too long or short");
+        }
+    }
+    let (recall, precision) = (
+        hits as f64 / taps_true as f64,
+        hits as f64 / taps_found as f64,
+    );
+    eprintln!("simulated taps within 10 ms: {hits} of {taps_true}, {taps_found} found");
+    assert!(
+        recall >= 0.95 && precision >= 0.95,
+        "taps within 10 ms: recall {recall:.3}, precision {precision:.3} ({hits}/{taps_true}, {taps_found} found)"
+    );
+    std::fs::remove_dir_all(dir).ok();
+}

@@ -11,6 +11,7 @@ use crate::error::{Error, Result};
 use crate::schema;
 use crate::sensor::{AccelRange, GyroRange};
 use crate::sim::array::ArraySimulator;
+use crate::sim::inject::{FreeFall, Injection, Vibration, random_direction};
 use crate::sim::motions::Motion;
 use crate::sim::sensor::{Preset, SensorParams};
 use crate::sim::{Simulator, truth};
@@ -142,6 +143,107 @@ pub struct Args {
     /// Write to this file instead of standard output.
     #[arg(short, long, global = true, value_name = "FILE")]
     pub output: Option<PathBuf>,
+    /// Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a
+    /// list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a
+    /// one-sample impulse of --tap-amplitude in a random direction.
+    #[arg(long, global = true, value_name = "N|T1,T2,…")]
+    pub taps: Option<String>,
+    /// Size of each tap's impulse, m/s².
+    #[arg(long, global = true, default_value_t = 29.42, value_name = "M/S²", value_parser = crate::cli::parse::above_zero)]
+    pub tap_amplitude: f64,
+    /// A phone-like vibration: fundamental FREQ (Hz) of AMP (m/s²; harmonics 2 and 3 at
+    /// 1/3 and 1/5, 30 % amplitude modulation at 0.5 Hz, 0.02 rad/s per m/s² on the
+    /// gyroscope), from START to END (s; default: the whole record). Repeatable.
+    #[arg(long, global = true, value_name = "FREQ,AMP[,START,END]")]
+    pub vibration: Vec<String>,
+    /// A free fall from T for DURATION (s): the specific force removed, the sensor's
+    /// own errors kept. Repeatable.
+    #[arg(long, global = true, value_name = "T,DURATION")]
+    pub free_fall: Vec<String>,
+    /// Write the injected events here: kind,start,end,amplitude,frequency (CSV; s,
+    /// m/s², Hz) — the truth `imu-eval --events` scores a detection against.
+    #[arg(long, global = true, value_name = "FILE")]
+    pub truth_events: Option<PathBuf>,
+}
+
+/// The events to inject, from `--taps`, `--vibration` and `--free-fall`.
+fn injection(args: &Args, duration: f64) -> Result<Injection> {
+    let mut rng = crate::sim::rng(args.seed, crate::sim::STREAM_EVENTS);
+    let mut inj = Injection::default();
+    if let Some(spec) = &args.taps {
+        inj.taps = if spec.contains(',') || spec.contains('.') {
+            let times = super::parse::numbers(spec, "--taps", "a count or a list of times")?;
+            if times.iter().any(|t| !(0.0..=duration).contains(t)) {
+                return Err(Error::usage(format!(
+                    "--taps: every time must lie within the record (0–{duration} s)"
+                )));
+            }
+            Injection::taps_at(&times, args.tap_amplitude, &mut rng)
+        } else {
+            let n: usize = spec.parse().map_err(|_| {
+                Error::usage(format!(
+                    "--taps takes a count or a list of times, not {spec:?}"
+                ))
+            })?;
+            Injection::random_taps(n, duration, args.tap_amplitude, &mut rng)
+        };
+    }
+    for spec in &args.vibration {
+        let v = super::parse::numbers(spec, "--vibration", "FREQ,AMP[,START,END]")?;
+        let (start, end) = match v.len() {
+            2 => (0.0, duration),
+            4 => (v[2], v[3]),
+            _ => {
+                return Err(Error::usage(
+                    "--vibration takes FREQ,AMP or FREQ,AMP,START,END",
+                ));
+            }
+        };
+        if !(v[0] > 0.0 && v[1] > 0.0 && end > start) {
+            return Err(Error::usage(
+                "--vibration: FREQ and AMP must be positive and END after START",
+            ));
+        }
+        if v[0] >= 0.5 * args.rate {
+            return Err(Error::usage(format!(
+                "--vibration: {} Hz is above the Nyquist frequency of --rate {} Hz",
+                v[0], args.rate
+            )));
+        }
+        inj.vibrations.push(Vibration {
+            freq: v[0],
+            amp: v[1],
+            start,
+            end,
+        });
+    }
+    for spec in &args.free_fall {
+        let v = super::parse::numbers(spec, "--free-fall", "T,DURATION")?;
+        if v.len() != 2 || v[1] <= 0.0 || v[0] < 0.0 {
+            return Err(Error::usage(
+                "--free-fall takes T,DURATION (s, DURATION positive)",
+            ));
+        }
+        inj.falls.push(FreeFall {
+            start: v[0],
+            duration: v[1],
+        });
+    }
+    Ok(inj)
+}
+
+/// Writes the event truth to `path` (CSV).
+fn write_truth_events(path: &Path, inj: &Injection) -> Result<()> {
+    let mut w = TableWriter::new(create(path)?, None);
+    w.header(&["kind", "start", "end", "amplitude", "frequency"])?;
+    for e in inj.truth() {
+        w.text(e.kind.as_bytes());
+        for v in [e.start, e.end, e.amplitude, e.frequency] {
+            w.f64(v);
+        }
+        w.end_row()?;
+    }
+    w.into_inner().commit()
 }
 
 impl Tool for Args {
@@ -260,6 +362,11 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
     } = &args.motion
     {
         let (geometry, _) = geometry.require()?;
+        if args.taps.is_some() || !args.vibration.is_empty() || !args.free_fall.is_empty() {
+            return Err(Error::usage(
+                "imu-sim array does not inject events (--taps, --vibration, --free-fall)",
+            ));
+        }
         if args.format != SimFormat::Si {
             return Err(Error::usage("imu-sim array writes only --format si"));
         }
@@ -273,6 +380,14 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
         );
         return write_array(args, sim, truth, output);
     }
+    let inj = injection(args, motion.duration())?;
+    if let Some(p) = &args.truth_events {
+        write_truth_events(p, &inj)?;
+    }
+    let vibration_axis = random_direction(&mut crate::sim::rng(
+        args.seed,
+        crate::sim::STREAM_EVENTS + 1,
+    ));
     let total = (motion.duration() * args.rate) as u64 + 1;
     let bar = progress::bar(total, NAME);
     let mut out = TableWriter::new(output, args.precision);
@@ -286,7 +401,12 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
         SimFormat::Arduino7 => {}
     }
     let mut line = Vec::with_capacity(64);
-    for (i, s) in Simulator::new(motion, params, args.rate, args.seed).enumerate() {
+    let mut prev_t = f64::NEG_INFINITY;
+    for (i, mut s) in Simulator::new(motion, params, args.rate, args.seed).enumerate() {
+        if !inj.is_empty() {
+            inj.apply(s.t, prev_t, &s.f, &vibration_axis, &mut s.reading.si);
+        }
+        prev_t = s.t;
         match args.format {
             SimFormat::Si => {
                 out.f64(s.t);
