@@ -304,6 +304,10 @@ fn simulated_taps_vibrations_and_falls_are_found_with_their_parameters() {
             assert_eq!(fall["matched"], 1, "{case}: {fall}");
             let de = fall["duration_error_max"].as_f64().unwrap();
             assert!(de <= 0.01, "{case}: free fall {de} s too long or short");
+            eprintln!(
+                "{case}: vibration frequency off by {:.4} %, fall duration by {de:.4} s",
+                100.0 * fe
+            );
         }
     }
     let (recall, precision) = (
