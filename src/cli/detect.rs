@@ -73,14 +73,18 @@ pub enum Preset {
 /// segments; within the motions, rotations and translations by the effective lever arm
 /// r_eff = ‖a_free‖/√(ω⁴ + α²) over 0.5 s (the distance from the sensor at which a pure
 /// rotation's centre would explain the free acceleration a_free, from the VQF attitude):
-/// under 0.2 m a rotation (a wrist, a joint, a turntable's arm), above it a translation;
+/// under 0.2 m a rotation (a wrist, a joint, a turntable's arm), above it a translation
+/// — combined when it also turns by a net 45° or more at 30 °/s or more (carried while
+/// turning steadily);
 /// and taps, anywhere: a jump of ‖a‖ within one sample above 1 g and above 20 times the
 /// median jump of the surrounding second (hand and body motion change by a small
 /// fraction of their size per sample, a knock by all of it), jumps within 50 ms one
-/// tap. Columns: duration; peak and RMS free acceleration (taps: peak |‖a‖ − g|); mean
+/// tap; vibration (a tone above 15 Hz standing 20× over its 16 spectral neighbours in
+/// 1 s windows) and free fall (‖a‖ under 0.2 g for 0.1 s or more). Columns: duration; peak and RMS free acceleration (taps: peak |‖a‖ − g|); mean
 /// and peak rate, angle turned and principal axis; for a translation between two rests
 /// the displacement (zero velocity at both rests) with its σ from the still samples'
-/// noise; for a tap its peak jerk. Empty where a parameter does not apply. The whole
+/// noise; for a tap its peak jerk; for a vibration its frequency and amplitude; for a
+/// free fall the drop height. Empty where a parameter does not apply. The whole
 /// recording is held in memory for `--events`.
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]

@@ -23,6 +23,9 @@ pub enum Kind {
     Rotation,
     /// Carried, within a motion.
     Translation,
+    /// Carried while turning steadily (a sensor on a turntable's long arm, a vehicle
+    /// cornering): a translation whose net rotation is at least 45° at 30 °/s or more.
+    Combined,
     /// A knock: a jump of the specific force within one sample.
     Tap,
     /// A tone above the body's frequencies (a phone buzzing, a motor).
@@ -39,6 +42,7 @@ impl Kind {
             Kind::Moving => "moving",
             Kind::Rotation => "rotation",
             Kind::Translation => "translation",
+            Kind::Combined => "combined",
             Kind::Tap => "tap",
             Kind::Vibration => "vibration",
             Kind::FreeFall => "free_fall",
@@ -185,10 +189,11 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
     for (part, first, last) in split(&t, &moving, &r_eff, &o.motion) {
         let kind = match part {
             Part::Rotation => Kind::Rotation,
+            Part::Translation if turns_steadily(&t, &w, first, last) => Kind::Combined,
             Part::Translation => Kind::Translation,
         };
         let mut e = stretch(kind, &t, &a_free, &w, first, last);
-        if kind == Kind::Translation
+        if kind != Kind::Rotation
             && let Some(duration) = durations[first]
         {
             // From the rest before to the rest after when the translation is the
@@ -201,6 +206,21 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
     }
     events.sort_by(|a, b| a.start.total_cmp(&b.start).then(a.kind.cmp(&b.kind)));
     events
+}
+
+/// Net rotation of a combined motion: at least this angle (rad) …
+const COMBINED_MIN_ANGLE: f64 = std::f64::consts::FRAC_PI_4;
+/// … at this mean rate (rad/s, 30 °/s); a hand carrying a sensor wiggles it by far
+/// more than it turns it (BROAD's translation trial: 3–7 °/s net).
+const COMBINED_MIN_RATE: f64 = 0.5236;
+
+/// True when samples `first..=last` turn by a net [`COMBINED_MIN_ANGLE`] or more at
+/// [`COMBINED_MIN_RATE`] or more (the rate vector's integral, rad).
+fn turns_steadily(t: &[f64], w: &[Vector3<f64>], first: usize, last: usize) -> bool {
+    let net: Vector3<f64> = (first + 1..=last).map(|k| w[k] * (t[k] - t[k - 1])).sum();
+    let duration = t[last] - t[first];
+    let angle = net.norm();
+    duration > 0.0 && angle >= COMBINED_MIN_ANGLE && angle / duration >= COMBINED_MIN_RATE
 }
 
 /// An event with only its span and peak acceleration (m/s²).

@@ -223,6 +223,24 @@ fn events_of_a_turntable_run() {
     // No tap in a smooth spin, and the rotation spans the motion.
     assert_eq!(rows[1][0], rows[2][0]);
     assert_eq!(rows[1][1], rows[2][1]);
+    // On a 0.3 m arm the sensor is carried round as much as it turns: combined.
+    let out = detect(
+        &["--events"],
+        &sim(&[
+            "circle",
+            "--radius",
+            "0.3",
+            "--sensor",
+            "mpu9250-calibrated",
+        ]),
+    );
+    let text = String::from_utf8(out).unwrap();
+    let kinds: Vec<&str> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(3).unwrap())
+        .collect();
+    assert_eq!(kinds, ["still", "moving", "combined", "still"], "{text}");
 }
 
 #[test]
