@@ -212,7 +212,7 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
 const COMBINED_MIN_ANGLE: f64 = std::f64::consts::FRAC_PI_4;
 /// … at this mean rate (rad/s, 30 °/s); a hand carrying a sensor wiggles it by far
 /// more than it turns it (BROAD's translation trial: 3–7 °/s net).
-const COMBINED_MIN_RATE: f64 = 0.5236;
+const COMBINED_MIN_RATE: f64 = std::f64::consts::FRAC_PI_6;
 
 /// True when samples `first..=last` turn by a net [`COMBINED_MIN_ANGLE`] or more at
 /// [`COMBINED_MIN_RATE`] or more (the rate vector's integral, rad).
