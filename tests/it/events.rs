@@ -321,3 +321,85 @@ fn simulated_taps_vibrations_and_falls_are_found_with_their_parameters() {
     );
     std::fs::remove_dir_all(dir).ok();
 }
+
+#[test]
+fn multipos_turns_are_rotations_of_their_angle_about_their_axis() {
+    // imu-sim multipos turns between static orientations about fixed axes: each turn
+    // is one rotation event whose angle is within 2 % (or 1°) of the true one and whose
+    // axis is within 3° of the true axis (sensor frame).
+    use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+    let dir = std::env::temp_dir().join(format!("imukit-multipos-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let truth = dir.join("truth.csv");
+    let (mut turns, mut worst_angle, mut worst_axis) = (0, 0.0f64, 0.0f64);
+    for (seed, sensor) in [
+        ("3", "mpu9250-calibrated"),
+        ("4", "ideal"),
+        ("5", "mpu9250-calibrated"),
+    ] {
+        let data = common::run(
+            env!("CARGO_BIN_EXE_imu-sim"),
+            &[
+                "multipos",
+                "--seed",
+                seed,
+                "--sensor",
+                sensor,
+                "--truth",
+                truth.to_str().unwrap(),
+            ],
+            None,
+        );
+        let (th, trows) = table(&std::fs::read(&truth).unwrap());
+        let tt = numbers(&th, &trows, "t");
+        let q: Vec<UnitQuaternion<f64>> = {
+            let c: Vec<Vec<f64>> = ["qw", "qx", "qy", "qz"]
+                .iter()
+                .map(|n| numbers(&th, &trows, n))
+                .collect();
+            (0..tt.len())
+                .map(|k| {
+                    UnitQuaternion::from_quaternion(Quaternion::new(
+                        c[0][k], c[1][k], c[2][k], c[3][k],
+                    ))
+                })
+                .collect()
+        };
+        let at = |t: f64| q[tt.iter().position(|x| *x >= t - 1e-9).unwrap()];
+        let out = common::run(env!("CARGO_BIN_EXE_imu-detect"), &["--events"], Some(&data));
+        let (h, rows) = table(&out);
+        let kind = h.iter().position(|c| c == "kind").unwrap();
+        let cols: Vec<Vec<f64>> = ["start", "end", "rotation_deg", "axis_x", "axis_y", "axis_z"]
+            .iter()
+            .map(|n| numbers(&h, &rows, n))
+            .collect();
+        for (i, r) in rows.iter().enumerate() {
+            if r[kind] != "rotation" {
+                continue;
+            }
+            // The turn from the rest before to the rest after, in the sensor frame.
+            let (a, b) = (at(cols[0][i] - 0.05), at(cols[1][i] + 0.05));
+            let turn = a.inverse() * b;
+            let (true_angle, true_axis) =
+                (turn.angle().to_degrees(), turn.axis().unwrap().into_inner());
+            let angle = cols[2][i];
+            let axis = Vector3::new(cols[3][i], cols[4][i], cols[5][i]);
+            let case = format!("seed {seed} {sensor}, turn at {:.2} s", cols[0][i]);
+            assert!(
+                (angle - true_angle).abs() <= (0.02 * true_angle).max(1.0),
+                "{case}: {angle:.2}° for {true_angle:.2}°"
+            );
+            let off = axis.angle(&true_axis).to_degrees();
+            assert!(off <= 3.0, "{case}: axis {off:.2}° off");
+            worst_angle = worst_angle.max((angle / true_angle - 1.0).abs());
+            worst_axis = worst_axis.max(off);
+            turns += 1;
+        }
+    }
+    eprintln!(
+        "multipos: {turns} turns, angles within {:.2} %, axes within {worst_axis:.2}°",
+        100.0 * worst_angle
+    );
+    assert!(turns >= 15, "only {turns} turns checked");
+    std::fs::remove_dir_all(dir).ok();
+}
