@@ -16,6 +16,8 @@ complete -c imu-detect -l init-rest -d 'Initial rest, s: σ, gyro bias and the f
 complete -c imu-detect -l min-still -d 'Still runs shorter than this are called moving, s' -r
 complete -c imu-detect -l min-move -d 'Moving runs shorter than this are called still, s' -r
 complete -c imu-detect -l preset -d 'Settings for a use: its detector, window, σ and threshold, each replaced by the flag that gives it' -r -f -a "foot\t'Foot-mounted walking: glrt, 0.025 s window, σₐ = 0.01 m/s², σ_g = 0.1 °/s, γ = 3·10⁵ (OpenShoe\'s values, γ raised for the real stances\' micro-motion)'"
+complete -c imu-detect -l tap-pfa -d 'Events: the probability per sample that white noise passes the taps\' local test (a jump of ‖a‖ over its surrounding median × √χ²₁(1 − P)/0.6745)' -r
+complete -c imu-detect -l tap-min -d 'Events: the smallest jump of ‖a‖ in one sample that is a tap, m/s² (default g)' -r
 complete -c imu-detect -l tune -d 'A truth file with t and still: print detection and false-alarm rates over γ (CSV)' -r -F
 complete -c imu-detect -l g -d 'Gravity, m/s²' -r
 complete -c imu-detect -l events -d 'Write one row per event instead of the labelled rows: still/moving segments, and the rotations, translations and taps within them'

@@ -76,8 +76,9 @@ pub enum Preset {
 /// under 0.2 m a rotation (a wrist, a joint, a turntable's arm), above it a translation
 /// — combined when it also turns by a net 45° or more at 30 °/s or more (carried while
 /// turning steadily);
-/// and taps, anywhere: a jump of ‖a‖ within one sample above 1 g and above 20 times the
-/// median jump of the surrounding second (hand and body motion change by a small
+/// and taps, anywhere: a jump of ‖a‖ within one sample above 1 g (`--tap-min`) and above
+/// the median jump of the surrounding second times the factor white noise passes with
+/// probability `--tap-pfa` per sample (hand and body motion change by a small
 /// fraction of their size per sample, a knock by all of it), jumps within 50 ms one
 /// tap; vibration (a tone above 15 Hz standing 20× over its 16 spectral neighbours in
 /// 1 s windows) and free fall (‖a‖ under 0.2 g for 0.1 s or more). Columns: duration; peak and RMS free acceleration (taps: peak |‖a‖ − g|); mean
@@ -135,6 +136,13 @@ pub struct Args {
     /// not apply) instead of CSV.
     #[arg(long)]
     pub events_json: bool,
+    /// Events: the probability per sample that white noise passes the taps' local test
+    /// (a jump of ‖a‖ over its surrounding median × √χ²₁(1 − P)/0.6745).
+    #[arg(long, default_value_t = crate::detect::taps::DEFAULT_PFA, value_name = "P", value_parser = crate::cli::parse::probability)]
+    pub tap_pfa: f64,
+    /// Events: the smallest jump of ‖a‖ in one sample that is a tap, m/s² (default g).
+    #[arg(long, value_name = "M/S²", value_parser = crate::cli::parse::above_zero)]
+    pub tap_min: Option<f64>,
     /// A truth file with t and still: print detection and false-alarm rates over γ (CSV).
     #[arg(long, value_name = "TRUTH")]
     pub tune: Option<PathBuf>,
@@ -269,6 +277,7 @@ struct Sink<W: Write> {
     events: Option<(Vec<Sample>, Vec<bool>)>,
     json: bool,
     g: f64,
+    options: events::Options,
 }
 
 const EVENT_COLUMNS: [&str; 18] = [
@@ -308,6 +317,14 @@ impl<W: Write> Sink<W> {
             events: events.then(|| (Vec::new(), Vec::new())),
             json: args.events_json,
             g: args.g,
+            options: events::Options {
+                taps: crate::detect::taps::TapOptions {
+                    min_jump: args.tap_min.unwrap_or(args.g),
+                    floor_factor: crate::detect::taps::floor_factor(args.tap_pfa),
+                    ..Default::default()
+                },
+                ..Default::default()
+            },
         })
     }
 
@@ -330,7 +347,7 @@ impl<W: Write> Sink<W> {
 
     fn finish(&mut self) -> Result<()> {
         if let Some((samples, still)) = self.events.take() {
-            let found = events::describe(&samples, &still, self.g, &events::Options::default());
+            let found = events::describe(&samples, &still, self.g, &self.options);
             if self.json {
                 let doc = serde_json::json!({ "schema": "imukit.events.v1", "events": found });
                 let text = serde_json::to_string_pretty(&doc)

@@ -2,8 +2,10 @@
 //! sample, which no hand or body motion does (its acceleration is band-limited to a
 //! few Hz, so its change per sample is a small fraction of its size). The test is the
 //! jump of ‖a‖ from one sample to the next against two floors: its own local level
-//! (the median jump in the surrounding second times `floor_factor`, so vibration or
-//! noise that raises every jump raises the threshold with it) and the smallest impact
+//! (the median jump in the surrounding second times `floor_factor`, the factor white
+//! noise exceeds with a false-alarm probability P per sample — [`floor_factor`], 10⁻⁹ by
+//! default — so vibration or noise that raises every jump raises the threshold with
+//! it) and the smallest impact
 //! worth the name (`min_jump`, 1 g in one sample by default: smaller jolts come from
 //! setting the sensor down or from the hand, and their size does not tell them apart).
 //! Jumps closer than `merge` are one tap (its rise, fall and ringing); taps further
@@ -14,7 +16,8 @@
 pub struct TapOptions {
     /// Smallest jump of ‖a‖ in one sample that is a tap, m/s².
     pub min_jump: f64,
-    /// A jump must also exceed this many times the median jump around it.
+    /// A jump must also exceed this many times the median jump around it (from a
+    /// false-alarm probability by [`floor_factor`]).
     pub floor_factor: f64,
     /// Length of the blocks the median jump is taken over, s.
     pub floor_window: f64,
@@ -26,11 +29,28 @@ impl Default for TapOptions {
     fn default() -> Self {
         TapOptions {
             min_jump: crate::schema::STANDARD_GRAVITY,
-            floor_factor: 20.0,
+            floor_factor: floor_factor(DEFAULT_PFA),
             floor_window: 1.0,
             merge: 0.05,
         }
     }
+}
+
+/// The default probability per sample that white noise alone passes the local-floor
+/// test.
+pub const DEFAULT_PFA: f64 = 1e-9;
+
+/// The factor over the median jump that white Gaussian noise exceeds with probability
+/// `pfa` per sample: a jump of ‖a‖ between two samples of noise σ is |N(0, 2σ²)|, whose
+/// median is 0.6745·√2σ, so the threshold √(2σ²·χ²₁(1 − pfa)) is
+/// √χ²₁(1 − pfa)/0.6745 medians.
+///
+/// ```
+/// use imukit::detect::taps::floor_factor;
+/// assert!((floor_factor(0.05) - 1.96 / 0.6745).abs() < 1e-3);
+/// ```
+pub fn floor_factor(pfa: f64) -> f64 {
+    crate::noise::special::chi2_quantile(1.0 - pfa, 1.0).sqrt() / 0.674_489_75
 }
 
 /// One tap.
