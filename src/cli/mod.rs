@@ -341,6 +341,15 @@ pub fn not_still(init_rest: f64, e: crate::detect::labeller::Error) -> Error {
             gravity_error,
             rate_sd,
             ..
+        } if rate_sd < 0.01 => Error::input(format!(
+            "the first {init_rest} s have |a| − g = {gravity_error:.3} m/s² with a quiet gyro \
+             (rate σ = {rate_sd:.4} rad/s): an uncalibrated accelerometer? calibrate it \
+             (imu-calib fit, then imu-calib apply) or give --sigma-a/--sigma-g (or --noise)"
+        )),
+        crate::detect::labeller::Error::NotStill {
+            gravity_error,
+            rate_sd,
+            ..
         } => Error::input(format!(
             "the first {init_rest} s are not still (|a| − g = {gravity_error:.3} m/s², rate σ = \
              {rate_sd:.4} rad/s): record a rest first, or give --sigma-a/--sigma-g (or --noise) \

@@ -98,7 +98,7 @@ impl Injection {
             .into_iter()
             .map(|t| TapSpec {
                 t,
-                impulse: random_direction(rng) * amplitude,
+                impulse: crate::sim::random_unit(rng) * amplitude,
             })
             .collect()
     }
@@ -109,7 +109,7 @@ impl Injection {
             .iter()
             .map(|&t| TapSpec {
                 t,
-                impulse: random_direction(rng) * amplitude,
+                impulse: crate::sim::random_unit(rng) * amplitude,
             })
             .collect();
         v.sort_by(|a, b| a.t.total_cmp(&b.t));
@@ -192,20 +192,5 @@ impl Injection {
             .collect();
         rows.sort_by(|a, b| a.start.total_cmp(&b.start));
         rows
-    }
-}
-
-/// A direction uniform on the sphere.
-pub fn random_direction(rng: &mut impl Rng) -> Vector3<f64> {
-    loop {
-        let v = Vector3::new(
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-        );
-        let n = v.norm();
-        if n > 0.1 && n <= 1.0 {
-            return v / n;
-        }
     }
 }

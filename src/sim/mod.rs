@@ -40,6 +40,21 @@ pub fn rng(seed: u64, stream: u64) -> ChaCha8Rng {
     r
 }
 
+/// A direction uniform on the sphere (rejection sampling in the unit ball).
+pub fn random_unit(rng: &mut impl rand::Rng) -> Vector3<f64> {
+    loop {
+        let v = Vector3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        );
+        let n = v.norm();
+        if n > 0.1 && n <= 1.0 {
+            return v / n;
+        }
+    }
+}
+
 /// One simulated sample: its time, the truth, and the reading.
 #[derive(Debug, Clone, Copy)]
 pub struct Sample {

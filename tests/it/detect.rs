@@ -297,3 +297,18 @@ fn flags_given_with_a_preset_replace_its_values() {
         assert!(changed, "--preset foot {extra:?} changed nothing");
     }
 }
+
+#[test]
+fn an_uncalibrated_rest_is_named_as_such() {
+    // The thesis's raw MPU-9250 (its Table 3.2 errors): |a| misses g by ~0.8 m/s² at
+    // rest with a quiet gyro — the message says to calibrate, not to hold still.
+    let data = sim(&["static", "--duration", "3", "--sensor", "mpu9250"]);
+    let out = common::output(env!("CARGO_BIN_EXE_imu-detect"), &["--events"], &data);
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    let last = err.lines().last().unwrap();
+    assert!(
+        last.contains("uncalibrated accelerometer") && last.contains("imu-calib"),
+        "{err}"
+    );
+}

@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::schema;
 use crate::sensor::{AccelRange, GyroRange};
 use crate::sim::array::ArraySimulator;
-use crate::sim::inject::{FreeFall, Injection, Vibration, random_direction};
+use crate::sim::inject::{FreeFall, Injection, Vibration};
 use crate::sim::motions::Motion;
 use crate::sim::sensor::{Preset, SensorParams};
 use crate::sim::{Simulator, truth};
@@ -384,7 +384,7 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
     if let Some(p) = &args.truth_events {
         write_truth_events(p, &inj)?;
     }
-    let vibration_axis = random_direction(&mut crate::sim::rng(
+    let vibration_axis = crate::sim::random_unit(&mut crate::sim::rng(
         args.seed,
         crate::sim::STREAM_EVENTS + 1,
     ));

@@ -151,7 +151,7 @@ pub fn ferraris(rest: f64, hold: f64, move_time: f64, turn_time: f64, angle: f64
 pub fn spread_orientations(n: usize, rng: &mut impl Rng) -> Vec<UnitQuaternion<f64>> {
     let up = Vector3::z();
     let spin = UnitQuaternion::from_scaled_axis(
-        random_unit(rng) * rng.random_range(0.0..std::f64::consts::PI),
+        crate::sim::random_unit(rng) * rng.random_range(0.0..std::f64::consts::PI),
     );
     let m = n.saturating_sub(1).max(1);
     let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
@@ -178,20 +178,6 @@ pub fn spread_orientations(n: usize, rng: &mut impl Rng) -> Vec<UnitQuaternion<f
     }
     out.truncate(n);
     out
-}
-
-fn random_unit(rng: &mut impl Rng) -> Vector3<f64> {
-    loop {
-        let v = Vector3::new(
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-        );
-        let n = v.norm();
-        if n > 0.1 && n <= 1.0 {
-            return v / n;
-        }
-    }
 }
 
 #[cfg(test)]
