@@ -111,9 +111,18 @@ pub fn tick(v: f64) -> String {
 }
 
 /// [`tick`] on a linear axis of width `span`: values within 1e-9 of the span from
-/// zero are zero (an axis through 0 otherwise shows "-5.6e-17").
+/// zero are zero (an axis through 0 otherwise shows "-5.6e-17"), and a narrow axis far
+/// from zero gets the decimals that tell its ticks apart (a near-constant 20° is
+/// 20.00012, 20.00014, … rather than 20, 20, …).
 pub(crate) fn tick_on(v: f64, span: f64) -> String {
-    tick(if v.abs() < 1e-9 * span.abs() { 0.0 } else { v })
+    let v = if v.abs() < 1e-9 * span.abs() { 0.0 } else { v };
+    let a = v.abs();
+    if v == 0.0 || !(1e-3..1e5).contains(&a) || !(span > 0.0) {
+        return tick(v);
+    }
+    let decimals = ((-(span / 10.0).log10()).ceil() + 1.0).clamp(4.0, 12.0) as usize;
+    let s = format!("{v:.decimals$}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 pub(crate) fn range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {

@@ -134,7 +134,11 @@ pub fn marked_panels(
             let mut mesh = chart.configure_mesh();
             mesh.y_desc(joint_label(&names))
                 .x_labels(8)
-                .y_labels(6)
+                // A label every 30 px at most: short panels would overprint them.
+                .y_labels(
+                    (legend::plot_size(panel, MARGIN, x_label, Y_LABEL_AREA).1 / 30).clamp(2, 6)
+                        as usize,
+                )
                 .x_label_formatter(&x_fmt)
                 .y_label_formatter(&y_fmt)
                 .label_style(("sans-serif", 13));
