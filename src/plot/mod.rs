@@ -117,7 +117,7 @@ pub fn tick(v: f64) -> String {
 pub(crate) fn tick_on(v: f64, span: f64) -> String {
     let v = if v.abs() < 1e-9 * span.abs() { 0.0 } else { v };
     let a = v.abs();
-    if v == 0.0 || !(1e-3..1e5).contains(&a) || !(span > 0.0) {
+    if v == 0.0 || !(1e-3..1e5).contains(&a) || span.is_nan() || span <= 0.0 {
         return tick(v);
     }
     let decimals = ((-(span / 10.0).log10()).ceil() + 1.0).clamp(4.0, 12.0) as usize;
