@@ -109,7 +109,10 @@ fn ideal() -> SensorParams {
 }
 
 fn max_position_error(name: &str, rate: f64) -> f64 {
-    let m = motion(name);
+    max_error_of(motion(name), rate)
+}
+
+fn max_error_of(m: Box<dyn Motion>, rate: f64) -> f64 {
     let start = m.at(0.0);
     let sim = Simulator::new(m, ideal(), rate, 1);
     let mut samples = Vec::new();
@@ -150,6 +153,35 @@ fn an_ideal_sensor_integrates_back_to_the_truth() {
         "not third order: {e200} / {e400}"
     );
     assert!(max_position_error("walk --steps 10 --pitch 0", 200.0) < 1e-3);
+}
+
+#[test]
+fn a_path_at_another_speed_is_still_consistent() {
+    // `--speed`: the same path with velocities × s and accelerations × s². An ideal
+    // sensor on it still integrates back to the truth, and the file is 1/s as long.
+    use imukit::sim::motions::AtSpeed;
+    for name in ["square", "circle", "figure8"] {
+        for speed in [0.5, 2.0] {
+            let e = max_error_of(
+                Box::new(AtSpeed {
+                    inner: motion(name),
+                    speed,
+                }),
+                200.0,
+            );
+            assert!(
+                e < 1e-3,
+                "{name} at speed {speed}: max position error {e} m"
+            );
+        }
+    }
+    let rows = |args: &[&str]| String::from_utf8(sim_bytes(args)).unwrap().lines().count() - 1;
+    let (normal, slow) = (rows(&["square"]), rows(&["square", "--speed", "0.5"]));
+    assert_eq!(
+        slow,
+        2 * normal - 1,
+        "{normal} rows at speed 1, {slow} at 0.5"
+    );
 }
 
 fn std_dev(v: &[f64]) -> f64 {

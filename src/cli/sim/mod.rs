@@ -143,6 +143,10 @@ pub struct Args {
     /// Write to this file instead of standard output.
     #[arg(short, long, global = true, value_name = "FILE")]
     pub output: Option<PathBuf>,
+    /// Travel the motion's path at this many times its speed (0.5: half as fast, twice
+    /// as long; velocities and rates scale by it, accelerations by its square).
+    #[arg(long, global = true, default_value_t = 1.0, value_parser = crate::cli::parse::above_zero)]
+    pub speed: f64,
     /// Taps to add: a count N (at random times, 1 s from either end, 0.3 s apart) or a
     /// list of times T1,T2,… (s; a list has a comma or a decimal point). Each is a
     /// one-sample impulse of --tap-amplitude in a random direction.
@@ -330,6 +334,14 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
     positive(args.g, "--g")?;
     let params = sensor_params(args)?;
     let motion = build_motion(args.motion.motion(), args.seed)?;
+    let motion: Box<dyn Motion> = if args.speed == 1.0 {
+        motion
+    } else {
+        Box::new(crate::sim::motions::AtSpeed {
+            inner: motion,
+            speed: args.speed,
+        })
+    };
     let (ar, gr) = ranges(args);
     if let Some(path) = &args.params {
         let doc = truth::ParamsFile {

@@ -3,6 +3,7 @@
 mod circle;
 mod figure8;
 mod multipos;
+mod speed;
 mod square;
 mod static_pose;
 pub mod walk;
@@ -11,6 +12,7 @@ mod waypoints;
 pub use circle::Circle;
 pub use figure8::Figure8;
 pub use multipos::{MultiPosition, Step, ferraris, spread_orientations};
+pub use speed::AtSpeed;
 pub use square::Square;
 pub use static_pose::StaticPose;
 pub use walk::Walk;
