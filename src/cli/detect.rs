@@ -77,11 +77,13 @@ pub enum Preset {
 /// — combined when it also turns by a net 45° or more at 30 °/s or more (carried while
 /// turning steadily);
 /// and taps, anywhere: a jump of ‖a‖ within one sample above 1 g (`--tap-min`) and above
-/// the median jump of the surrounding second times the factor white noise passes with
-/// probability `--tap-pfa` per sample (hand and body motion change by a small
-/// fraction of their size per sample, a knock by all of it), jumps within 50 ms one
-/// tap; vibration (a tone above 15 Hz standing 20× over its 16 spectral neighbours in
-/// 1 s windows) and free fall (‖a‖ under 0.2 g for 0.1 s or more). Columns: duration; peak and RMS free acceleration (taps: peak |‖a‖ − g|); mean
+/// the median jump of its 1 s block times the factor white noise passes with
+/// probability `--tap-pfa` per sample (hand and body motion change by a small fraction
+/// of their size per sample, a knock by all of it), jumps within 50 ms one tap;
+/// vibration (a tone above 15 Hz standing 20× over its 16 spectral neighbours in 1 s
+/// windows) and free fall (‖a‖ under 0.2 g for 0.1 s or more).
+///
+/// Columns: duration; peak and RMS free acceleration (taps: peak |‖a‖ − g|); mean
 /// and peak rate, angle turned and principal axis; for a translation between two rests
 /// the displacement (zero velocity at both rests) with its σ from the still samples'
 /// noise; for a tap its peak jerk; for a vibration its frequency and amplitude; for a

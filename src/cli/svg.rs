@@ -94,6 +94,15 @@ impl Tool for Args {
         self.output.as_deref()
     }
 
+    fn other_inputs(&self) -> Vec<&Path> {
+        let side = [self.overlay.as_deref(), self.events.as_deref()];
+        self.files
+            .iter()
+            .map(PathBuf::as_path)
+            .chain(side.into_iter().flatten())
+            .collect()
+    }
+
     fn run(&self, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
         run(self, input, output)
     }

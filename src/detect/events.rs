@@ -107,11 +107,7 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
     }
     let t: Vec<f64> = samples[..n].iter().map(|s| s.t).collect();
     let norm: Vec<f64> = samples[..n].iter().map(|s| s.f.norm()).collect();
-    let dt = if n > 1 {
-        (t[n - 1] - t[0]) / (n - 1) as f64
-    } else {
-        0.0
-    };
+    let dt = crate::sensor::mean_interval(&t).unwrap_or(0.0);
     let falls = find_free_falls(&t, &norm, g, &o.vibration);
     // The specific force drops by g within a sample at a fall's start and returns at
     // its end: those jumps are the fall, not taps.
@@ -122,7 +118,7 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
             !falls.iter().any(|&(a, b)| near(a) || near(b + 1))
         })
         .collect();
-    let (mut a_free, w) = free_motion(&samples[..n], g);
+    let (mut a_free, w) = free_motion(&samples[..n], &t, g);
     let mut events: Vec<Event> = segments(&still[..n])
         .map(|(s, first, last)| {
             let kind = if s { Kind::Still } else { Kind::Moving };
@@ -184,7 +180,7 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
     }
     let moving: Vec<bool> = still[..n].iter().map(|s| !s).collect();
     let r_eff = lever_arm(&t, &a_free, &w, o.motion.window);
-    let (positions, durations) = zero_velocity_positions(&t, &a_free, &still[..n]);
+    let bridged = zero_velocity_positions(&t, &a_free, &still[..n]);
     let sigma = displacement_sd_per_t32(&t, &samples[..n], &still[..n]);
     for (part, first, last) in split(&t, &moving, &r_eff, &o.motion) {
         let kind = match part {
@@ -194,13 +190,11 @@ pub fn describe(samples: &[Sample], still: &[bool], g: f64, o: &Options) -> Vec<
         };
         let mut e = stretch(kind, &t, &a_free, &w, first, last);
         if kind != Kind::Rotation
-            && let Some(duration) = durations[first]
+            && let Some(d) = bridged.displacement(first, last)
         {
-            // From the rest before to the rest after when the translation is the
-            // whole motion, else over its own samples.
-            let (a, b) = (first.saturating_sub(1), (last + 1).min(n - 1));
-            e.displacement = Some((positions[b] - positions[a]).norm());
-            e.displacement_sd = sigma.map(|s| s * duration.powf(1.5));
+            e.displacement = Some(d.norm());
+            // The σ of the whole motion's bridge: an upper bound for a part of it.
+            e.displacement_sd = sigma.map(|s| s * bridged.duration[first].unwrap_or(0.0).powf(1.5));
         }
         events.push(e);
     }
@@ -258,15 +252,12 @@ fn segments(still: &[bool]) -> impl Iterator<Item = (bool, usize, usize)> + '_ {
 }
 
 /// The free acceleration q·a − g·z (navigation frame, m/s²) and the rate less the gyro
-/// bias (rad/s) of every sample, the attitude and bias from the VQF filter started
-/// level on the first sample.
-fn free_motion(samples: &[Sample], g: f64) -> (Vec<Vector3<f64>>, Vec<Vector3<f64>>) {
+/// bias (rad/s) of every sample (times `t`, s), the attitude and bias from the VQF
+/// filter started level on the first sample.
+fn free_motion(samples: &[Sample], t: &[f64], g: f64) -> (Vec<Vector3<f64>>, Vec<Vector3<f64>>) {
     let n = samples.len();
-    let ts = if n > 1 {
-        ((samples[n - 1].t - samples[0].t) / (n - 1) as f64).max(1e-6)
-    } else {
-        0.01
-    };
+    // One sample or no span: any interval will do, nothing is integrated.
+    let ts = crate::sensor::mean_interval(t).unwrap_or(0.01);
     let q0: UnitQuaternion<f64> = crate::attitude::from_gravity(&samples[0].f);
     let mut filter = Vqf::new(ts, VqfParams::default(), q0);
     let mut last_t = samples[0].t - ts;
@@ -332,17 +323,46 @@ fn principal_axis(spread: &Matrix3<f64>, net: &Vector3<f64>) -> [f64; 3] {
     [axis.x, axis.y, axis.z]
 }
 
-/// The positions (m) of the samples of every motion with a rest on both sides, from its
-/// free acceleration integrated with zero velocity at both rests (the velocity's drift
-/// removed linearly in time), and for each of its samples the motion's duration (s).
-fn zero_velocity_positions(
-    t: &[f64],
-    a_free: &[Vector3<f64>],
-    still: &[bool],
-) -> (Vec<Vector3<f64>>, Vec<Option<f64>>) {
+/// Positions over the motions that have a rest on both sides, from their free
+/// acceleration integrated with zero velocity at both rests (the velocity's drift
+/// removed linearly in time).
+struct Bridged {
+    /// Per moving sample of such a motion: its position, m, from the rest before.
+    position: Vec<Option<Vector3<f64>>>,
+    /// Per moving sample of such a motion: the motion's position at the rest after, m.
+    end: Vec<Option<Vector3<f64>>>,
+    /// Per moving sample of such a motion: the motion's duration, rest to rest, s.
+    duration: Vec<Option<f64>>,
+}
+
+impl Bridged {
+    /// The displacement over samples `first..=last` of one motion: from the rest before
+    /// when `first` starts the motion, to the rest after when `last` ends it.
+    fn displacement(&self, first: usize, last: usize) -> Option<Vector3<f64>> {
+        let starts = first == 0 || self.position[first - 1].is_none();
+        let ends = self.position.get(last + 1).is_none_or(Option::is_none);
+        let from = if starts {
+            Vector3::zeros()
+        } else {
+            self.position[first - 1]?
+        };
+        let to = if ends {
+            self.end[last]?
+        } else {
+            self.position[last + 1]?
+        };
+        self.position[first]?;
+        Some(to - from)
+    }
+}
+
+fn zero_velocity_positions(t: &[f64], a_free: &[Vector3<f64>], still: &[bool]) -> Bridged {
     let n = t.len();
-    let mut p = vec![Vector3::zeros(); n];
-    let mut durations = vec![None; n];
+    let mut out = Bridged {
+        position: vec![None; n],
+        end: vec![None; n],
+        duration: vec![None; n],
+    };
     for (s, first, last) in segments(still) {
         if s || first == 0 || last + 1 >= n {
             continue;
@@ -355,21 +375,21 @@ fn zero_velocity_positions(
             v[k - a] = v[k - a - 1] + (a_free[k] + a_free[k - 1]) * (0.5 * dt);
         }
         let duration = t[b] - t[a];
-        let end = v[b - a];
-        let drift = |j: usize| end * ((t[j] - t[a]) / duration);
+        let drift = |j: usize| v[b - a] * ((t[j] - t[a]) / duration);
         let mut pos = Vector3::zeros();
         for k in a + 1..=b {
             let dt = t[k] - t[k - 1];
-            let (v0, v1) = (v[k - a - 1] - drift(k - 1), v[k - a] - drift(k));
-            pos += (v0 + v1) * (0.5 * dt);
-            p[k] = pos;
+            pos += (v[k - a - 1] - drift(k - 1) + v[k - a] - drift(k)) * (0.5 * dt);
+            if k <= last {
+                out.position[k] = Some(pos);
+            }
         }
-        p[a] = Vector3::zeros();
-        for d in &mut durations[first..=last] {
-            *d = Some(duration);
+        for k in first..=last {
+            out.end[k] = Some(pos);
+            out.duration[k] = Some(duration);
         }
     }
-    (p, durations)
+    out
 }
 
 /// √3·σₐ√Δt/√12, the displacement σ per s^{3/2} of a motion pinned to zero velocity at
@@ -383,10 +403,52 @@ fn displacement_sd_per_t32(t: &[f64], samples: &[Sample], still: &[bool]) -> Opt
             count += 1;
         }
     }
-    if count == 0 || t.len() < 2 {
+    let dt = crate::sensor::mean_interval(t)?;
+    if count == 0 {
         return None;
     }
     let sigma_a = (sum / count as f64 / 6.0).sqrt();
-    let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
     Some(3f64.sqrt() * sigma_a * dt.sqrt() / 12f64.sqrt())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn motions_either_side_of_a_one_sample_rest_keep_their_own_displacements() {
+        // Two pushes of a(τ) = A sin(2πτ/T) along x, T = 0.5 s, each from rest to rest
+        // (A T²/2π = 0.0398 m for A = 1), the rest between them one sample long.
+        let dt = 0.01;
+        let mut still = vec![true; 10];
+        still.extend(vec![false; 50]);
+        still.push(true);
+        still.extend(vec![false; 50]);
+        still.extend(vec![true; 10]);
+        let t: Vec<f64> = (0..still.len()).map(|k| k as f64 * dt).collect();
+        let push = |k: usize, start: usize| {
+            let tau = (k as f64 - start as f64 + 1.0) * dt;
+            Vector3::new((2.0 * std::f64::consts::PI * tau / 0.5).sin(), 0.0, 0.0)
+        };
+        let a: Vec<Vector3<f64>> = (0..still.len())
+            .map(|k| match k {
+                10..=59 => push(k, 10),
+                61..=110 => push(k, 61),
+                _ => Vector3::zeros(),
+            })
+            .collect();
+        let bridged = zero_velocity_positions(&t, &a, &still);
+        let expected = 0.5f64.powi(2) / (2.0 * std::f64::consts::PI);
+        for (first, last) in [(10, 59), (61, 110)] {
+            let d = bridged.displacement(first, last).unwrap();
+            assert!(
+                (d.x / expected - 1.0).abs() < 0.03,
+                "{first}: {} m for {expected} m",
+                d.x
+            );
+        }
+        // A part of a motion: from its first sample to the middle.
+        let half = bridged.displacement(10, 34).unwrap().x;
+        assert!(half > 0.3 * expected && half < 0.7 * expected, "{half}");
+    }
 }

@@ -52,7 +52,7 @@ pub fn lever_arm(t: &[f64], a_free: &[Vector3<f64>], w: &[Vector3<f64>], window:
     if n < 3 {
         return vec![0.0; n];
     }
-    let dt = ((t[n - 1] - t[0]) / (n - 1) as f64).max(1e-9);
+    let dt = crate::sensor::mean_interval(t).unwrap_or(1e-9);
     // α from the rate smoothed over 50 ms (the raw difference is mostly noise).
     let smooth = centred_mean(
         &w.iter().map(|v| [v.x, v.y, v.z]).collect::<Vec<_>>(),

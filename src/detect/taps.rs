@@ -2,7 +2,8 @@
 //! sample, which no hand or body motion does (its acceleration is band-limited to a
 //! few Hz, so its change per sample is a small fraction of its size). The test is the
 //! jump of ‖a‖ from one sample to the next against two floors: its own local level
-//! (the median jump in the surrounding second times `floor_factor`, the factor white
+//! (the median jump over the `floor_window` block it falls in, 1 s, times
+//! `floor_factor`, the factor white
 //! noise exceeds with a false-alarm probability P per sample — [`floor_factor`], 10⁻⁹ by
 //! default — so vibration or noise that raises every jump raises the threshold with
 //! it) and the smallest impact
@@ -16,7 +17,7 @@
 pub struct TapOptions {
     /// Smallest jump of ‖a‖ in one sample that is a tap, m/s².
     pub min_jump: f64,
-    /// A jump must also exceed this many times the median jump around it (from a
+    /// A jump must also exceed this many times the median jump of its block (from a
     /// false-alarm probability by [`floor_factor`]).
     pub floor_factor: f64,
     /// Length of the blocks the median jump is taken over, s.
@@ -92,8 +93,8 @@ pub fn find_taps(t: &[f64], norm: &[f64], g: f64, o: &TapOptions) -> Vec<Tap> {
             }
         })
         .collect();
-    let dt = (t[n - 1] - t[0]) / (n - 1) as f64;
-    let block = ((o.floor_window / dt.max(1e-9)).round() as usize).clamp(8, n);
+    let dt = crate::sensor::mean_interval(&t[..n]).unwrap_or(1e-9);
+    let block = ((o.floor_window / dt).round() as usize).clamp(8, n);
     let floors: Vec<f64> = jump
         .chunks(block)
         .map(|c| {

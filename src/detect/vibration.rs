@@ -121,7 +121,9 @@ pub fn find_vibrations(acc: &[[f64; 3]], dt: f64, o: &VibrationOptions) -> Vec<F
         }
         let vibrating = best > 0.0 && k > lo && k + 1 < hi;
         let tone = vibrating.then(|| {
-            let (a, b, c) = (power[k - 1].ln(), power[k].ln(), power[k + 1].ln());
+            // A neighbour of exactly zero power (a noise-free tone on a bin) would be −∞.
+            let ln = |p: f64| p.max(f64::MIN_POSITIVE).ln();
+            let (a, b, c) = (ln(power[k - 1]), ln(power[k]), ln(power[k + 1]));
             let denom = a - 2.0 * b + c;
             let shift = if denom < 0.0 {
                 (0.5 * (a - c) / denom).clamp(-0.5, 0.5)
@@ -198,11 +200,7 @@ pub fn find_free_falls(
             _ => out.push((first, last)),
         }
     }
-    let dt = if n > 1 {
-        (t[n - 1] - t[0]) / (n - 1) as f64
-    } else {
-        0.0
-    };
+    let dt = crate::sensor::mean_interval(&t[..n]).unwrap_or(0.0);
     out.retain(|&(first, last)| t[last] - t[first] + dt >= o.min_duration);
     out
 }

@@ -176,11 +176,11 @@ impl Occupancy {
 
 /// The legend box's size in px as plotters draws it: the labels in `size` px text,
 /// a 30 px sample area and 10 px margins.
-pub(crate) fn box_size(labels: &[String], size: u32) -> (i32, i32) {
+pub(crate) fn box_size<'a>(labels: impl IntoIterator<Item = &'a str>, size: u32) -> (i32, i32) {
     let style: TextStyle = ("sans-serif", size).into_font().into();
     let mut text = MultiLineText::<_, &str>::new((0, 0), &style);
     for l in labels {
-        text.push_line(l.as_str());
+        text.push_line(l);
     }
     let (w, h) = text
         .estimate_dimension()
@@ -306,20 +306,24 @@ pub(crate) fn plot_size<DB: DrawingBackend>(
     )
 }
 
-/// One legend entry for [`draw_on`]: label, colour, stroke width, dashed or not.
+/// One legend entry: label, colour, stroke width, dashed or not.
 pub(crate) type Entry = (String, RGBColor, u32, bool);
 
-/// Draws a legend box of `entries` on `area` (the panel, not its plotting area, so the
-/// box may stand beside the plot) with its top-left corner at `at` in `area`'s pixels,
-/// laid out as plotters lays out its own (see [`box_size`]).
-pub(crate) fn draw_on<DB: DrawingBackend>(
+/// Draws a legend box of `entries` on the panel `area` (not its plotting area, so the
+/// box may stand beside the plot: [`Placement::right`]) with its top-left corner at
+/// `at` in the plotting area's pixels (the panel's chart built with `MARGIN` and
+/// `Y_LABEL_AREA`), laid out as plotters lays out its own (see [`box_size`]).
+pub(crate) fn draw_beside<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     entries: &[Entry],
     size: u32,
     at: (i32, i32),
 ) -> Result<()> {
-    let labels: Vec<String> = entries.iter().map(|e| e.0.clone()).collect();
-    let (w, h) = box_size(&labels, size);
+    let at = (
+        (super::MARGIN + super::Y_LABEL_AREA) as i32 + at.0,
+        super::MARGIN as i32 + at.1,
+    );
+    let (w, h) = box_size(entries.iter().map(|e| e.0.as_str()), size);
     let corners = [at, (at.0 + w, at.1 + h)];
     area.draw(&Rectangle::new(corners, WHITE.mix(0.85).filled()))
         .map_err(draw_err)?;

@@ -24,6 +24,9 @@ pub struct Lines<'a> {
     pub y_label: String,
 }
 
+/// The legend label of the autocorrelation's ±band.
+const PLUS_MINUS: &str = "±1.96/√N";
+
 /// Draws [`Lines`].
 pub fn lines(spec: &Lines, fig: &Figure) -> Result<String> {
     stacked_lines(std::slice::from_ref(spec), fig)
@@ -82,25 +85,25 @@ fn lines_panel(
     } else {
         (xr, padded(yr))
     };
-    // Everything the panel draws, for the legend's place.
+    // Everything the panel draws, for the legend's place, and the legend's entries.
     let mut drawn = legend::Drawn::default();
-    let mut labels = Vec::new();
+    let mut entries: Vec<legend::Entry> = Vec::new();
     for (k, y) in spec.y.iter().enumerate() {
         drawn.line(&pairs(y));
-        labels.push(y.name.clone());
+        entries.push((y.name.clone(), color(k), 2, false));
         if let Some(Some((lo, hi))) = spec.bands.get(k) {
             drawn.band(&pairs(lo), &pairs(hi));
         }
         if let Some(Some(f)) = spec.fits.get(k) {
             drawn.line(&pairs(f));
-            labels.push(f.name.clone());
+            entries.push((f.name.clone(), color(k), 1, true));
         }
     }
     if let Some(b) = spec.plus_minus {
         for v in [b, -b] {
             drawn.line(&[(xr.0, v), (xr.1, v)]);
         }
-        labels.push("±1.96/√N".into());
+        entries.push((PLUS_MINUS.into(), REFERENCE, 1, true));
     }
     let x_label = if last { X_LABEL_AREA } else { 24 };
     let (w, h) = legend::plot_size(area, MARGIN, x_label, Y_LABEL_AREA);
@@ -112,7 +115,11 @@ fn lines_panel(
         w,
         h,
     };
-    let placed = legend::place(frame, &drawn, legend::box_size(&labels, 13));
+    let placed = legend::place(
+        frame,
+        &drawn,
+        legend::box_size(entries.iter().map(|e| e.0.as_str()), 13),
+    );
     let yr = placed.y;
     macro_rules! body {
         ($chart:expr) => {{
@@ -164,7 +171,7 @@ fn lines_panel(
                         .map_err(draw_err)?;
                     if i == 0 {
                         drawn
-                            .label("±1.96/√N")
+                            .label(PLUS_MINUS)
                             .legend(|p| legend::dashed_sample(p, REFERENCE.stroke_width(1)));
                     }
                 }
@@ -194,21 +201,7 @@ fn lines_panel(
         );
     }
     if placed.right > 0 {
-        let mut entries: Vec<legend::Entry> = Vec::new();
-        for (k, y) in spec.y.iter().enumerate() {
-            entries.push((y.name.clone(), color(k), 2, false));
-            if let Some(Some(f)) = spec.fits.get(k) {
-                entries.push((f.name.clone(), color(k), 1, true));
-            }
-        }
-        if spec.plus_minus.is_some() {
-            entries.push(("±1.96/√N".into(), REFERENCE, 1, true));
-        }
-        let at = (
-            (MARGIN + Y_LABEL_AREA) as i32 + placed.at.0,
-            MARGIN as i32 + placed.at.1,
-        );
-        legend::draw_on(area, &entries, 13, at)?;
+        legend::draw_beside(area, &entries, 13, placed.at)?;
     }
     Ok(())
 }
@@ -246,18 +239,11 @@ pub fn noise_lines(kind: NoiseFigure, columns: &[Column], fig: &Figure) -> Resul
         _ => crate::schema::unit_of(&base(c)),
     };
     // One panel per unit, in the columns' order (accelerometer, then gyroscope).
-    let mut groups: Vec<(Option<&str>, Vec<&Column>)> = Vec::new();
-    for c in ys {
-        let u = unit_of(c);
-        match groups.iter_mut().find(|(g, _)| *g == u) {
-            Some((_, v)) => v.push(c),
-            None => groups.push((u, vec![c])),
-        }
-    }
+    let groups = group_by(ys, |c| unit_of(c));
     let specs: Vec<Lines> = groups
         .into_iter()
-        .map(|(unit, ys)| {
-            let y_label = match (kind, unit) {
+        .map(|ys| {
+            let y_label = match (kind, unit_of(ys[0])) {
                 (NoiseFigure::Acf, _) => "autocorrelation".to_string(),
                 (NoiseFigure::Psd, Some(u)) => format!("PSD (({u})²/Hz)"),
                 (NoiseFigure::Psd, None) => "PSD (units²/Hz)".to_string(),

@@ -76,6 +76,22 @@ pub(crate) fn draw_err<E: std::fmt::Debug>(e: E) -> Error {
     Error::input(format!("drawing the figure failed: {e:?}"))
 }
 
+/// `items` grouped by `key` in order of first appearance (one panel per unit).
+pub(crate) fn group_by<T, K: PartialEq>(
+    items: impl IntoIterator<Item = T>,
+    key: impl Fn(&T) -> K,
+) -> Vec<Vec<T>> {
+    let mut groups: Vec<(K, Vec<T>)> = Vec::new();
+    for item in items {
+        let k = key(&item);
+        match groups.iter_mut().find(|(g, _)| *g == k) {
+            Some((_, v)) => v.push(item),
+            None => groups.push((k, vec![item])),
+        }
+    }
+    groups.into_iter().map(|(_, v)| v).collect()
+}
+
 /// An axis label from a column name and its unit (`ax (m/s²)`).
 pub fn label(name: &str) -> String {
     match crate::schema::unit_of(name) {

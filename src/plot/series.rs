@@ -21,15 +21,7 @@ pub fn time_series(
         columns.iter().map(|c| vec![c]).collect()
     } else {
         // Never two units on one axis: one panel per unit, in the columns' order.
-        let mut groups: Vec<(Option<&str>, Vec<&Column>)> = Vec::new();
-        for c in columns {
-            let u = crate::schema::unit_of(&c.name);
-            match groups.iter_mut().find(|(g, _)| *g == u) {
-                Some((_, v)) => v.push(c),
-                None => groups.push((u, vec![c])),
-            }
-        }
-        groups.into_iter().map(|(_, g)| g).collect()
+        group_by(columns, |c| crate::schema::unit_of(&c.name))
     };
     marked_panels(t, &groups, shade, marks, fig)
 }
@@ -49,12 +41,13 @@ pub struct Mark {
 /// The colour of a kind of event.
 fn mark_colour(kind: &str) -> RGBColor {
     match kind {
-        "rotation" => RGBColor(31, 119, 180),
-        "translation" => RGBColor(44, 160, 44),
-        "vibration" => RGBColor(255, 127, 14),
-        "free_fall" => RGBColor(148, 103, 189),
-        "tap" => RGBColor(214, 39, 40),
-        _ => RGBColor(140, 140, 140),
+        "rotation" => color(0),
+        "tap" => color(1),
+        "translation" => color(2),
+        "vibration" => color(3),
+        "free_fall" => color(4),
+        "combined" => color(5),
+        _ => REFERENCE,
     }
 }
 
@@ -79,6 +72,7 @@ pub fn marked_panels(
     fig: &Figure,
 ) -> Result<String> {
     let all: Vec<&Column> = groups.iter().flatten().copied().collect();
+    let colour_of = |c: &&Column| color(all.iter().position(|x| x.name == c.name).unwrap_or(0));
     let tr = range(t.values.iter().copied()).ok_or_else(|| Error::input("no rows to draw"))?;
     let bins = fig.width.saturating_sub(2 * MARGIN + Y_LABEL_AREA).max(50) as usize;
     let shaded = shade
@@ -96,18 +90,23 @@ pub fn marked_panels(
                 .iter()
                 .map(|c| min_max_envelope(&t.values, &c.values, bins))
                 .collect();
+            // The legend's entries: each kind of event once, then the columns.
+            let mut entries: Vec<legend::Entry> = Vec::new();
+            for m in marks {
+                if !entries.iter().any(|e| e.0 == m.kind) {
+                    entries.push((m.kind.clone(), mark_colour(&m.kind), 6, false));
+                }
+            }
+            entries.extend(
+                group
+                    .iter()
+                    .map(|c| (c.name.clone(), colour_of(c), 2, false)),
+            );
             let with_legend = group.len() > 1 || shade.is_some() || !marks.is_empty();
+            let (w, h) = legend::plot_size(panel, MARGIN, x_label, Y_LABEL_AREA);
             let placed = if with_legend {
                 let mut drawn = legend::Drawn::default();
                 envelopes.iter().for_each(|e| drawn.line(e));
-                let mut labels: Vec<String> = Vec::new();
-                for m in marks {
-                    if !labels.contains(&m.kind) {
-                        labels.push(m.kind.clone());
-                    }
-                }
-                labels.extend(group.iter().map(|c| c.name.clone()));
-                let (w, h) = legend::plot_size(panel, MARGIN, x_label, Y_LABEL_AREA);
                 let frame = legend::Frame {
                     x: tr,
                     y: yr,
@@ -116,7 +115,11 @@ pub fn marked_panels(
                     w,
                     h,
                 };
-                Some(legend::place(frame, &drawn, legend::box_size(&labels, 13)))
+                Some(legend::place(
+                    frame,
+                    &drawn,
+                    legend::box_size(entries.iter().map(|e| e.0.as_str()), 13),
+                ))
             } else {
                 None
             };
@@ -135,10 +138,7 @@ pub fn marked_panels(
             mesh.y_desc(joint_label(&names))
                 .x_labels(8)
                 // A label every 30 px at most: short panels would overprint them.
-                .y_labels(
-                    (legend::plot_size(panel, MARGIN, x_label, Y_LABEL_AREA).1 / 30).clamp(2, 6)
-                        as usize,
-                )
+                .y_labels((h / 30).clamp(2, 6) as usize)
                 .x_label_formatter(&x_fmt)
                 .y_label_formatter(&y_fmt)
                 .label_style(("sans-serif", 13));
@@ -181,8 +181,7 @@ pub fn marked_panels(
                 }
             }
             for (c, envelope) in group.iter().zip(envelopes) {
-                let k = all.iter().position(|x| x.name == c.name).unwrap_or(0);
-                let col = color(k);
+                let col = colour_of(c);
                 chart
                     .draw_series(LineSeries::new(envelope, col.stroke_width(1)))
                     .map_err(draw_err)?
@@ -192,21 +191,7 @@ pub fn marked_panels(
                     });
             }
             match placed {
-                Some(p) if p.right > 0 => {
-                    let mut entries: Vec<legend::Entry> = kinds
-                        .iter()
-                        .map(|k| (k.to_string(), mark_colour(k), 6, false))
-                        .collect();
-                    entries.extend(group.iter().map(|c| {
-                        let k = all.iter().position(|x| x.name == c.name).unwrap_or(0);
-                        (c.name.clone(), color(k), 2, false)
-                    }));
-                    let at = (
-                        (MARGIN + Y_LABEL_AREA) as i32 + p.at.0,
-                        MARGIN as i32 + p.at.1,
-                    );
-                    legend::draw_on(panel, &entries, 13, at)?;
-                }
+                Some(p) if p.right > 0 => legend::draw_beside(panel, &entries, 13, p.at)?,
                 Some(p) => legend::draw(&mut chart, 13, p.at)?,
                 None => {}
             }

@@ -32,8 +32,7 @@ pub fn trajectory(paths: &[Path], axes: (&str, &str), fig: &Figure) -> Result<St
     };
     let mut order: Vec<&Path> = paths.iter().collect();
     order.sort_by_key(|p| !p.reference);
-    let labels: Vec<String> = order.iter().map(|p| p.label.clone()).collect();
-    let dim = legend::box_size(&labels, 14);
+    let dim = legend::box_size(order.iter().map(|p| p.label.as_str()), 14);
     // Room for the legend: the data's range grows upwards (equal scale kept) until a
     // place is free; the paths are thinned at the final scale.
     let (mut scale, mut fx, mut fy) = equal(xr, yr);

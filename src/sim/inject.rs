@@ -139,11 +139,11 @@ impl Injection {
                 }
             }
         }
-        for tap in &self.taps {
-            if tap.t > prev_t && tap.t <= t {
-                for (v, d) in si.iter_mut().zip(tap.impulse.iter()) {
-                    *v += d;
-                }
+        // Taps are in time order: only those after the previous sample can fall here.
+        let from = self.taps.partition_point(|tap| tap.t <= prev_t);
+        for tap in self.taps[from..].iter().take_while(|tap| tap.t <= t) {
+            for (v, d) in si.iter_mut().zip(tap.impulse.iter()) {
+                *v += d;
             }
         }
         for v in &self.vibrations {

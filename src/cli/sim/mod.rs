@@ -189,7 +189,17 @@ fn injection(args: &Args, duration: f64) -> Result<Injection> {
                     "--taps takes a count or a list of times, not {spec:?}"
                 ))
             })?;
-            Injection::random_taps(n, duration, args.tap_amplitude, &mut rng)
+            let taps = Injection::random_taps(n, duration, args.tap_amplitude, &mut rng);
+            if taps.len() < n {
+                super::warn(
+                    NAME,
+                    &format!(
+                        "--taps {n}: only {} fit 0.3 s apart and 1 s from the ends of this {duration} s record",
+                        taps.len()
+                    ),
+                );
+            }
+            taps
         };
     }
     for spec in &args.vibration {
