@@ -20,7 +20,7 @@ use crate::noise::report::{self, Options, Timing};
 use crate::table::TableWriter;
 use crate::table::columns::{Series, load};
 
-const NAME: &str = "imu-noise";
+pub(super) const NAME: &str = "imu-noise";
 
 const EXAMPLES: &str = "\
 Examples:
@@ -129,6 +129,13 @@ pub enum Mode {
         /// Write order,<criterion>_<col> (CSV) instead of the models.
         #[arg(long)]
         curve: bool,
+        /// Fit ARMA(P,Q) by exact maximum likelihood (Kalman filter) instead.
+        #[arg(long, value_name = "P,Q", value_parser = arma_orders)]
+        arma: Option<(usize, usize)>,
+        /// Fit AR(p) plus white measurement noise by exact maximum likelihood, the order by
+        /// --criterion (adds measurement_sd).
+        #[arg(long)]
+        white: bool,
     },
     /// Welch PSD (Hann, 50 % overlap, one-sided): f, psd_<col> in units²/Hz.
     Psd {
@@ -253,10 +260,20 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             max_order,
             order,
             curve,
+            arma,
+            white,
             ..
-        }) => super::noise_ar::ar_mode(
-            &series, *method, *criterion, *max_order, *order, *curve, output,
-        ),
+        }) => {
+            let fit = super::noise_ar::Fit {
+                method: *method,
+                criterion: *criterion,
+                max_order: *max_order,
+                order: *order,
+                arma: *arma,
+                white: *white,
+            };
+            super::noise_ar::ar_mode(&series, fit, *curve, output)
+        }
     }
 }
 
@@ -424,4 +441,15 @@ fn psd_mode(s: &Series, timing: &Timing, segment: usize, output: &mut dyn Write)
         w.end_row()?;
     }
     Ok(())
+}
+
+/// `P,Q` of `--arma`: two orders, each 0 to 20.
+fn arma_orders(s: &str) -> std::result::Result<(usize, usize), String> {
+    let (p, q) = s
+        .split_once(',')
+        .ok_or_else(|| format!("{s:?} is not P,Q (two orders, as 1,1)"))?;
+    Ok((
+        crate::cli::parse::count::<0, 20>(p)?,
+        crate::cli::parse::count::<0, 20>(q)?,
+    ))
 }

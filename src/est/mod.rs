@@ -2,6 +2,7 @@
 //! and block-wise polynomial), Savitzky–Golay windows, Kalman filtering and RTS
 //! smoothing, with their Cramér–Rao bounds.
 
+pub mod arma;
 pub mod block;
 pub mod crlb;
 pub mod filtering;

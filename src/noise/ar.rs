@@ -95,7 +95,7 @@ fn burg(x: &[f64], max: usize) -> Vec<(f64, Vec<f64>)> {
 
 /// The Levinson order update with reflection coefficient `k`: a_j ← a_j − k a_{p−j}
 /// for j < p, and a_p = k (Kay eq. 7.23).
-fn raise_order(a: &mut Vec<f64>, k: f64) {
+pub(crate) fn raise_order(a: &mut Vec<f64>, k: f64) {
     let prev = a.clone();
     let p = prev.len() + 1;
     a.push(k);
@@ -210,7 +210,7 @@ fn standard_errors(x: &[f64], a: &[f64], var: f64) -> Vec<f64> {
 }
 
 /// Roots of z^p − a_1 z^{p−1} − … − a_p: the eigenvalues of its companion matrix.
-fn roots(a: &[f64]) -> Vec<(f64, f64)> {
+pub(crate) fn roots(a: &[f64]) -> Vec<(f64, f64)> {
     let p = a.len();
     if p == 0 {
         return Vec::new();
@@ -301,5 +301,45 @@ mod tests {
         assert!((r[0].0 - 2.0).abs() < 1e-12 && (r[1].0 - 0.5).abs() < 1e-12);
         assert!(fit(&[1.0; 50], 5, Method::Burg, Criterion::Aic, None).is_none());
         assert!(fit(&x[..4], 5, Method::Burg, Criterion::Aic, None).is_none());
+    }
+
+    /// Conditional least squares: x_t on x_{t−1} … x_{t−p}, t = p … N − 1.
+    fn least_squares(x: &[f64], p: usize) -> Vec<f64> {
+        let mean = x.iter().sum::<f64>() / x.len() as f64;
+        let c: Vec<f64> = x.iter().map(|v| v - mean).collect();
+        let rows = c.len() - p;
+        let h = DMatrix::from_fn(rows, p, |i, j| c[i + p - 1 - j]);
+        let y = nalgebra::DVector::from_fn(rows, |i, _| c[i + p]);
+        let ht = h.transpose();
+        (&ht * &h)
+            .cholesky()
+            .unwrap()
+            .solve(&(&ht * y))
+            .as_slice()
+            .to_vec()
+    }
+
+    #[test]
+    fn burg_yule_walker_and_least_squares_agree_within_their_precision() {
+        // On 20 AR(2) records of 4000 samples the three estimates of each coefficient lie
+        // within 0.2 reported standard errors of each other: their differences are
+        // O(1/N), the standard error O(1/√N).
+        for seed in 0..20 {
+            let x = ar2(500 + seed, 4000);
+            let b = fit(&x, 2, Method::Burg, Criterion::Bic, Some(2)).unwrap();
+            let y = fit(&x, 2, Method::YuleWalker, Criterion::Bic, Some(2)).unwrap();
+            let l = least_squares(&x, 2);
+            for (k, &lk) in l.iter().enumerate() {
+                let se = b.standard_errors[k];
+                let (bk, yk) = (b.coefficients[k], y.coefficients[k]);
+                assert!(
+                    (bk - lk).abs() < 0.2 * se
+                        && (yk - lk).abs() < 0.2 * se
+                        && (bk - yk).abs() < 0.2 * se,
+                    "seed {seed} a{}: burg {bk} yw {yk} ls {lk} se {se}",
+                    k + 1
+                );
+            }
+        }
     }
 }

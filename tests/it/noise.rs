@@ -3,7 +3,7 @@
 
 use std::process::Command;
 
-use crate::common::run;
+use crate::common::{output, run};
 use imukit::noise::moments::Moments;
 use imukit::noise::normality::{anderson_darling, jarque_bera};
 use imukit::noise::report::{Options, analyze};
@@ -304,6 +304,80 @@ fn imu_noise_ar_finds_the_order_and_coefficients_of_an_ar2_column() {
     let text = String::from_utf8(curve).unwrap();
     assert_eq!(text.lines().next(), Some("order,bic_ax"));
     assert_eq!(text.lines().count(), 7);
+}
+
+#[test]
+fn exact_likelihood_fits_an_arma_and_an_ar_in_white_noise() {
+    // ARMA(1,1) (φ 0.7, θ 0.4, σ 0.5) in ax and an AR(2) (1.2, −0.5, σ 1) plus white
+    // noise of σ 0.7 in gx, 6000 samples: each coefficient within 3 reported σ, σ within
+    // 5 %, and BIC choosing order 2 for the AR in noise (which Burg, blind to the
+    // noise, overfits).
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, StandardNormal};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
+    let mut gauss = || -> f64 { StandardNormal.sample(&mut rng) };
+    let mut csv = String::from("t,ax,gx\n");
+    let (mut s, mut e0, mut g1, mut g2) = (0.0, 0.0, 0.0, 0.0);
+    for k in 0..6200 {
+        let e = 0.5 * gauss();
+        s = 0.7 * s + e + 0.4 * e0;
+        e0 = e;
+        let g = 1.2 * g1 - 0.5 * g2 + gauss();
+        (g2, g1) = (g1, g);
+        if k >= 200 {
+            csv += &format!("{},{},{}\n", k as f64 * 0.01, s, g + 0.7 * gauss());
+        }
+    }
+    let bin = env!("CARGO_BIN_EXE_imu-noise");
+    let within = |col: &serde_json::Value, key: &str, se: &str, truth: &[f64]| {
+        for (k, t) in truth.iter().enumerate() {
+            let (a, s) = (col[key][k].as_f64().unwrap(), col[se][k].as_f64().unwrap());
+            assert!((a - t).abs() < 3.0 * s, "{key}[{k}]: {a} ± {s}, truth {t}");
+        }
+    };
+    let out = run(
+        bin,
+        &["ar", "--arma", "1,1", "--columns", "ax"],
+        Some(csv.as_bytes()),
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(doc["method"], "exact-ml");
+    let ax = &doc["columns"]["ax"];
+    within(ax, "coefficients", "standard_errors", &[0.7]);
+    within(ax, "ma_coefficients", "ma_standard_errors", &[0.4]);
+    assert!(
+        (ax["innovation_sd"].as_f64().unwrap() / 0.5 - 1.0).abs() < 0.05,
+        "{ax}"
+    );
+    assert_eq!(ax["invertible"], true);
+    let out = run(
+        bin,
+        &["ar", "--white", "--criterion", "bic", "--columns", "gx"],
+        Some(csv.as_bytes()),
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let gx = &doc["columns"]["gx"];
+    assert_eq!(gx["order"], 2, "{gx}");
+    within(gx, "coefficients", "standard_errors", &[1.2, -0.5]);
+    assert!(
+        (gx["innovation_sd"].as_f64().unwrap() - 1.0).abs() < 0.1,
+        "{gx}"
+    );
+    assert!(
+        (gx["measurement_sd"].as_f64().unwrap() / 0.7 - 1.0).abs() < 0.1,
+        "{gx}"
+    );
+    let burg = run(
+        bin,
+        &["ar", "--criterion", "bic", "--columns", "gx"],
+        Some(csv.as_bytes()),
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&burg).unwrap();
+    assert!(doc["columns"]["gx"]["order"].as_u64().unwrap() > 2);
+    // A malformed --arma is a usage error that names the form.
+    let o = output(bin, &["ar", "--arma", "2"], csv.as_bytes());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("P,Q"));
 }
 
 #[test]
