@@ -11,6 +11,8 @@ use super::{IoArgs, NoiseArgs};
 use crate::calib::file::CalibFile;
 use crate::error::{Error, NameList, Result};
 use crate::est::Estimator;
+use crate::est::arma::ArmaModel;
+use crate::est::autoregressive::{ArFilter, ArSetup, ArSmoother};
 use crate::est::block::{BlockEstimator, Column, LinearModel};
 use crate::est::crlb::{CrlbReport, SigmaSource, column_bound};
 use crate::est::filtering::{KalmanEstimator, RtsEstimator, Setup};
@@ -30,6 +32,14 @@ Examples:
 
   # Offline smoothing of the whole record, process noise fitted by maximum likelihood:
   imu-est --model rts --noise noise.json run.csv
+
+  # The smoother with an AR signal model, its order by BIC and its parameters (and the
+  # measurement noise, without --sigma-*) by maximum likelihood:
+  imu-est --model ar --order auto --sd run.csv
+
+  # The same model fitted once on a reference recording and reused:
+  imu-noise ar --white --criterion bic ref.csv > ar.json
+  imu-est --model ar --ar-model ar.json run.csv
 
   # What a quadratic over 5 samples buys before running it (CRLB, JSON; σ from the
   # data's second differences where not given):
@@ -52,6 +62,33 @@ pub enum Model {
     Kalman,
     /// Rauch–Tung–Striebel smoother over the whole series.
     Rts,
+    /// The smoother with an AR(p) (or ARMA) signal model: `--model rts --signal ar`.
+    Ar,
+}
+
+/// The signal model of kalman and rts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Signal {
+    /// Random walk: x_{k+1} = x_k + w, Var w = q·Δt.
+    Rw,
+    /// Constant velocity: value and rate, the rate a random walk.
+    Cv,
+    /// AR(p) (ARMA(p, q) with --ma-order) per sample, fitted by maximum likelihood.
+    Ar,
+}
+
+/// `--order`: an AR order, or `None` for `auto` (chosen by BIC).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ArOrder(pub Option<usize>);
+
+fn order(s: &str) -> std::result::Result<ArOrder, String> {
+    if s.trim().eq_ignore_ascii_case("auto") {
+        Ok(ArOrder(None))
+    } else {
+        crate::cli::parse::count::<0, 20>(s)
+            .map(|p| ArOrder(Some(p)))
+            .map_err(|e| format!("{e} (or auto)"))
+    }
 }
 
 /// Smooth and estimate inertial signals (a per-row filter; other columns pass through).
@@ -64,12 +101,21 @@ pub enum Model {
 /// time (times are shifted to the block's start); the short last block is fitted with
 /// what it has, its degree reduced when it has fewer than degree + 1 samples.
 ///
-/// Kalman and RTS: a random-walk (`--signal rw`) or constant-velocity (`cv`, default)
-/// model per axis. The measurement σ comes from `--sigma-a/--sigma-g`, else from the
+/// Kalman and RTS: a random-walk (`--signal rw`), constant-velocity (`cv`, default) or
+/// autoregressive (`ar`; `--model ar` is `--model rts --signal ar`) model per axis. The measurement σ comes from `--sigma-a/--sigma-g`, else from the
 /// noise report (white density × √rate), else from the data (second differences). The
 /// process noise is `--q`, else fitted by maximum likelihood on the innovations: over
 /// the first `--fit-window` seconds for `kalman` (which then streams), over the whole
 /// series for `rts` (which holds the whole series in memory).
+///
+/// AR: s_t = Σ φ_i s_{t−i} + e_t (+ Σ θ_j e_{t−j} with `--ma-order`) per sample — a
+/// steady rate is assumed — in Harvey's state space, the exact likelihood by the Kalman
+/// filter, the order by BIC up to `--max-order` (`--order auto`) or given, the
+/// parameters by maximum likelihood: with σ known (as above) it is used; without, the
+/// measurement noise is fitted with the signal (an AR in white noise is identifiable).
+/// The smoother fits on the first 32768 samples, the filter on its fit window.
+/// `--ar-model` takes the models from `imu-noise ar`'s JSON instead (its measurement_sd,
+/// else σ, else the second differences give the measurement noise).
 ///
 /// `--sd` adds `<col>_sd`: the estimate's standard deviation (the CRLB of the fitted
 /// value for the polynomial models, the filter's covariance for kalman/rts).
@@ -105,8 +151,20 @@ pub struct Args {
     #[arg(long, value_delimiter = ',', value_name = "COLS")]
     pub columns: Option<Vec<String>>,
     /// Signal model of kalman/rts.
-    #[arg(long, value_enum, default_value_t = SignalModel::Cv)]
-    pub signal: SignalModel,
+    #[arg(long, value_enum, default_value_t = Signal::Cv)]
+    pub signal: Signal,
+    /// AR order of the ar signal model: a number, or auto (BIC up to --max-order).
+    #[arg(long, default_value = "auto", value_name = "P|auto", value_parser = order)]
+    pub order: ArOrder,
+    /// Highest AR order --order auto tries.
+    #[arg(long, default_value_t = 8, value_name = "P", value_parser = crate::cli::parse::count::<1, 20>)]
+    pub max_order: usize,
+    /// MA order of the ar signal model.
+    #[arg(long, default_value_t = 0, value_name = "Q", value_parser = crate::cli::parse::count::<0, 20>)]
+    pub ma_order: usize,
+    /// AR models per column from `imu-noise ar` (imukit.ar.v1) instead of fitting them.
+    #[arg(long, value_name = "FILE")]
+    pub ar_model: Option<PathBuf>,
     /// Process noise of kalman/rts (rw: units²/s; cv: units²/s³); default: fitted.
     #[arg(long, value_name = "Q", value_parser = crate::cli::parse::above_zero)]
     pub q: Option<f64>,
@@ -126,7 +184,8 @@ pub struct Args {
 
 super::io_tool!(Args, NAME, |a| [
     a.calib.as_deref(),
-    a.noise.noise.as_deref()
+    a.noise.noise.as_deref(),
+    a.ar_model.as_deref()
 ]);
 
 impl Model {
@@ -138,7 +197,7 @@ impl Model {
             Model::Line => LinearModel::Line,
             Model::Quad => LinearModel::Quad,
             Model::Sg => LinearModel::Sg(degree),
-            Model::Kalman | Model::Rts => return None,
+            Model::Kalman | Model::Rts | Model::Ar => return None,
         })
     }
 }
@@ -257,12 +316,28 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         }
         w.end_row()
     };
+    let sigmas: Vec<Option<f64>> = targets.iter().map(|t| t.sigma).collect();
+    let smooth = matches!(args.model, Model::Rts | Model::Ar);
+    let signal = match (args.model, args.signal) {
+        (Model::Ar, _) | (_, Signal::Ar) => None,
+        (_, Signal::Rw) => Some(SignalModel::Rw),
+        (_, Signal::Cv) => Some(SignalModel::Cv),
+    };
     let setup = Setup {
-        signal: args.signal,
+        signal: signal.unwrap_or(SignalModel::Cv),
         q: args.q,
         fit_window: args.fit_window,
     };
-    let sigmas: Vec<Option<f64>> = targets.iter().map(|t| t.sigma).collect();
+    let ar_setup = ArSetup {
+        order: args.order.0,
+        max_order: args.max_order,
+        ma_order: args.ma_order,
+        fit_window: args.fit_window,
+    };
+    let given = match &args.ar_model {
+        Some(path) => read_ar_models(path, &targets, r.headers())?,
+        None => vec![None; targets.len()],
+    };
     let mut est: Box<dyn Estimator<ByteRecord>> = match linear {
         Some(model) => {
             let columns: Vec<Column> = targets
@@ -274,7 +349,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                 .collect();
             Box::new(BlockEstimator::new(model, &columns))
         }
-        None if args.model == Model::Rts => Box::new(RtsEstimator::new(setup, &sigmas)),
+        None if signal.is_none() && smooth => {
+            Box::new(ArSmoother::new(ar_setup, &sigmas, given, args.sd))
+        }
+        None if signal.is_none() => Box::new(ArFilter::new(ar_setup, &sigmas, given)),
+        None if smooth => Box::new(RtsEstimator::new(setup, &sigmas)),
         None => Box::new(KalmanEstimator::new(setup, &sigmas)),
     };
     while let Some(t) = rows.next(&mut r)? {
@@ -371,4 +450,69 @@ fn write_crlb(
     }
     let name = format!("{:?}", args.model).to_lowercase();
     crate::document::write(&CrlbReport::new(&name, columns), output)
+}
+
+/// `imu-noise ar`'s document, the fields an AR signal model needs.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+struct ArFile {
+    format: String,
+    columns: BTreeMap<String, ArColumn>,
+}
+
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+struct ArColumn {
+    coefficients: Vec<f64>,
+    innovation_sd: f64,
+    mean: f64,
+    #[serde(default)]
+    ma_coefficients: Vec<f64>,
+    #[serde(default)]
+    measurement_sd: Option<f64>,
+}
+
+impl crate::document::Document for ArFile {
+    const FORMAT: &'static str = "imukit.ar.v1";
+}
+
+/// Each target's model from `path`, by its input or output name; one that is missing or
+/// not stationary is an error that names it.
+fn read_ar_models(
+    path: &std::path::Path,
+    targets: &[Target],
+    headers: &[String],
+) -> Result<Vec<Option<ArmaModel>>> {
+    let origin = path.display().to_string();
+    let file: ArFile = crate::document::parse(&super::read_text(path)?, &origin)?;
+    targets
+        .iter()
+        .map(|tg| {
+            let input = headers[tg.input].as_str();
+            let c = file
+                .columns
+                .get(input)
+                .or_else(|| file.columns.get(&tg.output_name))
+                .ok_or_else(|| {
+                    Error::input(format!(
+                        "{origin}: no model of {input}; it has {}",
+                        NameList(&file.columns.keys().cloned().collect::<Vec<_>>())
+                    ))
+                })?;
+            let stable = crate::noise::ar::roots(&c.coefficients)
+                .iter()
+                .all(|(re, im)| re.hypot(*im) < 1.0);
+            if !(stable && c.innovation_sd.is_finite() && c.innovation_sd > 0.0) {
+                return Err(Error::input(format!(
+                    "{origin}: the model of {input} is not a stationary AR with a positive \
+                     innovation σ: it cannot be a signal model"
+                )));
+            }
+            Ok(Some(ArmaModel {
+                ar: c.coefficients.clone(),
+                ma: c.ma_coefficients.clone(),
+                innovation_var: c.innovation_sd.powi(2),
+                measurement_var: tg.sigma.or(c.measurement_sd).map_or(f64::NAN, |s| s * s),
+                mean: c.mean,
+            }))
+        })
+        .collect()
 }

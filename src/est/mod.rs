@@ -3,6 +3,7 @@
 //! smoothing, with their Cramér–Rao bounds.
 
 pub mod arma;
+pub mod autoregressive;
 pub mod block;
 pub mod crlb;
 pub mod filtering;

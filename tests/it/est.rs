@@ -290,3 +290,102 @@ fn history_respecting_estimators_beat_the_block_models_on_the_square() {
     }
     std::fs::remove_dir_all(dir).ok();
 }
+
+/// z = s + v with s an AR(2) (φ 1.2, −0.5, σ 1) and v white (σ 1) at 100 Hz; columns
+/// t, ax (measured) and s (truth).
+fn ar2_in_noise(n: usize, seed: u64) -> (String, Vec<f64>, Vec<f64>) {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let g = Normal::new(0.0, 1.0).unwrap();
+    let (mut s1, mut s2) = (0.0, 0.0);
+    let mut csv = String::from("t,ax,s\n");
+    let (mut z, mut truth) = (Vec::new(), Vec::new());
+    for k in 0..n + 300 {
+        let s = 1.2 * s1 - 0.5 * s2 + g.sample(&mut rng);
+        (s2, s1) = (s1, s);
+        let m = s + g.sample(&mut rng);
+        if k >= 300 {
+            csv += &format!("{},{m},{s}\n", (k - 300) as f64 * 0.01);
+            z.push(m);
+            truth.push(s);
+        }
+    }
+    (csv, z, truth)
+}
+
+/// Mean square error of imu-est's ax against the truth column, and the mean of ax_sd²
+/// when present, past the first and last 200 rows.
+fn ax_error(out: &[u8]) -> (f64, f64) {
+    let (h, rows) = parse(out);
+    let col = |n: &str| h.iter().position(|c| c == n);
+    let (ax, s) = (col("ax").unwrap(), col("s").unwrap());
+    let inner = &rows[200..rows.len() - 200];
+    let mse = inner.iter().map(|r| (r[ax] - r[s]).powi(2)).sum::<f64>() / inner.len() as f64;
+    let var = col("ax_sd").map_or(f64::NAN, |c| {
+        inner.iter().map(|r| r[c] * r[c]).sum::<f64>() / inner.len() as f64
+    });
+    (mse, var)
+}
+
+#[test]
+fn ar_model_beats_the_random_walk_and_block_models_and_reaches_its_theory() {
+    // 20000 samples of an AR(2) in as much white noise: the AR smoother (order by BIC,
+    // parameters and the noise by maximum likelihood, nothing given) has a lower error
+    // than the random-walk RTS smoother and than every block model at its best n; its
+    // error and its --sd are within 10 % of the steady-state smoother variance of the
+    // true model, and the streaming filter's within 10 % of the steady-state filter's.
+    use imukit::est::arma::{self, ArmaModel};
+    let (csv, z, _) = ar2_in_noise(20000, 77);
+    let truth = ArmaModel {
+        ar: vec![1.2, -0.5],
+        ma: vec![],
+        innovation_var: 1.0,
+        measurement_var: 1.0,
+        mean: 0.0,
+    };
+    let mid = z.len() / 2;
+    let smoother_var = arma::smooth(&truth, &z, true)[mid].1;
+    let filter_var = arma::filter(&truth, &z)[mid].1;
+    let run = |args: &[&str]| ax_error(&est(args, csv.as_bytes()));
+    let (ar, ar_sd) = run(&["--model", "ar", "--columns", "ax", "--sd"]);
+    assert!(
+        (ar / smoother_var - 1.0).abs() < 0.1,
+        "AR smoother {ar} vs theory {smoother_var}"
+    );
+    assert!(
+        (ar_sd / smoother_var - 1.0).abs() < 0.1,
+        "--sd² {ar_sd} vs {smoother_var}"
+    );
+    let (kf, _) = run(&["--model", "kalman", "--signal", "ar", "--columns", "ax"]);
+    assert!(
+        (kf / filter_var - 1.0).abs() < 0.1,
+        "AR filter {kf} vs theory {filter_var}"
+    );
+    let (rw, _) = run(&["--model", "rts", "--signal", "rw", "--columns", "ax"]);
+    assert!(ar < rw, "AR {ar} vs random walk {rw}");
+    let mut best_block = f64::INFINITY;
+    for (model, ns) in [
+        ("const", &["2", "3", "5"][..]),
+        ("line", &["3", "5", "7"]),
+        ("quad", &["5", "7", "9"]),
+        ("sg", &["5", "7", "9", "11"]),
+    ] {
+        for n in ns {
+            let (e, _) = run(&["--model", model, "-n", n, "--columns", "ax"]);
+            best_block = best_block.min(e);
+        }
+    }
+    assert!(ar < best_block, "AR {ar} vs best block {best_block}");
+    // The same model read from imu-noise ar's JSON (fitted on the noisy series with its
+    // white noise) gives the same error to 2 %.
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("ar.json");
+    let doc = common::run(
+        env!("CARGO_BIN_EXE_imu-noise"),
+        &["ar", "--white", "--criterion", "bic", "--columns", "ax"],
+        Some(csv.as_bytes()),
+    );
+    std::fs::write(&json, doc).unwrap();
+    let path = json.to_str().unwrap();
+    let (given, _) = run(&["--model", "ar", "--ar-model", path, "--columns", "ax"]);
+    assert!((given / ar - 1.0).abs() < 0.02, "{given} vs {ar}");
+}

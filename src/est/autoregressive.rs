@@ -1,0 +1,208 @@
+//! The Kalman filter and smoother with an AR(p) or ARMA(p, q) signal model per column
+//! (est::arma): the signal's parameters fitted by maximum likelihood on the data, with
+//! the measurement noise known (σ given) or fitted with them, or given whole.
+//!
+//! The model is per sample, so it assumes a steady sample rate (the times are carried
+//! through, not used). The streaming filter fits on its first `fit_window` seconds;
+//! the smoother holds the record and fits on its first [`FIT_SAMPLES`] samples.
+
+use super::arma::{self, ArmaFit, ArmaModel, Noise, StreamFilter};
+
+/// Samples the smoother fits its model on (164 s at 200 Hz): the fit's cost grows with
+/// them and its precision no longer matters past them.
+pub const FIT_SAMPLES: usize = 1 << 15;
+
+/// How the signal model of each column is found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArSetup {
+    /// AR order; `None`: chosen by BIC up to `max_order`.
+    pub order: Option<usize>,
+    /// Highest AR order tried when choosing.
+    pub max_order: usize,
+    /// MA order.
+    pub ma_order: usize,
+    /// Seconds at the start over which the streaming filter fits.
+    pub fit_window: f64,
+}
+
+/// Fits one column's model on `z`: measurement variance known when `sigma` is, else
+/// fitted. `None` when the series is too short or has no variance.
+pub fn fit_column(setup: &ArSetup, sigma: Option<f64>, z: &[f64]) -> Option<ArmaModel> {
+    let noise = sigma.map_or(Noise::Free, |s| Noise::Known(s * s));
+    let fits = match setup.order {
+        Some(p) => arma::fit(z, p, setup.ma_order, noise).into_iter().collect(),
+        None => arma::fit_orders(z, setup.max_order, setup.ma_order, noise, ArmaFit::bic),
+    };
+    fits.into_iter()
+        .min_by(|a, b| a.bic().total_cmp(&b.bic()))
+        .map(|f| f.model)
+}
+
+/// A column's model: the one given (its measurement variance, when NaN, σ² or else
+/// from the data's second differences), else fitted on `z`, else (a series that cannot
+/// be fitted) white noise about its mean, which leaves the data as they are.
+fn model_for(
+    setup: &ArSetup,
+    given: Option<&ArmaModel>,
+    sigma: Option<f64>,
+    z: &[f64],
+) -> ArmaModel {
+    if let Some(m) = given {
+        let mut m = m.clone();
+        if m.measurement_var.is_nan() {
+            m.measurement_var =
+                sigma.map_or_else(|| super::kalman::noise_variance_from_data(z), |s| s * s);
+        }
+        return m;
+    }
+    fit_column(setup, sigma, z).unwrap_or_else(|| ArmaModel {
+        ar: Vec::new(),
+        ma: Vec::new(),
+        innovation_var: 1.0,
+        measurement_var: 0.0,
+        mean: z.iter().sum::<f64>() / z.len().max(1) as f64,
+    })
+}
+
+/// The streaming AR filter per column, once its fit window is read.
+pub struct ArFilter<P> {
+    setup: ArSetup,
+    sigmas: Vec<Option<f64>>,
+    given: Vec<Option<ArmaModel>>,
+    filters: Option<Vec<StreamFilter>>,
+    held: std::collections::VecDeque<(f64, Vec<f64>, P)>,
+    est: Vec<f64>,
+    sd: Vec<f64>,
+}
+
+impl<P> ArFilter<P> {
+    /// A filter per column, with its σ when known and its model when given.
+    pub fn new(
+        setup: ArSetup,
+        sigmas: &[Option<f64>],
+        given: Vec<Option<ArmaModel>>,
+    ) -> ArFilter<P> {
+        ArFilter {
+            setup,
+            sigmas: sigmas.to_vec(),
+            given,
+            filters: None,
+            held: Default::default(),
+            est: vec![0.0; sigmas.len()],
+            sd: vec![0.0; sigmas.len()],
+        }
+    }
+
+    fn fit(&mut self) {
+        let filters = (0..self.sigmas.len())
+            .map(|k| {
+                let z: Vec<f64> = self.held.iter().map(|h| h.1[k]).collect();
+                let m = model_for(&self.setup, self.given[k].as_ref(), self.sigmas[k], &z);
+                StreamFilter::new(&m)
+            })
+            .collect();
+        self.filters = Some(filters);
+    }
+}
+
+impl<P> super::Estimator<P> for ArFilter<P> {
+    fn push(&mut self, t: f64, values: &[f64], payload: P) {
+        let past = self
+            .held
+            .front()
+            .is_some_and(|f| t - f.0 > self.setup.fit_window);
+        self.held.push_back((t, values.to_vec(), payload));
+        if self.filters.is_none() && past {
+            self.fit();
+        }
+    }
+
+    fn finish(&mut self) {
+        if self.filters.is_none() && !self.held.is_empty() {
+            self.fit();
+        }
+    }
+
+    fn drain(&mut self, f: &mut super::Sink<P>) {
+        let Some(filters) = self.filters.as_mut() else {
+            return;
+        };
+        while let Some((_, values, payload)) = self.held.pop_front() {
+            for (k, filter) in filters.iter_mut().enumerate() {
+                let (v, var) = filter.update(values[k]);
+                self.est[k] = v;
+                self.sd[k] = var.sqrt();
+            }
+            f(payload, &self.est, &self.sd);
+        }
+    }
+}
+
+/// The AR smoother per column over the whole record.
+pub struct ArSmoother<P> {
+    setup: ArSetup,
+    sigmas: Vec<Option<f64>>,
+    given: Vec<Option<ArmaModel>>,
+    variances: bool,
+    z: Vec<Vec<f64>>,
+    payloads: Vec<P>,
+    smoothed: Vec<Vec<(f64, f64)>>,
+}
+
+impl<P> ArSmoother<P> {
+    /// A smoother per column; `variances`: compute the smoothed variances (the `--sd`
+    /// columns), which cost O(m²) a sample where the estimates cost O(m).
+    pub fn new(
+        setup: ArSetup,
+        sigmas: &[Option<f64>],
+        given: Vec<Option<ArmaModel>>,
+        variances: bool,
+    ) -> ArSmoother<P> {
+        ArSmoother {
+            setup,
+            sigmas: sigmas.to_vec(),
+            given,
+            variances,
+            z: vec![Vec::new(); sigmas.len()],
+            payloads: Vec::new(),
+            smoothed: Vec::new(),
+        }
+    }
+}
+
+impl<P> super::Estimator<P> for ArSmoother<P> {
+    fn push(&mut self, _t: f64, values: &[f64], payload: P) {
+        for (z, v) in self.z.iter_mut().zip(values) {
+            z.push(*v);
+        }
+        self.payloads.push(payload);
+    }
+
+    fn finish(&mut self) {
+        self.smoothed = (0..self.sigmas.len())
+            .map(|k| {
+                let z = &self.z[k];
+                let head = &z[..z.len().min(FIT_SAMPLES)];
+                let m = model_for(&self.setup, self.given[k].as_ref(), self.sigmas[k], head);
+                arma::smooth(&m, z, self.variances)
+            })
+            .collect();
+        self.z = Vec::new();
+    }
+
+    fn drain(&mut self, f: &mut super::Sink<P>) {
+        if self.smoothed.len() != self.sigmas.len() {
+            return;
+        }
+        let k = self.sigmas.len();
+        let (mut est, mut sd) = (vec![0.0; k], vec![0.0; k]);
+        for (i, p) in std::mem::take(&mut self.payloads).into_iter().enumerate() {
+            for c in 0..k {
+                let (v, var) = self.smoothed[c][i];
+                est[c] = v;
+                sd[c] = var.sqrt();
+            }
+            f(p, &est, &sd);
+        }
+    }
+}
