@@ -209,8 +209,9 @@ struct Filter {
     col: Vec<f64>,
 }
 
-/// Relative change of P below which the filter is taken as steady.
-const STEADY: f64 = 1e-12;
+/// Relative change of P below which the filter is taken as steady (rounding keeps a
+/// long filter from ever reaching 1e-12).
+const STEADY: f64 = 1e-10;
 
 impl Filter {
     fn new(ss: StateSpace) -> Filter {
@@ -434,10 +435,19 @@ struct Layout {
 }
 
 impl Layout {
+    /// Free parameters, as the criteria count them.
     fn len(&self) -> usize {
         self.p + self.q + 1 + usize::from(self.noise == Noise::Free)
     }
 
+    /// Whether σ² is concentrated out of the search: with r unknown or zero the
+    /// likelihood's scale has a closed form, σ̂² = (1/N) Σ v_t²/F̃_t of the filter run
+    /// with σ² = 1 (r = λ).
+    fn concentrated(&self) -> bool {
+        !matches!(self.noise, Noise::Known(_))
+    }
+
+    /// The model of search point `u`; concentrated, with σ² = 1 and r = λ.
     fn model(&self, u: &[f64]) -> ArmaModel {
         let (p, q) = (self.p, self.q);
         let ar = coefficients_from_pacf(&u[..p].iter().map(|x| x.tanh()).collect::<Vec<_>>());
@@ -446,18 +456,30 @@ impl Layout {
                 .into_iter()
                 .map(|a| -a)
                 .collect();
-        let measurement_var = match self.noise {
-            Noise::None => 0.0,
-            Noise::Known(r) => r,
-            Noise::Free => u[p + q + 1].exp(),
+        let (innovation_var, measurement_var) = match self.noise {
+            Noise::None => (1.0, 0.0),
+            Noise::Free => (1.0, u[p + q].exp()),
+            Noise::Known(r) => (u[p + q].exp(), r),
         };
         ArmaModel {
             ar,
             ma,
-            innovation_var: u[p + q].exp(),
+            innovation_var,
             measurement_var,
             mean: self.mean,
         }
+    }
+
+    /// The fitted model at `u`, σ² (and r) scaled to `y` when concentrated.
+    fn fitted(&self, u: &[f64], y: &[f64]) -> ArmaModel {
+        let mut m = self.model(u);
+        if self.concentrated() {
+            let (_, quad) = likelihood_terms(StateSpace::new(&m), y);
+            let scale = quad / y.len() as f64;
+            m.innovation_var *= scale;
+            m.measurement_var *= scale;
+        }
+        m
     }
 
     fn params(&self, model: &ArmaModel) -> Vec<f64> {
@@ -467,9 +489,14 @@ impl Layout {
             .collect();
         let neg_ma: Vec<f64> = model.ma.iter().map(|t| -t).collect();
         u.extend(pacf_from_coefficients(&neg_ma).iter().map(|k| k.atanh()));
-        u.push(model.innovation_var.max(1e-300).ln());
-        if self.noise == Noise::Free {
-            u.push(model.measurement_var.max(1e-300).ln());
+        match self.noise {
+            Noise::None => {}
+            Noise::Free => u.push(
+                (model.measurement_var / model.innovation_var.max(1e-300))
+                    .max(1e-300)
+                    .ln(),
+            ),
+            Noise::Known(_) => u.push(model.innovation_var.max(1e-300).ln()),
         }
         u
     }
@@ -481,13 +508,19 @@ struct Objective<'a> {
 }
 
 impl Objective<'_> {
+    /// −2 log L at `u`, without the N ln 2π.
     fn value(&self, u: &[f64]) -> f64 {
         if u.iter().any(|x| !x.is_finite()) {
             return f64::INFINITY;
         }
         let model = self.layout.model(u);
         let (log_f, quad) = likelihood_terms(StateSpace::new(&model), self.y);
-        let v = log_f + quad;
+        let v = if self.layout.concentrated() {
+            let n = self.y.len() as f64;
+            n * (quad / n).ln() + log_f + n
+        } else {
+            log_f + quad
+        };
         if v.is_finite() { v } else { f64::INFINITY }
     }
 
@@ -565,12 +598,10 @@ fn minimise(obj: &Objective, u0: Vec<f64>) -> (Vec<f64>, f64) {
         }
         let decrease = f - f_new;
         (x, f, g) = (trial, f_new, g_new);
-        quiet = if decrease < 1e-10 * f.abs().max(1.0) {
-            quiet + 1
-        } else {
-            0
-        };
-        if quiet >= 3 || g.iter().all(|v| v.abs() < 1e-7) {
+        // A change of 10⁻³ in −2 log L moves the estimates by ~3 % of their standard
+        // error: below that the search has nothing left to find.
+        quiet = if decrease < 1e-3 { quiet + 1 } else { 0 };
+        if quiet >= 2 || g.iter().all(|v| v.abs() < 1e-7) {
             break;
         }
     }
@@ -742,7 +773,7 @@ fn fit_from(
         .map(|u| minimise(&obj, u))
         .min_by(|a, b| a.1.total_cmp(&b.1))?;
     Some(ArmaFit {
-        model: layout.model(&u),
+        model: layout.fitted(&u, &y),
         ar_se: Vec::new(),
         ma_se: Vec::new(),
         neg2_log_likelihood: c + n as f64 * LN_2PI,
