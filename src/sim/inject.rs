@@ -1,8 +1,9 @@
 //! Events added to a simulated sensor's output, with their truth: taps (a one-sample
 //! impulse of the specific force), vibration (a phone-like tone with harmonics and
-//! amplitude modulation on the accelerometer and the gyroscope) and free fall (the
-//! specific force gone: the reading keeps only the sensor's own errors). The motion's
-//! truth is unchanged; [`Injection::truth`] lists the events.
+//! amplitude modulation on the accelerometer and the gyroscope, and bands of coloured
+//! noise) and free fall (the specific force gone: the reading keeps only the sensor's
+//! own errors). The motion's truth is unchanged; [`Injection::truth`] lists the events
+//! (a noise band is noise, not an event: it is not listed).
 
 use nalgebra::Vector3;
 use rand::Rng;
@@ -29,6 +30,59 @@ pub struct Vibration {
     pub start: f64,
     /// End, s.
     pub end: f64,
+}
+
+/// Band-limited Gaussian noise while it lasts: a sum of [`BAND_COMPONENTS`] sinusoids
+/// of random frequencies in the band and random phases (by the central limit theorem
+/// Gaussian, its spectrum flat over the band), a deterministic function of time so
+/// jittered sample times see the same process.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NoiseBand {
+    /// RMS on the accelerometer, m/s².
+    pub rms: f64,
+    /// Start, s.
+    pub start: f64,
+    /// End, s.
+    pub end: f64,
+    /// (frequency Hz, phase rad) of each component.
+    pub components: Vec<(f64, f64)>,
+}
+
+/// Sinusoids in a [`NoiseBand`].
+pub const BAND_COMPONENTS: usize = 64;
+
+impl NoiseBand {
+    /// A band from `lo` to `hi` Hz of `rms` m/s², from `start` to `end` s, from `rng`.
+    pub fn new(lo: f64, hi: f64, rms: f64, start: f64, end: f64, rng: &mut impl Rng) -> Self {
+        let components = (0..BAND_COMPONENTS)
+            .map(|_| {
+                (
+                    rng.random_range(lo..=hi),
+                    rng.random_range(0.0..std::f64::consts::TAU),
+                )
+            })
+            .collect();
+        NoiseBand {
+            rms,
+            start,
+            end,
+            components,
+        }
+    }
+
+    /// The band's value at `t` (m/s²; 0 outside it).
+    pub fn at(&self, t: f64) -> f64 {
+        if t < self.start || t > self.end {
+            return 0.0;
+        }
+        // Each component of amplitude √(2/K)·rms: the sum's variance is rms².
+        let a = self.rms * (2.0 / self.components.len() as f64).sqrt();
+        a * self
+            .components
+            .iter()
+            .map(|(f, phase)| (std::f64::consts::TAU * f * t + phase).sin())
+            .sum::<f64>()
+    }
 }
 
 /// A free fall.
@@ -62,8 +116,19 @@ pub struct Injection {
     pub taps: Vec<TapSpec>,
     /// Vibrations.
     pub vibrations: Vec<Vibration>,
+    /// Bands of coloured noise, along the vibration's direction.
+    pub bands: Vec<NoiseBand>,
     /// Free falls.
     pub falls: Vec<FreeFall>,
+}
+
+/// Adds `a` m/s² along `axis` to the accelerometer of `si`, and its share
+/// [`VIBRATION_GYRO_PER_ACC`] to the gyroscope about the next axis.
+fn add_along(a: f64, axis: &Vector3<f64>, si: &mut [f64; 6]) {
+    for i in 0..3 {
+        si[i] += a * axis[i];
+        si[3 + i] += a * VIBRATION_GYRO_PER_ACC * axis[(i + 1) % 3];
+    }
 }
 
 /// Gyroscope amplitude of a vibration per m/s² of its acceleration, rad/s per m/s²
@@ -118,7 +183,10 @@ impl Injection {
 
     /// True when nothing is injected.
     pub fn is_empty(&self) -> bool {
-        self.taps.is_empty() && self.vibrations.is_empty() && self.falls.is_empty()
+        self.taps.is_empty()
+            && self.vibrations.is_empty()
+            && self.bands.is_empty()
+            && self.falls.is_empty()
     }
 
     /// Adds the events to a reading `si` (ax ay az m/s², gx gy gz rad/s) of the sample at
@@ -156,10 +224,10 @@ impl Injection {
             let tone = w.sin() + (2.0 * w).sin() / 3.0 + (3.0 * w).sin() / 5.0;
             let m = 1.0 + MODULATION.0 * (2.0 * std::f64::consts::PI * MODULATION.1 * t).sin();
             let a = v.amp * envelope * m * tone;
-            for i in 0..3 {
-                si[i] += a * axis[i];
-                si[3 + i] += a * VIBRATION_GYRO_PER_ACC * axis[(i + 1) % 3];
-            }
+            add_along(a, axis, si);
+        }
+        for b in &self.bands {
+            add_along(b.at(t), axis, si);
         }
     }
 

@@ -361,3 +361,73 @@ fn params_hold_the_thesis_tables() {
     assert!(a == b);
     std::fs::remove_dir_all(dir).ok();
 }
+
+#[test]
+fn vibration_band_is_gaussian_noise_of_its_rms_within_its_band() {
+    // An ideal sensor at rest with a 20–40 Hz band of 0.5 m/s² RMS: the accelerometer's
+    // variance summed over the axes within 5 % of 0.25 m²/s⁴, 99 % of the Welch power
+    // of the band's axis inside 20–40 Hz, excess kurtosis within ±0.2 (Gaussian), the
+    // gyroscope's share 0.02 rad/s per m/s².
+    let sim = |extra: &[&str]| {
+        let mut args = vec!["--sensor", "ideal", "--seed", "4"];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["static", "--duration", "120"]);
+        crate::common::run(env!("CARGO_BIN_EXE_imu-sim"), &args, None)
+    };
+    let data = sim(&["--vibration-band", "20,40,0.5"]);
+    let text = String::from_utf8(data.clone()).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    let n = rows.len() as f64;
+    let var = |c: usize| {
+        let m = rows.iter().map(|r| r[c]).sum::<f64>() / n;
+        rows.iter().map(|r| (r[c] - m).powi(2)).sum::<f64>() / n
+    };
+    let acc: f64 = (1..=3).map(var).sum();
+    let gyro: f64 = (4..=6).map(var).sum();
+    assert!(
+        (acc / 0.25 - 1.0).abs() < 0.05,
+        "accelerometer variance {acc}"
+    );
+    assert!(
+        (gyro / (0.25 * 0.02f64.powi(2)) - 1.0).abs() < 0.05,
+        "gyro variance {gyro}"
+    );
+    // The axis that carries most of it: its spectrum and its kurtosis.
+    let axis = (1..=3).max_by(|&a, &b| var(a).total_cmp(&var(b))).unwrap();
+    let name = ["", "ax", "ay", "az"][axis];
+    let psd = crate::common::run(
+        env!("CARGO_BIN_EXE_imu-noise"),
+        &["psd", "--columns", name, "--segment", "512"],
+        Some(&data),
+    );
+    let (mut inside, mut total) = (0.0, 0.0);
+    for line in String::from_utf8(psd).unwrap().lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        total += v[1];
+        if (19.0..=41.0).contains(&v[0]) {
+            inside += v[1];
+        }
+    }
+    assert!(
+        inside / total > 0.99,
+        "{} of the power in the band",
+        inside / total
+    );
+    let m = rows.iter().map(|r| r[axis]).sum::<f64>() / n;
+    let m2 = rows.iter().map(|r| (r[axis] - m).powi(2)).sum::<f64>() / n;
+    let m4 = rows.iter().map(|r| (r[axis] - m).powi(4)).sum::<f64>() / n;
+    let kurtosis = m4 / (m2 * m2) - 3.0;
+    assert!(kurtosis.abs() < 0.2, "excess kurtosis {kurtosis}");
+    // Bad bands are usage errors.
+    let o = crate::common::output(
+        env!("CARGO_BIN_EXE_imu-sim"),
+        &["--vibration-band", "40,20,0.5", "static"],
+        b"",
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("HI above LO"));
+}

@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::schema;
 use crate::sensor::{AccelRange, GyroRange};
 use crate::sim::array::ArraySimulator;
-use crate::sim::inject::{FreeFall, Injection, Vibration};
+use crate::sim::inject::{FreeFall, Injection, NoiseBand, Vibration};
 use crate::sim::motions::Motion;
 use crate::sim::sensor::{Preset, SensorParams};
 use crate::sim::{Simulator, truth};
@@ -160,6 +160,11 @@ pub struct Args {
     /// gyroscope), from START to END (s; default: the whole record). Repeatable.
     #[arg(long, global = true, value_name = "FREQ,AMP[,START,END]")]
     pub vibration: Vec<String>,
+    /// Coloured noise: Gaussian, flat from LO to HI Hz, of RMS m/s² along the vibration's
+    /// direction (0.02 rad/s per m/s² on the gyroscope), from START to END (s; default:
+    /// the whole record). Repeatable.
+    #[arg(long, global = true, value_name = "LO,HI,RMS[,START,END]")]
+    pub vibration_band: Vec<String>,
     /// A free fall from T for DURATION (s): the specific force removed, the sensor's
     /// own errors kept. Repeatable.
     #[arg(long, global = true, value_name = "T,DURATION")]
@@ -230,6 +235,31 @@ fn injection(args: &Args, duration: f64) -> Result<Injection> {
             start,
             end,
         });
+    }
+    for spec in &args.vibration_band {
+        let v = super::parse::numbers(spec, "--vibration-band", "LO,HI,RMS[,START,END]")?;
+        let (start, end) = match v.len() {
+            3 => (0.0, duration),
+            5 => (v[3], v[4]),
+            _ => {
+                return Err(Error::usage(
+                    "--vibration-band takes LO,HI,RMS or LO,HI,RMS,START,END",
+                ));
+            }
+        };
+        if !(v[0] > 0.0 && v[1] > v[0] && v[2] > 0.0 && end > start) {
+            return Err(Error::usage(
+                "--vibration-band: LO positive, HI above LO, RMS positive, END after START",
+            ));
+        }
+        if v[1] >= 0.5 * args.rate {
+            return Err(Error::usage(format!(
+                "--vibration-band: {} Hz is above the Nyquist frequency of --rate {} Hz",
+                v[1], args.rate
+            )));
+        }
+        inj.bands
+            .push(NoiseBand::new(v[0], v[1], v[2], start, end, &mut rng));
     }
     for spec in &args.free_fall {
         let v = super::parse::numbers(spec, "--free-fall", "T,DURATION")?;
@@ -384,9 +414,13 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
     } = &args.motion
     {
         let (geometry, _) = geometry.require()?;
-        if args.taps.is_some() || !args.vibration.is_empty() || !args.free_fall.is_empty() {
+        if args.taps.is_some()
+            || !args.vibration.is_empty()
+            || !args.vibration_band.is_empty()
+            || !args.free_fall.is_empty()
+        {
             return Err(Error::usage(
-                "imu-sim array does not inject events (--taps, --vibration, --free-fall)",
+                "imu-sim array does not inject events (--taps, --vibration, --vibration-band, --free-fall)",
             ));
         }
         if args.format != SimFormat::Si {
