@@ -105,8 +105,8 @@ fn order(s: &str) -> std::result::Result<ArOrder, String> {
 /// autoregressive (`ar`; `--model ar` is `--model rts --signal ar`) model per axis. The measurement σ comes from `--sigma-a/--sigma-g`, else from the
 /// noise report (white density × √rate), else from the data (second differences). The
 /// process noise is `--q`, else fitted by maximum likelihood on the innovations: over
-/// the first `--fit-window` seconds for `kalman` (which then streams), over the whole
-/// series for `rts` (which holds the whole series in memory).
+/// the first `--fit-window` seconds for `kalman` (which then streams), over the first
+/// 32768 samples for `rts` (which holds the whole series in memory and smooths it all).
 ///
 /// AR: s_t = Σ φ_i s_{t−i} + e_t (+ Σ θ_j e_{t−j} with `--ma-order`) per sample — a
 /// steady rate is assumed — in Harvey's state space, the exact likelihood by the Kalman

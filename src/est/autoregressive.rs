@@ -8,9 +8,7 @@
 
 use super::arma::{self, ArmaFit, ArmaModel, Noise, StreamFilter};
 
-/// Samples the smoother fits its model on (164 s at 200 Hz): the fit's cost grows with
-/// them and its precision no longer matters past them.
-pub const FIT_SAMPLES: usize = 1 << 15;
+use super::FIT_SAMPLES;
 
 /// How the signal model of each column is found.
 #[derive(Debug, Clone, PartialEq)]

@@ -29,7 +29,7 @@
 
 use std::collections::VecDeque;
 
-use super::poly::{Design, MAX_COEFFS};
+use super::poly::{Design, DesignCache, MAX_COEFFS};
 
 /// The linear models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,6 +103,10 @@ pub struct BlockEstimator<P> {
     block_start: Vec<usize>,
     /// Designs of recent windows, shared by the columns that use the same rows.
     designs: Vec<(usize, usize, Design)>,
+    /// Designs by the pattern of their times.
+    cache: DesignCache,
+    /// The times of the block being fitted.
+    times: Vec<f64>,
     eof: bool,
 }
 
@@ -140,6 +144,8 @@ impl<P> BlockEstimator<P> {
             read: 0,
             next: 0,
             designs: Vec::new(),
+            cache: DesignCache::default(),
+            times: Vec::new(),
             eof: false,
         }
     }
@@ -248,12 +254,14 @@ impl<P> BlockEstimator<P> {
         {
             Some(d) => d,
             None => {
-                let times: Vec<f64> = (a..b).map(|i| self.rows[i - self.base].t).collect();
+                self.times.clear();
+                self.times
+                    .extend((a..b).map(|i| self.rows[i - self.base].t));
                 if self.designs.len() >= 8 {
                     self.designs.remove(0);
                 }
-                self.designs
-                    .push((a, b, Design::new(&times, self.model.degree())));
+                let design = self.cache.design(&self.times, self.model.degree());
+                self.designs.push((a, b, design));
                 self.designs.len() - 1
             }
         };

@@ -2,7 +2,8 @@
 //! column that streams after a fit window, and the RTS smoother over a whole record.
 //! The measurement variance of a column is its σ² when known, else estimated from the
 //! data's second differences; the process noise q is given or fitted by maximum
-//! likelihood on the innovations (over the fit window, or the whole record).
+//! likelihood on the innovations (over the fit window, or the record's first
+//! [`FIT_SAMPLES`](super::FIT_SAMPLES)).
 //!
 //! ```
 //! use imukit::est::filtering::{KalmanEstimator, Setup};
@@ -199,9 +200,11 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
 }
 
 /// The RTS-smoothed estimates of one column over a whole record: per sample, the
-/// value and its standard deviation.
+/// value and its standard deviation; σ and q fitted on the first
+/// [`FIT_SAMPLES`](super::FIT_SAMPLES).
 pub fn smooth_column(setup: &Setup, sigma: Option<f64>, t: &[f64], z: &[f64]) -> Vec<(f64, f64)> {
-    let (var, q) = fit_column(setup, sigma, t, z);
+    let head = t.len().min(super::FIT_SAMPLES);
+    let (var, q) = fit_column(setup, sigma, &t[..head], &z[..head]);
     let mut filter = Filter::new(setup.signal, q, var);
     let steps: Vec<Step> = t
         .iter()

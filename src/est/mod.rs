@@ -10,6 +10,11 @@ pub mod filtering;
 pub mod kalman;
 pub mod poly;
 
+/// Samples the smoothers fit their models on (164 s at 200 Hz): the fit's cost grows
+/// with them (the search runs the filter over them some twenty times) and the
+/// precision of a few parameters no longer improves in any way that matters past them.
+pub const FIT_SAMPLES: usize = 1 << 15;
+
 /// A streaming estimator of several columns: rows in (time, one value per column, and
 /// the caller's payload), estimates out in the same order once they are known.
 pub trait Estimator<P> {

@@ -2,6 +2,9 @@
 //! thesis (3.3.2–3.3.4; x = Hθ + w with AWGN, θ̂ = (HᵀH)⁻¹Hᵀx, eq. 2.23 with C = σ²I)
 //! and their Cramér–Rao bounds.
 
+use std::collections::VecDeque;
+use std::rc::Rc;
+
 use nalgebra::{DMatrix, DVector};
 
 /// A fit design over given times: θ̂ = (HᵀH)⁻¹Hᵀx, with HᵀH built from the power sums
@@ -12,6 +15,13 @@ use nalgebra::{DMatrix, DVector};
 pub struct Design {
     t0: f64,
     scale: f64,
+    shape: Rc<Shape>,
+}
+
+/// What a design owes to the pattern of its times alone (not their origin or span):
+/// shared by every block whose scaled times match, see [`DesignCache`].
+#[derive(Debug)]
+struct Shape {
     degree: usize,
     /// Scaled times of the samples.
     tau: Vec<f64>,
@@ -27,16 +37,18 @@ pub const MAX_COEFFS: usize = 6;
 /// Fitted coefficients (in scaled time); only the first degree + 1 are used.
 pub type Coeffs = [f64; MAX_COEFFS];
 
-impl Design {
-    /// The design of a degree-`degree` polynomial over times `t`; the degree is reduced to
-    /// `t.len() − 1` when there are too few points (a short last block).
-    pub fn new(t: &[f64], degree: usize) -> Design {
-        let n = t.len().max(1);
-        let degree = degree.min(n - 1).min(MAX_COEFFS - 1);
-        let t0 = t[0];
-        let span = t[t.len() - 1] - t0;
-        let scale = if span > 0.0 { span } else { 1.0 };
-        let tau: Vec<f64> = t.iter().map(|x| (x - t0) / scale).collect();
+/// The origin, span and degree of a design over times `t` (the degree reduced to
+/// `t.len() − 1` when there are too few points: a short last block).
+fn frame(t: &[f64], degree: usize) -> (f64, f64, usize) {
+    let n = t.len().max(1);
+    let degree = degree.min(n - 1).min(MAX_COEFFS - 1);
+    let t0 = t[0];
+    let span = t[t.len() - 1] - t0;
+    (t0, if span > 0.0 { span } else { 1.0 }, degree)
+}
+
+impl Shape {
+    fn new(tau: Vec<f64>, degree: usize) -> Shape {
         let mut sums = vec![0.0; 2 * degree + 1];
         for &x in &tau {
             let mut p = 1.0;
@@ -55,32 +67,92 @@ impl Design {
                 *v = inverse[(i, j)];
             }
         }
-        Design {
-            t0,
-            scale,
+        Shape {
             degree,
             tau,
             inverse,
             inv,
         }
     }
+}
+
+/// Designs by the pattern of their scaled times: blocks whose scaled times agree to
+/// [`PATTERN_TOLERANCE`] share one factorised HᵀH. On a steady clock every block has
+/// the same pattern, so a record's designs are built once instead of once a block.
+#[derive(Debug, Default)]
+pub struct DesignCache {
+    entries: VecDeque<(Vec<i64>, Rc<Shape>)>,
+    key: Vec<i64>,
+}
+
+/// Scaled times closer than this are one pattern (a fraction of the block's span: on
+/// a 25 ms block, 25 ps — far below any clock's jitter, above the rounding of times
+/// near 10⁴ s).
+pub const PATTERN_TOLERANCE: f64 = 1e-9;
+
+/// Patterns a [`DesignCache`] keeps.
+const CACHED_PATTERNS: usize = 16;
+
+impl DesignCache {
+    /// The design of a degree-`degree` polynomial over times `t`, from the cache when
+    /// a block with the same pattern was seen.
+    pub fn design(&mut self, t: &[f64], degree: usize) -> Design {
+        let (t0, scale, degree) = frame(t, degree);
+        self.key.clear();
+        self.key.push(degree as i64);
+        self.key.extend(
+            t.iter()
+                .map(|x| ((x - t0) / scale / PATTERN_TOLERANCE).round() as i64),
+        );
+        if let Some((_, shape)) = self.entries.iter().find(|(k, _)| *k == self.key) {
+            return Design {
+                t0,
+                scale,
+                shape: Rc::clone(shape),
+            };
+        }
+        let shape = Rc::new(Shape::new(
+            t.iter().map(|x| (x - t0) / scale).collect(),
+            degree,
+        ));
+        if self.entries.len() >= CACHED_PATTERNS {
+            self.entries.pop_front();
+        }
+        self.entries
+            .push_back((self.key.clone(), Rc::clone(&shape)));
+        Design { t0, scale, shape }
+    }
+}
+
+impl Design {
+    /// The design of a degree-`degree` polynomial over times `t`; the degree is reduced to
+    /// `t.len() − 1` when there are too few points (a short last block).
+    pub fn new(t: &[f64], degree: usize) -> Design {
+        let (t0, scale, degree) = frame(t, degree);
+        let tau = t.iter().map(|x| (x - t0) / scale).collect();
+        Design {
+            t0,
+            scale,
+            shape: Rc::new(Shape::new(tau, degree)),
+        }
+    }
 
     /// The degree actually fitted.
     pub fn degree(&self) -> usize {
-        self.degree
+        self.shape.degree
     }
 
     /// The row h(t) = (1, τ, τ², …) with τ = (t − t0)/span.
     pub fn row(&self, t: f64) -> DVector<f64> {
         let tau = (t - self.t0) / self.scale;
-        DVector::from_fn(self.degree + 1, |j, _| tau.powi(j as i32))
+        DVector::from_fn(self.shape.degree + 1, |j, _| tau.powi(j as i32))
     }
 
     /// The fitted coefficients of the values `x` at the design's times.
     pub fn fit(&self, x: impl IntoIterator<Item = f64>) -> Coeffs {
-        let d = self.degree + 1;
+        let d = self.shape.degree + 1;
         let mut b = [0.0; MAX_COEFFS];
-        for (&tau, v) in self.tau.iter().zip(x) {
+        for (&tau, v) in self.shape.tau.iter().zip(x) {
             let mut p = v;
             for bj in b.iter_mut().take(d) {
                 *bj += p;
@@ -88,7 +160,7 @@ impl Design {
             }
         }
         let mut c = [0.0; MAX_COEFFS];
-        for (ci, row) in c.iter_mut().zip(&self.inv).take(d) {
+        for (ci, row) in c.iter_mut().zip(&self.shape.inv).take(d) {
             *ci = row.iter().zip(&b).take(d).map(|(a, b)| a * b).sum();
         }
         c
@@ -97,7 +169,7 @@ impl Design {
     /// The fitted polynomial at time `t`.
     pub fn eval(&self, coeffs: &Coeffs, t: f64) -> f64 {
         let tau = (t - self.t0) / self.scale;
-        coeffs[..=self.degree]
+        coeffs[..=self.shape.degree]
             .iter()
             .rev()
             .fold(0.0, |acc, c| acc * tau + c)
@@ -107,15 +179,15 @@ impl Design {
     /// σ²·h(t)ᵀ(HᵀH)⁻¹h(t), attained by this (efficient) estimator in the linear model.
     pub fn value_variance(&self, t: f64, sigma: f64) -> f64 {
         let h = self.row(t);
-        sigma * sigma * (h.transpose() * &self.inverse * &h)[(0, 0)]
+        sigma * sigma * (h.transpose() * &self.shape.inverse * &h)[(0, 0)]
     }
 
     /// CRLB of the coefficients in physical units (value, per s, per s², …): σ²(HᵀH)⁻¹
     /// rescaled from scaled time.
     pub fn coefficient_covariance(&self, sigma: f64) -> DMatrix<f64> {
-        let d = DVector::from_fn(self.degree + 1, |j, _| self.scale.powi(-(j as i32)));
-        DMatrix::from_fn(self.degree + 1, self.degree + 1, |i, j| {
-            sigma * sigma * self.inverse[(i, j)] * d[i] * d[j]
+        let d = DVector::from_fn(self.shape.degree + 1, |j, _| self.scale.powi(-(j as i32)));
+        DMatrix::from_fn(self.shape.degree + 1, self.shape.degree + 1, |i, j| {
+            sigma * sigma * self.shape.inverse[(i, j)] * d[i] * d[j]
         })
     }
 }
@@ -138,5 +210,38 @@ mod tests {
         // Constant model: the CRLB of the mean is σ²/n (thesis eq. 3.2).
         let d0 = Design::new(&t, 0);
         assert!((d0.value_variance(0.01, 2.0) - 4.0 / 5.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn cached_designs_fit_as_fresh_ones_and_a_steady_clock_builds_one() {
+        // 2000 blocks of 5 at 200 Hz from t = 5000 s (times printed and parsed, as a
+        // file gives them): one pattern; fits equal to fresh designs' within 1e-9 of
+        // the values. Jittered blocks fit as fresh ones too.
+        let mut cache = DesignCache::default();
+        let mut state = 7u64;
+        let mut jitter = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1);
+            ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 1e-3
+        };
+        for steady in [true, false] {
+            for b in 0..2000 {
+                let t: Vec<f64> = (0..5)
+                    .map(|k| {
+                        let x = 5000.0 + (5 * b + k) as f64 * 0.005;
+                        let x = if steady { x } else { x + jitter() };
+                        format!("{x}").parse().unwrap()
+                    })
+                    .collect();
+                let x: Vec<f64> = t.iter().map(|v| (v * 3.0).sin() * 10.0).collect();
+                let (a, f) = (cache.design(&t, 2), Design::new(&t, 2));
+                let (ca, cf) = (a.fit(x.iter().copied()), f.fit(x.iter().copied()));
+                for &ti in &t {
+                    assert!((a.eval(&ca, ti) - f.eval(&cf, ti)).abs() < 1e-9);
+                }
+            }
+            if steady {
+                assert_eq!(cache.entries.len(), 1);
+            }
+        }
     }
 }
