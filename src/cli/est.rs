@@ -302,6 +302,8 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         }
         s
     };
+    // Records written go back to the pool the reader fills: no allocation per row.
+    let pool = std::cell::RefCell::new(Vec::<ByteRecord>::new());
     let mut write = |record: ByteRecord, est: &[f64], sd: &[f64]| -> Result<()> {
         for (i, s) in slots.iter().enumerate() {
             match s {
@@ -314,6 +316,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                 w.f64(*v);
             }
         }
+        pool.borrow_mut().push(record);
         w.end_row()
     };
     let sigmas: Vec<Option<f64>> = targets.iter().map(|t| t.sigma).collect();
@@ -357,7 +360,17 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         None => Box::new(KalmanEstimator::new(setup, &sigmas)),
     };
     while let Some(t) = rows.next(&mut r)? {
-        est.push(t, &rows.values, r.record().clone());
+        let record = match pool.borrow_mut().pop() {
+            Some(mut record) => {
+                record.clear();
+                for field in r.record() {
+                    record.push_field(field);
+                }
+                record
+            }
+            None => r.record().clone(),
+        };
+        est.push(t, &rows.values, record);
         drain(est.as_mut(), &mut write)?;
     }
     est.finish();

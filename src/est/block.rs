@@ -107,6 +107,9 @@ pub struct BlockEstimator<P> {
     cache: DesignCache,
     /// The times of the block being fitted.
     times: Vec<f64>,
+    /// Slots handed out, kept for the next rows: the per-row path allocates nothing
+    /// once the window is full.
+    spare: Vec<Slot<P>>,
     eof: bool,
 }
 
@@ -146,6 +149,7 @@ impl<P> BlockEstimator<P> {
             designs: Vec::new(),
             cache: DesignCache::default(),
             times: Vec::new(),
+            spare: Vec::new(),
             eof: false,
         }
     }
@@ -154,14 +158,26 @@ impl<P> BlockEstimator<P> {
     /// caller's payload.
     pub fn push(&mut self, t: f64, values: &[f64], payload: P) {
         let k = self.columns.len();
-        self.rows.push_back(Slot {
-            t,
-            values: values.to_vec(),
-            est: vec![0.0; k],
-            sd: vec![f64::NAN; k],
-            done: vec![false; k],
-            payload: Some(payload),
-        });
+        let slot = match self.spare.pop() {
+            Some(mut s) => {
+                s.t = t;
+                s.values.copy_from_slice(values);
+                s.est.fill(0.0);
+                s.sd.fill(f64::NAN);
+                s.done.fill(false);
+                s.payload = Some(payload);
+                s
+            }
+            None => Slot {
+                t,
+                values: values.to_vec(),
+                est: vec![0.0; k],
+                sd: vec![f64::NAN; k],
+                done: vec![false; k],
+                payload: Some(payload),
+            },
+        };
+        self.rows.push_back(slot);
         self.read += 1;
         self.process();
     }
@@ -188,7 +204,9 @@ impl<P> BlockEstimator<P> {
             f(payload, &row.est, &row.sd);
             self.next += 1;
             while self.base + keep < self.next {
-                self.rows.pop_front();
+                if let Some(slot) = self.rows.pop_front() {
+                    self.spare.push(slot);
+                }
                 self.base += 1;
             }
         }
@@ -266,13 +284,26 @@ impl<P> BlockEstimator<P> {
             }
         };
         let design = &self.designs[d].2;
-        let coeffs = design.fit((a..b).map(|i| self.rows[i - self.base].values[k]));
         let sigma = self.columns[k].sigma;
-        for i in at {
-            let row = &mut self.rows[i - self.base];
-            row.est[k] = design.eval(&coeffs, row.t);
+        let base = self.base;
+        let set = |row: &mut Slot<P>, value: f64| {
+            row.est[k] = value;
             row.sd[k] = sigma.map_or(f64::NAN, |s| design.value_variance(row.t, s).sqrt());
             row.done[k] = true;
+        };
+        let values = (a..b).map(|j| self.rows[j - base].values[k]);
+        if at.len() == 1 {
+            // One row of a window: its row of the smoothing matrix.
+            let value = design.fitted_at(at.start - a, values);
+            set(&mut self.rows[at.start - base], value);
+        } else {
+            // A block: the polynomial once, evaluated at each row.
+            let c = design.fit(values);
+            for i in at {
+                let row = &mut self.rows[i - base];
+                let value = design.eval(&c, row.t);
+                set(row, value);
+            }
         }
     }
 }

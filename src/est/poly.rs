@@ -29,6 +29,8 @@ struct Shape {
     inverse: DMatrix<f64>,
     /// The same, row-major in a fixed array, for allocation-free fits.
     inv: [[f64; MAX_COEFFS]; MAX_COEFFS],
+    /// The smoothing matrix H(HᵀH)⁻¹Hᵀ (n × n, row-major), once asked for.
+    smoother: std::cell::OnceCell<Vec<f64>>,
 }
 
 /// Highest polynomial degree a [`Design`] supports, plus one.
@@ -72,7 +74,38 @@ impl Shape {
             tau,
             inverse,
             inv,
+            smoother: std::cell::OnceCell::new(),
         }
+    }
+
+    /// W = H(HᵀH)⁻¹Hᵀ: the fitted values at the design's times are W x.
+    fn smoother(&self) -> &[f64] {
+        self.smoother.get_or_init(|| {
+            let n = self.tau.len();
+            let d = self.degree + 1;
+            let h = |tau: f64| {
+                let mut row = [0.0; MAX_COEFFS];
+                let mut p = 1.0;
+                for r in row.iter_mut().take(d) {
+                    *r = p;
+                    p *= tau;
+                }
+                row
+            };
+            let mut w = vec![0.0; n * n];
+            for (i, &ti) in self.tau.iter().enumerate() {
+                let hi = h(ti);
+                // g = (HᵀH)⁻¹ h(τ_i); W_ij = g · h(τ_j).
+                let mut g = [0.0; MAX_COEFFS];
+                for (gk, row) in g.iter_mut().zip(&self.inv).take(d) {
+                    *gk = row.iter().zip(&hi).take(d).map(|(a, b)| a * b).sum();
+                }
+                for (j, &tj) in self.tau.iter().enumerate() {
+                    w[i * n + j] = g.iter().zip(&h(tj)).take(d).map(|(a, b)| a * b).sum();
+                }
+            }
+            w
+        })
     }
 }
 
@@ -166,6 +199,15 @@ impl Design {
         c
     }
 
+    /// The fitted value at the design's `i`-th time from the values `x` at its times:
+    /// row i of the smoothing matrix H(HᵀH)⁻¹Hᵀ applied to x (the same as [`fit`](Self::fit)
+    /// then [`eval`](Self::eval) there, in n multiply-adds once the matrix is built).
+    pub fn fitted_at(&self, i: usize, x: impl IntoIterator<Item = f64>) -> f64 {
+        let n = self.shape.tau.len();
+        let w = &self.shape.smoother()[i * n..(i + 1) * n];
+        w.iter().zip(x).map(|(a, b)| a * b).sum()
+    }
+
     /// The fitted polynomial at time `t`.
     pub fn eval(&self, coeffs: &Coeffs, t: f64) -> f64 {
         let tau = (t - self.t0) / self.scale;
@@ -235,8 +277,9 @@ mod tests {
                 let x: Vec<f64> = t.iter().map(|v| (v * 3.0).sin() * 10.0).collect();
                 let (a, f) = (cache.design(&t, 2), Design::new(&t, 2));
                 let (ca, cf) = (a.fit(x.iter().copied()), f.fit(x.iter().copied()));
-                for &ti in &t {
+                for (i, &ti) in t.iter().enumerate() {
                     assert!((a.eval(&ca, ti) - f.eval(&cf, ti)).abs() < 1e-9);
+                    assert!((a.fitted_at(i, x.iter().copied()) - f.eval(&cf, ti)).abs() < 1e-9);
                 }
             }
             if steady {
