@@ -183,24 +183,15 @@ impl<P> super::Estimator<P> for ArSmoother<P> {
                 let head = &z[..z.len().min(FIT_SAMPLES)];
                 let m = model_for(&self.setup, self.given[k].as_ref(), self.sigmas[k], head);
                 arma::smooth(&m, z, self.variances)
+                    .into_iter()
+                    .map(|(v, var)| (v, var.sqrt()))
+                    .collect()
             })
             .collect();
         self.z = Vec::new();
     }
 
     fn drain(&mut self, f: &mut super::Sink<P>) {
-        if self.smoothed.len() != self.sigmas.len() {
-            return;
-        }
-        let k = self.sigmas.len();
-        let (mut est, mut sd) = (vec![0.0; k], vec![0.0; k]);
-        for (i, p) in std::mem::take(&mut self.payloads).into_iter().enumerate() {
-            for c in 0..k {
-                let (v, var) = self.smoothed[c][i];
-                est[c] = v;
-                sd[c] = var.sqrt();
-            }
-            f(p, &est, &sd);
-        }
+        super::drain_smoothed(&mut self.payloads, &self.smoothed, self.sigmas.len(), f);
     }
 }

@@ -185,17 +185,7 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
     }
 
     fn drain(&mut self, f: &mut super::Sink<P>) {
-        if self.smoothed.len() != self.sigmas.len() {
-            return;
-        }
-        let k = self.sigmas.len();
-        let (mut est, mut sd) = (vec![0.0; k], vec![0.0; k]);
-        for (i, p) in std::mem::take(&mut self.payloads).into_iter().enumerate() {
-            for c in 0..k {
-                (est[c], sd[c]) = self.smoothed[c][i];
-            }
-            f(p, &est, &sd);
-        }
+        super::drain_smoothed(&mut self.payloads, &self.smoothed, self.sigmas.len(), f);
     }
 }
 

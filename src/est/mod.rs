@@ -28,3 +28,23 @@ pub trait Estimator<P> {
 
 /// What receives an estimator's rows: the payload, the estimates and their σ.
 pub type Sink<'a, P> = dyn FnMut(P, &[f64], &[f64]) + 'a;
+
+/// Hands out every held row of a smoother: its payload and, per column, the smoothed
+/// (value, standard deviation) at that row. Nothing before the columns are smoothed.
+pub(crate) fn drain_smoothed<P>(
+    payloads: &mut Vec<P>,
+    smoothed: &[Vec<(f64, f64)>],
+    columns: usize,
+    f: &mut Sink<P>,
+) {
+    if smoothed.len() != columns {
+        return;
+    }
+    let (mut est, mut sd) = (vec![0.0; columns], vec![0.0; columns]);
+    for (i, p) in std::mem::take(payloads).into_iter().enumerate() {
+        for c in 0..columns {
+            (est[c], sd[c]) = smoothed[c][i];
+        }
+        f(p, &est, &sd);
+    }
+}

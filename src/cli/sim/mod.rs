@@ -175,6 +175,16 @@ pub struct Args {
     pub truth_events: Option<PathBuf>,
 }
 
+/// The START,END that may follow `n` numbers of an option: the whole record without
+/// them; `None` for any other count.
+fn window(v: &[f64], n: usize, duration: f64) -> Option<(f64, f64)> {
+    match v.len().checked_sub(n) {
+        Some(0) => Some((0.0, duration)),
+        Some(2) => Some((v[n], v[n + 1])),
+        _ => None,
+    }
+}
+
 /// The events to inject, from `--taps`, `--vibration` and `--free-fall`.
 fn injection(args: &Args, duration: f64) -> Result<Injection> {
     let mut rng = crate::sim::rng(args.seed, crate::sim::STREAM_EVENTS);
@@ -209,15 +219,8 @@ fn injection(args: &Args, duration: f64) -> Result<Injection> {
     }
     for spec in &args.vibration {
         let v = super::parse::numbers(spec, "--vibration", "FREQ,AMP[,START,END]")?;
-        let (start, end) = match v.len() {
-            2 => (0.0, duration),
-            4 => (v[2], v[3]),
-            _ => {
-                return Err(Error::usage(
-                    "--vibration takes FREQ,AMP or FREQ,AMP,START,END",
-                ));
-            }
-        };
+        let (start, end) = window(&v, 2, duration)
+            .ok_or_else(|| Error::usage("--vibration takes FREQ,AMP or FREQ,AMP,START,END"))?;
         if !(v[0] > 0.0 && v[1] > 0.0 && end > start) {
             return Err(Error::usage(
                 "--vibration: FREQ and AMP must be positive and END after START",
@@ -238,15 +241,9 @@ fn injection(args: &Args, duration: f64) -> Result<Injection> {
     }
     for spec in &args.vibration_band {
         let v = super::parse::numbers(spec, "--vibration-band", "LO,HI,RMS[,START,END]")?;
-        let (start, end) = match v.len() {
-            3 => (0.0, duration),
-            5 => (v[3], v[4]),
-            _ => {
-                return Err(Error::usage(
-                    "--vibration-band takes LO,HI,RMS or LO,HI,RMS,START,END",
-                ));
-            }
-        };
+        let (start, end) = window(&v, 3, duration).ok_or_else(|| {
+            Error::usage("--vibration-band takes LO,HI,RMS or LO,HI,RMS,START,END")
+        })?;
         if !(v[0] > 0.0 && v[1] > v[0] && v[2] > 0.0 && end > start) {
             return Err(Error::usage(
                 "--vibration-band: LO positive, HI above LO, RMS positive, END after START",
