@@ -102,7 +102,8 @@ fn order(s: &str) -> std::result::Result<ArOrder, String> {
 /// what it has, its degree reduced when it has fewer than degree + 1 samples.
 ///
 /// Kalman and RTS: a random-walk (`--signal rw`), constant-velocity (`cv`, default) or
-/// autoregressive (`ar`; `--model ar` is `--model rts --signal ar`) model per axis. The measurement σ comes from `--sigma-a/--sigma-g`, else from the
+/// autoregressive (`ar`; `--model ar` is `--model rts --signal ar`) model per axis.
+/// The measurement σ comes from `--sigma-a/--sigma-g`, else from the
 /// noise report (white density × √rate), else from the data (second differences). The
 /// process noise is `--q`, else fitted by maximum likelihood on the innovations: over
 /// the first `--fit-window` seconds for `kalman` (which then streams), over the first
@@ -114,8 +115,8 @@ fn order(s: &str) -> std::result::Result<ArOrder, String> {
 /// parameters by maximum likelihood: with σ known (as above) it is used; without, the
 /// measurement noise is fitted with the signal (an AR in white noise is identifiable).
 /// The smoother fits on the first 32768 samples, the filter on its fit window.
-/// `--ar-model` takes the models from `imu-noise ar`'s JSON instead (its measurement_sd,
-/// else σ, else the second differences give the measurement noise).
+/// `--ar-model` takes the models from `imu-noise ar`'s JSON instead (the measurement
+/// noise: σ when given, else the file's measurement_sd, else the second differences).
 ///
 /// `--sd` adds `<col>_sd`: the estimate's standard deviation (the CRLB of the fitted
 /// value for the polynomial models, the filter's covariance for kalman/rts).
@@ -279,6 +280,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     if args.crlb {
         return write_crlb(args, &mut r, t_col, &targets, output);
     }
+    // A bad model file stops the run before any output.
+    let given = match &args.ar_model {
+        Some(path) => read_ar_models(path, &targets, r.headers())?,
+        None => vec![None; targets.len()],
+    };
     let mut header: Vec<String> = r.headers().to_vec();
     for tg in &targets {
         header[tg.input] = tg.output_name.clone();
@@ -336,10 +342,6 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         max_order: args.max_order,
         ma_order: args.ma_order,
         fit_window: args.fit_window,
-    };
-    let given = match &args.ar_model {
-        Some(path) => read_ar_models(path, &targets, r.headers())?,
-        None => vec![None; targets.len()],
     };
     let mut est: Box<dyn Estimator<ByteRecord>> = match linear {
         Some(model) => {

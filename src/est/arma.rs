@@ -692,9 +692,30 @@ fn hannan_rissanen(y: &[f64], p: usize, q: usize) -> (Vec<f64>, Vec<f64>, f64) {
 /// standard errors. `None` for fewer than 2(p + q) + 10 samples, a value that is not
 /// finite, or a series without variance.
 pub fn fit(z: &[f64], p: usize, q: usize, noise: Noise) -> Option<ArmaFit> {
-    let mut f = fit_from(z, p, q, noise, None)?;
+    let mut f = fit_warm(z, p, q, noise, None)?;
     f.add_standard_errors(z);
     Some(f)
+}
+
+/// [`fit_from`], except that ARMA(0, 0) in free white noise, which is not identifiable
+/// (two white variances), is the series' mean and all of its variance measurement
+/// noise.
+fn fit_warm(
+    z: &[f64],
+    p: usize,
+    q: usize,
+    noise: Noise,
+    warm: Option<&ArmaModel>,
+) -> Option<ArmaFit> {
+    if p + q == 0 && noise == Noise::Free {
+        return fit_from(z, 0, 0, Noise::None, None).map(|mut f| {
+            f.model.measurement_var = f.model.innovation_var;
+            f.model.innovation_var = 0.0;
+            f.noise = Noise::Free;
+            f
+        });
+    }
+    fit_from(z, p, q, noise, warm)
 }
 
 /// The centred series and its variance, when it can be fitted at all.
@@ -865,17 +886,7 @@ pub fn fit_orders(
     let mut fits: Vec<ArmaFit> = Vec::new();
     let mut best = (f64::INFINITY, 0);
     for p in 0..=max_order {
-        // AR(0) plus free white noise is not identifiable: the signal is its mean.
-        let f = if p + q == 0 && noise == Noise::Free {
-            fit_from(z, 0, 0, Noise::None, None).map(|mut f| {
-                f.model.measurement_var = f.model.innovation_var;
-                f.model.innovation_var = 0.0;
-                f.noise = Noise::Free;
-                f
-            })
-        } else {
-            fit_from(z, p, q, noise, fits.last().map(|f| &f.model))
-        };
+        let f = fit_warm(z, p, q, noise, fits.last().map(|f| &f.model));
         let Some(f) = f else { break };
         let c = criterion(&f);
         if c < best.0 {
