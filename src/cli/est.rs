@@ -361,6 +361,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         None if smooth => Box::new(RtsEstimator::new(setup, &sigmas)),
         None => Box::new(KalmanEstimator::new(setup, &sigmas)),
     };
+    let mut warned = false;
     while let Some(t) = rows.next(&mut r)? {
         let record = match pool.borrow_mut().pop() {
             Some(mut record) => {
@@ -373,10 +374,34 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             None => r.record().clone(),
         };
         est.push(t, &rows.values, record);
+        warn_unfitted(est.as_ref(), &targets, &mut warned);
         drain(est.as_mut(), &mut write)?;
     }
     est.finish();
+    warn_unfitted(est.as_ref(), &targets, &mut warned);
     drain(est.as_mut(), &mut write)
+}
+
+/// Says once, per column, that its model could not be fitted and it passes through.
+fn warn_unfitted(est: &dyn Estimator<ByteRecord>, targets: &[Target], warned: &mut bool) {
+    if *warned {
+        return;
+    }
+    let names: Vec<&str> = est
+        .unfitted()
+        .iter()
+        .map(|&k| targets[k].output_name.as_str())
+        .collect();
+    if !names.is_empty() {
+        *warned = true;
+        super::warn(
+            NAME,
+            &format!(
+                "{}: too few samples (10 at least) or no variance for an AR fit: passed through unchanged",
+                names.join(", ")
+            ),
+        );
+    }
 }
 
 /// What writes one estimated row.

@@ -37,29 +37,35 @@ pub fn fit_column(setup: &ArSetup, sigma: Option<f64>, z: &[f64]) -> Option<Arma
 }
 
 /// A column's model: the one given (its measurement variance, when NaN, σ² or else
-/// from the data's second differences), else fitted on `z`, else (a series that cannot
-/// be fitted) white noise about its mean, which leaves the data as they are.
+/// from the data's second differences), else fitted on `z`; `None` for a series that
+/// cannot be fitted.
 fn model_for(
     setup: &ArSetup,
     given: Option<&ArmaModel>,
     sigma: Option<f64>,
     z: &[f64],
-) -> ArmaModel {
+) -> Option<ArmaModel> {
     if let Some(m) = given {
         let mut m = m.clone();
         if m.measurement_var.is_nan() {
             m.measurement_var =
                 sigma.map_or_else(|| super::kalman::noise_variance_from_data(z), |s| s * s);
         }
-        return m;
+        return Some(m);
     }
-    fit_column(setup, sigma, z).unwrap_or_else(|| ArmaModel {
+    fit_column(setup, sigma, z)
+}
+
+/// White noise about the mean of `z` with no measurement noise: the filter and the
+/// smoother return the data unchanged (for a column that cannot be fitted).
+fn pass_through(z: &[f64]) -> ArmaModel {
+    ArmaModel {
         ar: Vec::new(),
         ma: Vec::new(),
         innovation_var: 1.0,
         measurement_var: 0.0,
         mean: z.iter().sum::<f64>() / z.len().max(1) as f64,
-    })
+    }
 }
 
 /// The streaming AR filter per column, once its fit window is read.
@@ -68,6 +74,7 @@ pub struct ArFilter<P> {
     sigmas: Vec<Option<f64>>,
     given: Vec<Option<ArmaModel>>,
     filters: Option<Vec<StreamFilter>>,
+    unfitted: Vec<usize>,
     held: std::collections::VecDeque<(f64, Vec<f64>, P)>,
     est: Vec<f64>,
     sd: Vec<f64>,
@@ -85,6 +92,7 @@ impl<P> ArFilter<P> {
             sigmas: sigmas.to_vec(),
             given,
             filters: None,
+            unfitted: Vec::new(),
             held: Default::default(),
             est: vec![0.0; sigmas.len()],
             sd: vec![0.0; sigmas.len()],
@@ -92,13 +100,16 @@ impl<P> ArFilter<P> {
     }
 
     fn fit(&mut self) {
-        let filters = (0..self.sigmas.len())
-            .map(|k| {
-                let z: Vec<f64> = self.held.iter().map(|h| h.1[k]).collect();
-                let m = model_for(&self.setup, self.given[k].as_ref(), self.sigmas[k], &z);
-                StreamFilter::new(&m)
-            })
-            .collect();
+        let mut filters = Vec::new();
+        for k in 0..self.sigmas.len() {
+            let z: Vec<f64> = self.held.iter().map(|h| h.1[k]).collect();
+            let m = model_for(&self.setup, self.given[k].as_ref(), self.sigmas[k], &z)
+                .unwrap_or_else(|| {
+                    self.unfitted.push(k);
+                    pass_through(&z)
+                });
+            filters.push(StreamFilter::new(&m));
+        }
         self.filters = Some(filters);
     }
 }
@@ -134,6 +145,10 @@ impl<P> super::Estimator<P> for ArFilter<P> {
             f(payload, &self.est, &self.sd);
         }
     }
+
+    fn unfitted(&self) -> Vec<usize> {
+        self.unfitted.clone()
+    }
 }
 
 /// The AR smoother per column over the whole record.
@@ -142,6 +157,7 @@ pub struct ArSmoother<P> {
     sigmas: Vec<Option<f64>>,
     given: Vec<Option<ArmaModel>>,
     variances: bool,
+    unfitted: Vec<usize>,
     z: Vec<Vec<f64>>,
     payloads: Vec<P>,
     smoothed: Vec<Vec<(f64, f64)>>,
@@ -161,6 +177,7 @@ impl<P> ArSmoother<P> {
             sigmas: sigmas.to_vec(),
             given,
             variances,
+            unfitted: Vec::new(),
             z: vec![Vec::new(); sigmas.len()],
             payloads: Vec::new(),
             smoothed: Vec::new(),
@@ -177,21 +194,31 @@ impl<P> super::Estimator<P> for ArSmoother<P> {
     }
 
     fn finish(&mut self) {
-        self.smoothed = (0..self.sigmas.len())
-            .map(|k| {
-                let z = &self.z[k];
-                let head = &z[..z.len().min(FIT_SAMPLES)];
-                let m = model_for(&self.setup, self.given[k].as_ref(), self.sigmas[k], head);
+        let mut smoothed = Vec::new();
+        for k in 0..self.sigmas.len() {
+            let z = &self.z[k];
+            let head = &z[..z.len().min(FIT_SAMPLES)];
+            let m = model_for(&self.setup, self.given[k].as_ref(), self.sigmas[k], head)
+                .unwrap_or_else(|| {
+                    self.unfitted.push(k);
+                    pass_through(z)
+                });
+            smoothed.push(
                 arma::smooth(&m, z, self.variances)
                     .into_iter()
                     .map(|(v, var)| (v, var.sqrt()))
-                    .collect()
-            })
-            .collect();
+                    .collect(),
+            );
+        }
+        self.smoothed = smoothed;
         self.z = Vec::new();
     }
 
     fn drain(&mut self, f: &mut super::Sink<P>) {
         super::drain_smoothed(&mut self.payloads, &self.smoothed, self.sigmas.len(), f);
+    }
+
+    fn unfitted(&self) -> Vec<usize> {
+        self.unfitted.clone()
     }
 }

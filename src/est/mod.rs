@@ -24,6 +24,11 @@ pub trait Estimator<P> {
     fn finish(&mut self);
     /// Hands out every row whose estimates are known: payload, estimates, their σ.
     fn drain(&mut self, f: &mut Sink<P>);
+    /// Columns whose model could not be fitted and which pass through unchanged
+    /// (asked once the estimates start coming out; empty for most estimators).
+    fn unfitted(&self) -> Vec<usize> {
+        Vec::new()
+    }
 }
 
 /// What receives an estimator's rows: the payload, the estimates and their σ.

@@ -389,3 +389,25 @@ fn ar_model_beats_the_random_walk_and_block_models_and_reaches_its_theory() {
     let (given, _) = run(&["--model", "ar", "--ar-model", path, "--columns", "ax"]);
     assert!((given / ar - 1.0).abs() < 0.02, "{given} vs {ar}");
 }
+
+#[test]
+fn an_ar_model_that_cannot_be_fitted_says_so_and_passes_the_column_through() {
+    // Five rows: too few for any AR fit. The values come out unchanged and stderr says
+    // which column, in one line, for the smoother and for the streaming filter.
+    let csv = "t,ax,gz\n0,1.5,0.1\n0.01,1.7,0.2\n0.02,1.4,0.3\n0.03,1.6,0.2\n0.04,1.5,0.1\n";
+    for model in [
+        &["--model", "ar"][..],
+        &["--model", "kalman", "--signal", "ar"],
+    ] {
+        let mut args = model.to_vec();
+        args.extend_from_slice(&["--columns", "ax"]);
+        let o = common::output(env!("CARGO_BIN_EXE_imu-est"), &args, csv.as_bytes());
+        assert!(o.status.success());
+        let (_, rows) = parse(&o.stdout);
+        let ax: Vec<f64> = rows.iter().map(|r| r[1]).collect();
+        assert_eq!(ax, [1.5, 1.7, 1.4, 1.6, 1.5]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains("ax: too few samples"), "{err}");
+    }
+}
