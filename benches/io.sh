@@ -6,7 +6,9 @@
 #   bash benches/io.sh [ROWS]        (default 1000000)
 #
 # pandas timings need a Python with pandas (PEER_PY, default .peer-venv/bin/python)
-# and ../shared/bench/peers.py; without them those rows are skipped.
+# and ../shared/bench/peers.py; without them those rows are skipped. pandas is timed two
+# ways: the whole process (start-up and `import pandas` included, as /usr/bin/time sees
+# it) and in-process (peers.py's perf_counter around read_csv alone, import excluded).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rows=${1:-1000000}
@@ -54,12 +56,19 @@ if [ -x "$peer_py" ] && [ -f "$peers" ] && "$peer_py" -c 'import pandas' 2>/dev/
   have_peers=1
   measure pandas_read "$peer_py" "$peers" read "$csv"
   measure pandas_roundtrip "$peer_py" "$peers" roundtrip "$csv"
+  # In-process read_csv alone: the best "load" of three runs.
+  best_load=""
+  for _ in 1 2 3; do
+    l=$("$peer_py" "$peers" read "$csv" 2>/dev/null | sed -n 's/.*"load": *\([0-9.eE+-]*\).*/\1/p')
+    if [ -n "$l" ] && { [ -z "$best_load" ] || awk -v a="$l" -v b="$best_load" 'BEGIN{exit !(a<b)}'; }; then best_load=$l; fi
+  done
+  secs[pandas_read_inproc]=$best_load; mem[pandas_read_inproc]=${mem[pandas_read]}
 fi
 
 size=$(du -m "$csv" | cut -f1)
 printf '%s rows, canonical file %s MB\n' "$rows" "$size"
 printf '%-34s %9s %10s %12s\n' task "wall s" "peak MB" "rows/s"
-for k in cat capture passthrough pandas_read pandas_roundtrip; do
+for k in cat capture passthrough pandas_read pandas_read_inproc pandas_roundtrip; do
   [ -n "${secs[$k]:-}" ] || continue
   awk -v k="$k" -v s="${secs[$k]}" -v m="${mem[$k]}" -v n="$rows" \
     'BEGIN { printf "%-34s %9.3f %10.1f %12.3g\n", k, s, m / 1024, (s > 0 ? n / s : 0) }'
@@ -69,7 +78,8 @@ echo
 ratio passthrough cat "passthrough time / cat time (I/O floor)"
 if [ "$have_peers" = 1 ]; then
   ratio pandas_roundtrip passthrough "pandas read+write time / passthrough time (aim >= 10)"
-  ratio pandas_read passthrough "pandas read-only time / passthrough time (aim >= 0.5)"
+  ratio pandas_read passthrough "pandas read-only process time / passthrough time"
+  ratio pandas_read_inproc passthrough "pandas read_csv in-process / passthrough time (aim >= 0.6)"
   ratio pandas_read capture "pandas read-only time / imu-capture arduino7 time"
 else
   echo "(pandas not found at $peer_py or $peers missing: peer ratios skipped)"
