@@ -351,11 +351,12 @@ impl<W: Write> Sink<W> {
         if let Some((samples, still)) = self.events.take() {
             let found = events::describe(&samples, &still, self.g, &self.options);
             if self.json {
-                let doc = serde_json::json!({ "schema": "imukit.events.v1", "events": found });
-                let text = serde_json::to_string_pretty(&doc)
-                    .map_err(|e| Error::input(format!("writing the events: {e}")))?;
-                let out = self.w.get_mut();
-                writeln!(out, "{text}").map_err(|e| Error::io("writing output", e))?;
+                // Tagged with `format`, as every document imukit writes.
+                let doc = EventsDoc {
+                    format: "imukit.events.v1",
+                    events: &found,
+                };
+                crate::document::write(&doc, self.w.get_mut())?;
             } else {
                 for e in &found {
                     write_event(&mut self.w, e)?;
@@ -364,6 +365,13 @@ impl<W: Write> Sink<W> {
         }
         self.w.flush()
     }
+}
+
+/// `--events-json`'s document.
+#[derive(serde::Serialize)]
+struct EventsDoc<'a> {
+    format: &'static str,
+    events: &'a [Event],
 }
 
 fn write_event<W: Write>(w: &mut TableWriter<W>, e: &Event) -> Result<()> {

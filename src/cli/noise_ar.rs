@@ -87,14 +87,6 @@ impl MlColumn {
     }
 }
 
-fn criterion_of(c: Criterion) -> fn(&ArmaFit) -> f64 {
-    match c {
-        Criterion::Aic => ArmaFit::aic,
-        Criterion::Aicc => ArmaFit::aicc,
-        Criterion::Bic => ArmaFit::bic,
-    }
-}
-
 /// The criterion's name as the options spell it.
 fn criterion_name(c: Criterion) -> String {
     clap::ValueEnum::to_possible_value(&c).map_or_else(String::new, |v| v.get_name().to_string())
@@ -167,32 +159,22 @@ fn write_curve(
 fn ml_mode(s: &Series, fit: Fit, curve: bool, output: &mut dyn Write) -> Result<()> {
     let n = s.t.len();
     let noise = if fit.white { Noise::Free } else { Noise::None };
-    let score = criterion_of(fit.criterion);
     let bar = super::progress::bar(s.data.len() as u64, super::noise::NAME);
     let mut columns = BTreeMap::new();
     let mut curves = BTreeMap::new();
     for (name, x) in s.names.iter().zip(&s.data) {
         let (p, q) = fit.arma.unwrap_or((fit.order.unwrap_or(0), 0));
-        let fixed = fit.arma.is_some() || fit.order.is_some();
-        let fits = if fixed {
-            arma::fit(x, p, q, noise).into_iter().collect()
-        } else {
-            arma::fit_orders(x, fit.max_order, q, noise, score)
-        };
-        let too_few = || {
-            Error::input(format!(
-                "column {name}: {n} samples without variance or with a value that is not \
-                 finite, or too few for ARMA({p},{q}): the fit needs 2(p + q) + 10 samples"
-            ))
-        };
-        let curve_values: Vec<f64> = fits.iter().map(score).collect();
-        let mut best = fits
-            .into_iter()
-            .min_by(|a, b| score(a).total_cmp(&score(b)))
-            .ok_or_else(too_few)?;
-        if !fixed {
-            best.add_standard_errors(x);
-        }
+        let order = fit.arma.map(|a| a.0).or(fit.order);
+        let (best, curve_values) =
+            arma::select(x, order, fit.max_order, q, noise, fit.criterion, true).ok_or_else(
+                || {
+                    Error::input(format!(
+                        "column {name}: {n} samples without variance or with a value that is \
+                         not finite, or too few for ARMA({p},{q}): the fit needs 2(p + q) + 10 \
+                         samples"
+                    ))
+                },
+            )?;
         columns.insert(name.as_str(), MlColumn::new(&best, curve_values.clone()));
         curves.insert(name.as_str(), curve_values);
         bar.inc(1);

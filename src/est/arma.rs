@@ -78,6 +78,16 @@ impl ArmaFit {
         self.neg2_log_likelihood + 2.0 * self.parameters as f64
     }
 
+    /// The value of `criterion` for this fit.
+    pub fn score(&self, criterion: crate::noise::ar::Criterion) -> f64 {
+        use crate::noise::ar::Criterion;
+        match criterion {
+            Criterion::Aic => self.aic(),
+            Criterion::Aicc => self.aicc(),
+            Criterion::Bic => self.bic(),
+        }
+    }
+
     /// AICc = AIC + 2k(k + 1)/(N − k − 1).
     pub fn aicc(&self) -> f64 {
         let (k, n) = (self.parameters as f64, self.samples as f64);
@@ -870,6 +880,33 @@ fn standard_errors(model: &ArmaModel, y: &[f64], noise: Noise) -> (Vec<f64>, Vec
         None => vec![f64::NAN; p + q],
     };
     (se[..p].to_vec(), se[p..].to_vec())
+}
+
+/// The model of `z`: ARMA(`order`, `q`) when the order is given, else the AR order of
+/// 0 … `max_order` that `criterion` prefers ([`fit_orders`]); with the criterion of
+/// each order fitted, and standard errors when `standard_errors`. `None` when nothing
+/// could be fitted (too few samples, no variance, a value that is not finite).
+pub fn select(
+    z: &[f64],
+    order: Option<usize>,
+    max_order: usize,
+    q: usize,
+    noise: Noise,
+    criterion: crate::noise::ar::Criterion,
+    standard_errors: bool,
+) -> Option<(ArmaFit, Vec<f64>)> {
+    let fits = match order {
+        Some(p) => fit_warm(z, p, q, noise, None).into_iter().collect(),
+        None => fit_orders(z, max_order, q, noise, |f| f.score(criterion)),
+    };
+    let curve: Vec<f64> = fits.iter().map(|f| f.score(criterion)).collect();
+    let mut best = fits
+        .into_iter()
+        .min_by(|a, b| a.score(criterion).total_cmp(&b.score(criterion)))?;
+    if standard_errors {
+        best.add_standard_errors(z);
+    }
+    Some((best, curve))
 }
 
 /// Fits AR(p) for p = 0 … `max_order` (MA order `q` throughout) and returns every fit

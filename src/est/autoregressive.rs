@@ -6,7 +6,8 @@
 //! through, not used). The streaming filter fits on its first `fit_window` seconds;
 //! the smoother holds the record and fits on its first [`FIT_SAMPLES`] samples.
 
-use super::arma::{self, ArmaFit, ArmaModel, Noise, StreamFilter};
+use super::arma::{self, ArmaModel, Noise, StreamFilter};
+use crate::noise::ar::Criterion;
 
 use super::FIT_SAMPLES;
 
@@ -27,13 +28,8 @@ pub struct ArSetup {
 /// fitted. `None` when the series is too short or has no variance.
 pub fn fit_column(setup: &ArSetup, sigma: Option<f64>, z: &[f64]) -> Option<ArmaModel> {
     let noise = sigma.map_or(Noise::Free, |s| Noise::Known(s * s));
-    let fits = match setup.order {
-        Some(p) => arma::fit(z, p, setup.ma_order, noise).into_iter().collect(),
-        None => arma::fit_orders(z, setup.max_order, setup.ma_order, noise, ArmaFit::bic),
-    };
-    fits.into_iter()
-        .min_by(|a, b| a.bic().total_cmp(&b.bic()))
-        .map(|f| f.model)
+    let (order, max, q) = (setup.order, setup.max_order, setup.ma_order);
+    arma::select(z, order, max, q, noise, Criterion::Bic, false).map(|(f, _)| f.model)
 }
 
 /// A column's model: the one given (its measurement variance, when NaN, σ² or else
