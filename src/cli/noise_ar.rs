@@ -132,7 +132,7 @@ pub(super) fn ar_mode(s: &Series, fit: Fit, curve: bool, output: &mut dyn Write)
     crate::document::write(&doc, output)
 }
 
-/// order,<criterion>_<col> for each column's curve (empty past a column's last order).
+/// order,<criterion>_<col> for each column's curve.
 fn write_curve(
     criterion: Criterion,
     curves: &BTreeMap<&str, &[f64]>,
@@ -147,7 +147,12 @@ fn write_curve(
     for p in 0..len {
         w.text(p.to_string().as_bytes());
         for c in curves.values() {
-            w.f64(c.get(p).copied().unwrap_or(f64::NAN));
+            // Empty past a column's last order, or where the criterion is infinite
+            // (AICc with too few samples).
+            match c.get(p).filter(|v| v.is_finite()) {
+                Some(v) => w.f64(*v),
+                None => w.text(b""),
+            }
         }
         w.end_row()?;
     }

@@ -374,6 +374,30 @@ fn exact_likelihood_fits_an_arma_and_an_ar_in_white_noise() {
     );
     let doc: serde_json::Value = serde_json::from_slice(&burg).unwrap();
     assert!(doc["columns"]["gx"]["order"].as_u64().unwrap() > 2);
+    // The criterion curves of two columns whose order searches stop at different
+    // orders: one table, the shorter column's cells empty past its last order.
+    let o = output(
+        bin,
+        &["ar", "--white", "--criterion", "bic", "--curve"],
+        csv.as_bytes(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(text.lines().next(), Some("order,bic_ax,bic_gx"));
+    let cells: Vec<Vec<&str>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert!(
+        cells
+            .iter()
+            .all(|r| r.len() == 3 && (!r[1].is_empty() || !r[2].is_empty()))
+    );
+    assert!(
+        cells.iter().any(|r| r[1].is_empty() != r[2].is_empty()),
+        "{text}"
+    );
     // A malformed --arma is a usage error that names the form.
     let o = output(bin, &["ar", "--arma", "2"], csv.as_bytes());
     assert_eq!(o.status.code(), Some(2));
