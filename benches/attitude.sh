@@ -10,7 +10,8 @@ source "$(dirname "$0")/lib.sh"
 rows=${1:-1000000}
 csv="$dir/walk-$rows.csv"
 if [ ! -s "$csv" ]; then
-  "$bin/imu-sim" walk --steps "$((rows / 212 + 10))" --sensor mpu9250-calibrated \
+  # ~200 rows a step at 200 Hz; a few more steps than needed, then cut to size.
+  "$bin/imu-sim" walk --steps "$((rows / 180 + 10))" --sensor mpu9250-calibrated \
     | head -n "$((rows + 1))" > "$csv"
 fi
 pass=$(best "$bin/imu-capture" -q --format csv "$csv")
@@ -22,10 +23,16 @@ for mode in "" "--bias" "--filter madgwick" "--filter mahony" "--offline"; do
     'BEGIN { printf "%-34s %6.2f s %9.0f rows/s  %5.0f %% of the passthrough\n", d, s, n / s, 100 * p / s }'
 done
 # The filters alone, in memory (no parsing or formatting): the per-sample figure.
-cargo run --quiet --release --example attitude_rate -- "$csv"
+rate=$(cargo run --quiet --release --example attitude_rate -- "$csv")
+echo "$rate"
+vqf_ns=$(awk '$1 == "vqf" { print $2 }' <<< "$rate")
 peers=../shared/bench/peers.py
 if [ -n "${PEER_PY:-}" ] && [ -f "$peers" ]; then
-  "$PEER_PY" "$peers" fusion "$csv" | awk -v n="$rows" -v p="$pass" '{
+  # The rows peers.py actually read (its own count), not the size asked for.
+  "$PEER_PY" "$peers" fusion "$csv" | awk -v v="$vqf_ns" '{
     match($0, /"compute": [0-9.]+/); c = substr($0, RSTART + 11, RLENGTH - 11);
-    printf "%-34s %6.2f s %9.0f rows/s  (compute alone, %.0f ns/sample)\n", "imufusion from Python", c, n / c, 1e9 * c / n }'
+    match($0, /"rows": [0-9]+/); n = substr($0, RSTART + 8, RLENGTH - 8);
+    ns = 1e9 * c / n;
+    printf "%-34s %6.2f s %9.0f rows/s  (compute alone, %.0f ns/sample: %.1fx VQF'"'"'s time)\n",
+      "imufusion from Python", c, n / c, ns, ns / v }'
 fi

@@ -70,6 +70,7 @@ impl<const N: usize> LowPass<N> {
     }
 
     /// Filters one sample; returns the output.
+    #[inline]
     pub fn step(&mut self, x: [f64; N]) -> [f64; N] {
         let Coeffs { b, a } = self.coeffs;
         if self.count < self.warmup {
@@ -103,6 +104,11 @@ impl<const N: usize> LowPass<N> {
             *s = [x * (1.0 - b[0]), x * (b[2] - a[1])];
         }
         self.last = x;
+    }
+
+    /// True once the warm-up mean has handed over to the filter.
+    pub fn settled(&self) -> bool {
+        self.count >= self.warmup
     }
 
     /// The last output.

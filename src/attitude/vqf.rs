@@ -12,7 +12,9 @@
 //! one step. The gyro bias is a Kalman filter (3.3): at rest (3.2; gyro and
 //! accelerometer within thresholds of their low-passed values for `rest_min_t`) the
 //! measurement is the low-passed rate; in motion it is the inclination correction
-//! rate, which a bias would have caused, with the vertical axis weakly observed. The
+//! rate, which a bias would have caused, with the vertical axis weakly observed (from
+//! the moment the low-passes have settled, and without the paper's clip on that
+//! disagreement: see [`VqfParams::bias_disagreement_clip`]). The
 //! magnetometer (3.4) corrects δ by a first-order filter (τ_mag) while its norm and dip
 //! agree with the accepted reference; a disturbed field is rejected (for at most
 //! `mag_max_rejection_time`), and a new field held long enough while turning is
@@ -46,6 +48,8 @@ struct MagState {
 pub struct Vqf {
     params: VqfParams,
     ts: f64,
+    /// 1/ts, Hz.
+    rate: f64,
     q_gyr: UnitQuaternion<f64>,
     q_acc: UnitQuaternion<f64>,
     last_gyr: Option<Vector3<f64>>,
@@ -61,6 +65,8 @@ pub struct Vqf {
     bias_lp: LowPass<2>,
     mag: MagState,
     mag_seen: bool,
+    /// Accelerometer updates so far (for the periodic renormalisation).
+    steps: u64,
     // Coefficients.
     bias_p0: f64,
     bias_v: f64,
@@ -85,6 +91,7 @@ impl Vqf {
         Vqf {
             params,
             ts,
+            rate: 1.0 / ts,
             q_gyr: q0,
             q_acc: UnitQuaternion::identity(),
             last_gyr: None,
@@ -111,6 +118,7 @@ impl Vqf {
                 norm_dip_lp: LowPass::new(p.mag_current_tau.max(1e-9), ts),
             },
             mag_seen: false,
+            steps: 0,
             bias_p0,
             bias_v,
             bias_motion_w,
@@ -160,7 +168,7 @@ impl Vqf {
         };
         self.last_gyr = Some(*gyr);
         if phi.norm_squared() > (f64::EPSILON * dt).powi(2) {
-            self.q_gyr = renormalized(self.q_gyr.into_inner() * rotation_of(&phi));
+            self.q_gyr = UnitQuaternion::new_unchecked(self.q_gyr.into_inner() * rotation_of(&phi));
         }
     }
 
@@ -184,8 +192,17 @@ impl Vqf {
         // The specific force low-passed in the almost-inertial frame, then in E_i.
         let inertial = self.q_gyr * acc;
         let lp = Vector3::from(self.acc_lp.step(inertial.into()));
-        let up = (self.q_acc * lp).normalize();
-        self.q_acc = renormalized(tilt_to_vertical(&up) * self.q_acc.into_inner());
+        let vertical = self.q_acc * lp;
+        let (tilt, up) = tilt_of(&vertical);
+        self.q_acc = UnitQuaternion::new_unchecked(tilt * self.q_acc.into_inner());
+        // Products of unit quaternions drift from the sphere by rounding alone, ~1e-16 a
+        // step as a random walk: renormalising every 1024 samples keeps them within
+        // 1e-14 and takes the renormalisation off the sample-to-sample dependency chain.
+        self.steps = self.steps.wrapping_add(1);
+        if self.steps.is_multiple_of(1024) {
+            self.q_acc = renormalized(self.q_acc.into_inner());
+            self.q_gyr = renormalized(self.q_gyr.into_inner());
+        }
         if self.params.motion_bias || self.params.rest_bias {
             self.update_bias(&up);
         }
@@ -208,12 +225,13 @@ impl Vqf {
                 Matrix3::identity(),
                 Vector3::repeat(self.bias_rest_w),
             ))
-        } else if self.params.motion_bias {
+        } else if self.params.motion_bias && self.acc_lp.settled() && self.rot_lp.settled() {
             // The correction rate a bias b would have caused, against what it did.
             let rb_lp = r_lp * b;
+            let rate = self.rate;
             let e = Vector3::new(
-                -up.y / self.ts + b_lp.x - rb_lp.x,
-                up.x / self.ts + b_lp.y - rb_lp.y,
+                -up.y * rate + b_lp.x - rb_lp.x,
+                up.x * rate + b_lp.y - rb_lp.y,
                 -rb_lp.z,
             );
             Some((
@@ -230,7 +248,8 @@ impl Vqf {
             }
         }
         if let Some((e, r, w)) = measurement {
-            let e = e.map(|v| v.clamp(-clip, clip));
+            let c = self.params.bias_disagreement_clip.to_radians();
+            let e = e.map(|v| v.clamp(-c, c));
             if kalman_update(&mut self.bias_p, &mut self.bias, &r, &e, &w) {
                 self.bias = self.bias.map(|v| v.clamp(-clip, clip));
             }
@@ -332,6 +351,30 @@ impl Vqf {
     /// The 9D attitude (heading from the magnetometer: x east, y north, z up).
     pub fn attitude_9d(&self) -> UnitQuaternion<f64> {
         UnitQuaternion::from_axis_angle(&Vector3::z_axis(), self.delta) * self.attitude_6d()
+    }
+
+    /// Starts the bias estimate at `bias` (rad/s) with per-axis σ `sd` (rad/s), e.g. a
+    /// rest's mean rate and its standard error; σ is taken no smaller than
+    /// `bias_sigma_rest`, the uncertainty VQF's own rest estimate settles at (3.3).
+    pub fn seed_bias(&mut self, bias: Vector3<f64>, sd: Vector3<f64>) {
+        let clip = self.params.bias_clip.to_radians();
+        self.bias = bias.map(|v| v.clamp(-clip, clip));
+        let floor = self.params.bias_sigma_rest * BIAS_SCALE;
+        self.bias_p = Matrix3::from_diagonal(&sd.map(|v| {
+            (v.to_degrees() * BIAS_SCALE)
+                .max(floor)
+                .powi(2)
+                .min(self.bias_p0)
+        }));
+    }
+
+    /// How long a rest must last for VQF's own rest estimate to settle, s: the
+    /// detector's `rest_min_t`, then the samples for the bias variance to fall from its
+    /// initial value to twice its rest floor (n ≈ p_rest / (2 V) at information 1/w_rest
+    /// a sample; 4.5 s with the defaults, whatever the rate).
+    pub fn rest_settling_time(&self) -> f64 {
+        let p_rest = (self.params.bias_sigma_rest * BIAS_SCALE).powi(2);
+        self.params.rest_min_t + p_rest / (2.0 * self.bias_v) * self.ts
     }
 
     /// The gyro bias estimate, rad/s.
@@ -442,8 +485,12 @@ fn rotation_of(phi: &Vector3<f64>) -> Quaternion<f64> {
     let t2 = phi.norm_squared();
     if t2 < 0.01 {
         let h2 = 0.25 * t2;
-        let w = 1.0 - h2 / 2.0 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0)));
-        let s = 0.5 * (1.0 - h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0))));
+        // Horner in h² with the factorials' reciprocals folded at compile time (a
+        // division by 12.0 at run time costs as much as the rest of the series).
+        const W: [f64; 4] = [-1.0 / 2.0, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0];
+        const S: [f64; 4] = [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362880.0];
+        let w = 1.0 + h2 * (W[0] + h2 * (W[1] + h2 * (W[2] + h2 * W[3])));
+        let s = 0.5 * (1.0 + h2 * (S[0] + h2 * (S[1] + h2 * (S[2] + h2 * S[3]))));
         Quaternion::new(w, s * phi.x, s * phi.y, s * phi.z)
     } else {
         UnitQuaternion::from_scaled_axis(*phi).into_inner()
@@ -465,6 +512,36 @@ pub(crate) fn tilt_to_vertical(up: &Vector3<f64>) -> Quaternion<f64> {
     } else {
         Quaternion::new(0.0, 1.0, 0.0, 0.0)
     }
+}
+
+/// The inclination correction [`tilt_to_vertical`] for the vertical `v` of any length,
+/// and `v`'s direction. A sample's correction is small: below 0.01 rad the quaternion is
+/// (f(s), b g(s), −a g(s), 0) with a, b = v_x/v_z, v_y/v_z, s = a² + b² = tan²θ,
+/// f = cos(θ/2) and g = sin(θ/2)/tanθ as series in s to s⁴ (truncation under 1e-21):
+/// one division instead of two square roots and two divisions. The direction is only
+/// needed by the bias filter, which takes the same small-angle form.
+fn tilt_of(v: &Vector3<f64>) -> (Quaternion<f64>, Vector3<f64>) {
+    if v.z > 0.0 {
+        let r = 1.0 / v.z;
+        let (a, b) = (v.x * r, v.y * r);
+        let s = a * a + b * b;
+        if s < 1e-4 {
+            let f = 1.0
+                + s * (-1.0 / 8.0
+                    + s * (11.0 / 128.0 + s * (-69.0 / 1024.0 + s * (1843.0 / 32768.0))));
+            let g = 0.5
+                + s * (-3.0 / 16.0
+                    + s * (31.0 / 256.0 + s * (-187.0 / 2048.0 + s * (4859.0 / 65536.0))));
+            // cos θ = (1 + s)^(−1/2), to s⁴.
+            let c = 1.0 + s * (-0.5 + s * (3.0 / 8.0 + s * (-5.0 / 16.0 + s * (35.0 / 128.0))));
+            return (
+                Quaternion::new(f, b * g, -a * g, 0.0),
+                Vector3::new(a * c, b * c, c),
+            );
+        }
+    }
+    let up = v.normalize();
+    (tilt_to_vertical(&up), up)
 }
 
 /// `a` in (−π, π].

@@ -18,8 +18,15 @@ pub struct VqfParams {
     pub bias_sigma_init: f64,
     /// Time in which the bias uncertainty grows from 0 to 0.1 °/s, s.
     pub bias_forgetting_time: f64,
-    /// Largest bias and bias disagreement taken, °/s.
+    /// Largest bias estimate, and largest low-passed rate a rest may have, °/s.
     pub bias_clip: f64,
+    /// Largest bias disagreement a measurement may carry, °/s. The paper clips it at
+    /// `bias_clip`; but clipping a zero-mean, skewed disagreement (a foot's stride)
+    /// shifts its mean — on a simulated walk by an ideal sensor that invented 0.19 °/s
+    /// of bias — so the default does not clip. The large disagreements the clip guarded
+    /// against come from the accelerometer low-pass's warm-up, and the motion
+    /// measurement waits for that instead.
+    pub bias_disagreement_clip: f64,
     /// Uncertainty of the motion bias measurement, °/s.
     pub bias_sigma_motion: f64,
     /// How much less the vertical bias is observed in motion (a factor on its weight).
@@ -71,6 +78,7 @@ impl Default for VqfParams {
             bias_sigma_init: 0.5,
             bias_forgetting_time: 100.0,
             bias_clip: 2.0,
+            bias_disagreement_clip: f64::INFINITY,
             bias_sigma_motion: 0.1,
             bias_vertical_forgetting: 0.0001,
             bias_sigma_rest: 0.03,

@@ -13,6 +13,7 @@ use crate::attitude::vqf::{Vqf, VqfParams};
 use crate::attitude::{AttitudeFilter, FilterKind, madgwick, mahony};
 use crate::error::{Error, Result};
 use crate::nav::finder::{Found, RestWarning};
+use crate::nav::rest::Rest;
 use crate::schema;
 use crate::sensor::Sample;
 use crate::table::imu::ImuColumns;
@@ -47,8 +48,10 @@ Examples:
 /// integrated in an almost-inertial frame, the accelerometer low-passed there
 /// (`--tau-acc`) and the inclination corrected toward it each sample; the gyro bias
 /// estimated by a Kalman filter at rest (rest detected from the gyro and accelerometer)
-/// and in motion (from the inclination corrections); with `--mag` the heading
-/// corrected with time constant `--tau-mag`, a field whose norm or dip departs from the
+/// and in motion (from the inclination corrections, unclipped: a departure from the
+/// paper, whose clip biases the estimate on strides), and seeded with the initial
+/// rest's mean rate when that rest is too short for VQF's own rest estimate to settle;
+/// with `--mag` the heading corrected with time constant `--tau-mag`, a field whose norm or dip departs from the
 /// accepted one rejected, and a new field held while turning accepted. `--offline`: the
 /// filter forward and backward over the whole record, the biases fused by their
 /// covariances, the accelerometer filtered with zero phase (the record is held in
@@ -259,7 +262,20 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         return write_offline(args, &layout, &mut w, &head, ts, plan.params, start);
     }
     let mut filter = match plan.filter {
-        FilterKind::Vqf => AttitudeFilter::Vqf(Box::new(Vqf::new(ts, plan.params, start))),
+        FilterKind::Vqf => {
+            let mut vqf = Vqf::new(ts, plan.params, start);
+            // An initial rest too short for VQF's own rest estimate to settle in still
+            // tells the bias: without it the vertical bias stays unobserved until a long
+            // rest (in motion VQF sees it only weakly). Longer rests VQF takes itself,
+            // causally.
+            let settle = vqf.rest_settling_time();
+            let short = |r: &&Rest| r.duration() < settle;
+            if let Some(rest) = accepted_rest(&head.found).filter(short) {
+                let n = rest.samples.max(1) as f64;
+                vqf.seed_bias(rest.gyro_bias_at_end(), rest.var_w.map(|v| (v / n).sqrt()));
+            }
+            AttitudeFilter::Vqf(Box::new(vqf))
+        }
         FilterKind::Madgwick => {
             let beta = args.beta.unwrap_or(if args.mag {
                 madgwick::BETA_9D
@@ -322,18 +338,27 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     Ok(())
 }
 
-/// The attitude levelled on the initial rest, said on stderr; on the first sample when
-/// the record starts moving.
-fn initial_attitude(found: &Found, samples: &[Sample]) -> UnitQuaternion<f64> {
+/// The initial rest when the finder accepted one (possibly late or not quite still:
+/// still the best levelling there is).
+fn accepted_rest(found: &Found) -> Option<&Rest> {
     match (&found.rest, &found.warning) {
         (
             Some(rest),
             None | Some(RestWarning::StartsLate { .. } | RestWarning::NotStill { .. }),
-        ) => {
+        ) => Some(rest),
+        _ => None,
+    }
+}
+
+/// The attitude levelled on the initial rest, said on stderr; on the first sample when
+/// the record starts moving.
+fn initial_attitude(found: &Found, samples: &[Sample]) -> UnitQuaternion<f64> {
+    match accepted_rest(found) {
+        Some(rest) => {
             super::rest::report(NAME, found);
             rest.level()
         }
-        _ => {
+        None => {
             super::note(
                 NAME,
                 "no initial rest: the first sample's specific force is taken as gravity",

@@ -77,9 +77,9 @@ fn an_ideal_sensor_turning_in_place_keeps_its_attitude() {
     }
 }
 
-/// A sensor file: imu-sim's ideal sensor with gyro bias `bias` (°/s) and a little
-/// white noise, written under `dir`.
-fn biased_sensor(dir: &std::path::Path, bias: [f64; 3]) -> std::path::PathBuf {
+/// A sensor file: imu-sim's ideal sensor with gyro bias `bias` (°/s) that random-walks
+/// with density `drift` (°/s/√s) and a little white noise, written under `dir`.
+fn biased_sensor(dir: &std::path::Path, bias: [f64; 3], drift: f64) -> std::path::PathBuf {
     std::fs::create_dir_all(dir).unwrap();
     let params = dir.join("ideal.json");
     let p = params.to_str().unwrap();
@@ -100,6 +100,7 @@ fn biased_sensor(dir: &std::path::Path, bias: [f64; 3]) -> std::path::PathBuf {
         serde_json::from_slice(&std::fs::read(&params).unwrap()).unwrap();
     p["gyro"]["O"] = serde_json::json!(bias.map(f64::to_radians));
     p["gyro"]["noise_density"] = serde_json::json!(1e-4);
+    p["gyro"]["random_walk"] = serde_json::json!(drift.to_radians());
     p["accel"]["noise_density"] = serde_json::json!(2e-3);
     let sensor = dir.join("biased.json");
     std::fs::write(&sensor, serde_json::to_vec(&p).unwrap()).unwrap();
@@ -111,7 +112,7 @@ fn vqf_finds_a_constant_gyro_bias_from_the_rests() {
     // 0.5, −0.3 and 0.4 °/s, with white noise; the session's holds are rests.
     let dir = std::env::temp_dir().join(format!("imukit-att-bias-{}", std::process::id()));
     let bias = [0.5f64, -0.3, 0.4];
-    let sensor = biased_sensor(&dir, bias);
+    let sensor = biased_sensor(&dir, bias, 0.0);
     let (data, _) = simulate(
         sensor.to_str().unwrap(),
         &["multipos", "--seed", "4"],
@@ -134,13 +135,48 @@ fn vqf_finds_a_constant_gyro_bias_from_the_rests() {
 }
 
 #[test]
+fn vqf_finds_the_gyro_bias_while_walking() {
+    // A foot-mounted walk has no rest long enough for VQF's detector after the first,
+    // and its strides make a skewed bias disagreement: the paper's clip on it shifted
+    // the estimate by 0.19 °/s here. At 1.5× speed the initial rest (1.26 s) is too
+    // short for VQF's own rest estimate, and the vertical bias comes from the seed.
+    let dir = std::env::temp_dir().join(format!("imukit-att-walk-{}", std::process::id()));
+    let bias = [-1.2f64, 0.8, 1.5];
+    let sensor = biased_sensor(&dir, bias, 0.0);
+    for speed in ["1", "1.5"] {
+        let (data, _) = simulate(
+            sensor.to_str().unwrap(),
+            &["walk", "--steps", "100", "--speed", speed],
+            &format!("walk-{speed}"),
+        );
+        let out = run(ATTITUDE, &["--bias", "--rates", "instant"], Some(&data));
+        let rows = columns(&out, &["t", "bgx", "bgy", "bgz"]);
+        assert!(rows.last().unwrap()[0] > 65.0);
+        for r in rows.iter().filter(|r| r[0] >= 60.0) {
+            for k in 0..3 {
+                let err = (r[k + 1].to_degrees() - bias[k]).abs();
+                assert!(
+                    err < 0.05,
+                    "speed {speed}, t = {}: axis {k} bias off by {err:.3} °/s",
+                    r[0]
+                );
+            }
+        }
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
 fn vqf_uncertainty_covers_its_errors() {
     // A hand-held tumble (±50° roll, ±40° pitch, ±120° yaw, a few cm of sway) after a
     // 3 s rest, by a biased sensor: the inclination error stays within 3 tilt_sd and
     // the heading error from the start within 3 heading_sd, on 95 % of the samples,
     // and neither σ is idle (more than 10× the RMS error).
     let dir = std::env::temp_dir().join(format!("imukit-att-sd-{}", std::process::id()));
-    let sensor = biased_sensor(&dir, [0.5, -0.3, 0.4]);
+    // The bias drifts as VQF's model has it, (0.1 °/s)² of variance in its 100 s
+    // forgetting time: a constant bias, seeded from the initial rest, would leave the
+    // heading error far inside a σ that assumes the drift.
+    let sensor = biased_sensor(&dir, [0.5, -0.3, 0.4], 0.01);
     let mut waypoints = String::from("t,px,py,pz,roll,pitch,yaw\n");
     for k in 0..=180 {
         let t = k as f64 * 0.5;
