@@ -51,6 +51,8 @@ measure() {
 measure cat cat "$csv"
 measure capture "$bin/imu-capture" --quiet --format arduino7 "$log"
 measure passthrough "$bin/imu-capture" --quiet --format csv "$csv"
+# The same with formatting on the calling thread (the writer before it was pipelined).
+measure passthrough_1thread env IMUKIT_THREADS=1 "$bin/imu-capture" --quiet --format csv "$csv"
 have_peers=0
 if [ -x "$peer_py" ] && [ -f "$peers" ] && "$peer_py" -c 'import pandas' 2>/dev/null; then
   have_peers=1
@@ -68,7 +70,7 @@ fi
 size=$(du -m "$csv" | cut -f1)
 printf '%s rows, canonical file %s MB\n' "$rows" "$size"
 printf '%-34s %9s %10s %12s\n' task "wall s" "peak MB" "rows/s"
-for k in cat capture passthrough pandas_read pandas_read_inproc pandas_roundtrip; do
+for k in cat capture passthrough passthrough_1thread pandas_read pandas_read_inproc pandas_roundtrip; do
   [ -n "${secs[$k]:-}" ] || continue
   awk -v k="$k" -v s="${secs[$k]}" -v m="${mem[$k]}" -v n="$rows" \
     'BEGIN { printf "%-34s %9.3f %10.1f %12.3g\n", k, s, m / 1024, (s > 0 ? n / s : 0) }'
@@ -76,6 +78,7 @@ done
 ratio() { awk -v a="${secs[$1]}" -v b="${secs[$2]}" -v l="$3" 'BEGIN { printf "%-60s %7.2fx\n", l, (b > 0 ? a / b : 0) }'; }
 echo
 ratio passthrough cat "passthrough time / cat time (I/O floor)"
+ratio passthrough_1thread passthrough "one-thread passthrough time / pipelined passthrough time"
 if [ "$have_peers" = 1 ]; then
   ratio pandas_roundtrip passthrough "pandas read+write time / passthrough time (aim >= 10)"
   ratio pandas_read passthrough "pandas read-only process time / passthrough time"

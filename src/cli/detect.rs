@@ -356,7 +356,7 @@ impl<W: Write> Sink<W> {
                     format: "imukit.events.v1",
                     events: &found,
                 };
-                crate::document::write(&doc, self.w.get_mut())?;
+                crate::document::write(&doc, self.w.get_mut()?)?;
             } else {
                 for e in &found {
                     write_event(&mut self.w, e)?;

@@ -234,6 +234,11 @@ fn capture_message(e: &crate::capture::table::Error) -> String {
     }
 }
 
+/// `Err` when a table writer failed writing its last rows as it was dropped.
+fn dropped_failure() -> Result<()> {
+    crate::table::take_dropped_failure().map_or(Ok(()), Err)
+}
+
 /// Runs a parsed tool the way its binary does: on its input file if it names one
 /// (else `stdin`), writing to its `-o` file if it names one (else `stdout`), flushed.
 /// The binaries and the REPL share it.
@@ -252,11 +257,11 @@ pub fn run_on<T: Tool>(args: &T, stdin: &mut dyn Read, stdout: &mut dyn Write) -
             // Whole or not at all: the input (even when it is the same file) and an old
             // output survive a failed run.
             let mut created = output::SafeFile::create(p)?;
-            args.run(input, &mut created)?;
+            args.run(input, &mut created).and(dropped_failure())?;
             created.commit()
         }
         None => {
-            let result = args.run(input, stdout);
+            let result = args.run(input, stdout).and(dropped_failure());
             let flushed = stdout.flush().map_err(|e| Error::io("writing output", e));
             result.and(flushed)
         }

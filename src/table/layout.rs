@@ -9,11 +9,11 @@
 //! let headers = ["t".to_string(), "px".to_string(), "note".to_string()];
 //! let layout = Layout::new(&headers, &["px", "py"], &[]);
 //! assert_eq!(layout.header(), ["t", "px", "note", "py"]);
-//! let mut out = Vec::new();
-//! let mut w = TableWriter::new(&mut out, None);
+//! let mut w = TableWriter::new(Vec::new(), None);
 //! let record = csv::ByteRecord::from(vec!["0.5", "9", "hi"]);
 //! layout.write(&mut w, &record, &[1.5, 2.0]).unwrap();
-//! assert_eq!(out, b"0.5,1.5,hi,2.0\n");
+//! // The rows reach the writer underneath by flush, into_inner or drop.
+//! assert_eq!(w.into_inner().unwrap(), b"0.5,1.5,hi,2.0\n");
 //! ```
 
 use std::io::Write;

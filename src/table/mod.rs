@@ -19,4 +19,4 @@ mod writer;
 pub use number::{parse_f64, write_f64};
 pub use reader::{Delimiter, ReadOptions, TableReader};
 pub use whitespace::WhitespaceToComma;
-pub use writer::{MAX_PRECISION, TableWriter};
+pub use writer::{MAX_PRECISION, TableWriter, take_dropped_failure};

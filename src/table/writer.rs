@@ -1,6 +1,10 @@
-//! Streaming CSV writer with shortest round-trip float formatting.
+//! Streaming CSV writer with shortest round-trip float formatting, pipelined: the
+//! rows' values are collected in blocks and formatted on a second thread where the
+//! machine has one, so that a tool's parsing and work overlap its formatting.
 
 use std::io::Write;
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::thread::JoinHandle;
 
 use super::number::write_f64;
 use crate::error::{Error, Result};
@@ -9,17 +13,173 @@ use crate::error::{Error, Result};
 /// holds nothing more, and 30 decimals cover the smallest values the tools write.
 pub const MAX_PRECISION: usize = 30;
 
-/// Writes a CSV table one row at a time into a reused line buffer.
+/// Rows a block carries to the formatting thread.
+const BLOCK_ROWS: usize = 1024;
+
+/// Blocks handed over and not yet written back: with the block being filled, the
+/// memory held is three blocks whatever the table's length.
+const IN_FLIGHT: usize = 2;
+
+/// One field, as the formatting thread receives it.
+#[derive(Clone, Copy)]
+enum Cell {
+    /// A float, formatted there.
+    Float(f64),
+    /// Bytes already rendered here (text quoted, integers): a range of the block's `raw`.
+    Raw(u32, u32),
+}
+
+/// Rows on their way to the formatting thread, and their text on the way back.
+#[derive(Default)]
+struct Block {
+    cells: Vec<Cell>,
+    /// Cells in each row.
+    widths: Vec<u32>,
+    raw: Vec<u8>,
+    text: Vec<u8>,
+}
+
+impl Block {
+    fn clear(&mut self) {
+        self.cells.clear();
+        self.widths.clear();
+        self.raw.clear();
+        self.text.clear();
+    }
+
+    /// Formats the rows into `text`: the same bytes as the direct path writes.
+    fn format(&mut self, ryu: &mut ryu::Buffer, precision: Option<usize>) {
+        let mut cells = self.cells.iter();
+        for &width in &self.widths {
+            for (k, cell) in cells.by_ref().take(width as usize).enumerate() {
+                if k > 0 {
+                    self.text.push(b',');
+                }
+                match *cell {
+                    Cell::Float(v) => write_f64(&mut self.text, ryu, v, precision),
+                    Cell::Raw(start, len) => self
+                        .text
+                        .extend_from_slice(&self.raw[start as usize..(start + len) as usize]),
+                }
+            }
+            self.text.push(b'\n');
+        }
+    }
+}
+
+/// The formatting thread and the blocks between it and the writer.
+struct Pipeline {
+    to_format: Option<SyncSender<Block>>,
+    formatted: Receiver<Block>,
+    in_flight: usize,
+    filling: Block,
+    spare: Vec<Block>,
+    worker: Option<JoinHandle<()>>,
+}
+
+impl Pipeline {
+    /// A formatting thread, or `None` on a single core, when `IMUKIT_THREADS=1` asks
+    /// for one thread, or when the thread cannot be started.
+    fn start(precision: Option<usize>) -> Option<Pipeline> {
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let one = std::env::var("IMUKIT_THREADS").is_ok_and(|v| v.trim() == "1");
+        if cores < 2 || one {
+            return None;
+        }
+        let (to_format, inbox) = sync_channel::<Block>(IN_FLIGHT);
+        let (outbox, formatted) = sync_channel::<Block>(IN_FLIGHT);
+        let worker = std::thread::Builder::new()
+            .name("imukit-format".into())
+            .spawn(move || {
+                let mut ryu = ryu::Buffer::new();
+                for mut block in inbox {
+                    block.format(&mut ryu, precision);
+                    if outbox.send(block).is_err() {
+                        break;
+                    }
+                }
+            })
+            .ok()?;
+        Some(Pipeline {
+            to_format: Some(to_format),
+            formatted,
+            in_flight: 0,
+            filling: Block::default(),
+            spare: Vec::new(),
+            worker: Some(worker),
+        })
+    }
+
+    /// Writes one formatted block back (waiting for it), keeping its buffers.
+    fn write_back(&mut self, out: &mut dyn Write) -> Result<()> {
+        let mut block = self.formatted.recv().map_err(|_| lost())?;
+        self.in_flight -= 1;
+        let r = out.write_all(&block.text);
+        block.clear();
+        self.spare.push(block);
+        r.map_err(|e| Error::io("writing output", e))
+    }
+
+    /// Hands the block being filled over, first writing back the oldest when
+    /// `IN_FLIGHT` are out already.
+    fn dispatch(&mut self, out: &mut dyn Write) -> Result<()> {
+        if self.filling.widths.is_empty() {
+            return Ok(());
+        }
+        while self.in_flight >= IN_FLIGHT {
+            self.write_back(out)?;
+        }
+        let next = self.spare.pop().unwrap_or_default();
+        let block = std::mem::replace(&mut self.filling, next);
+        let sender = self.to_format.as_ref().ok_or_else(lost)?;
+        sender.send(block).map_err(|_| lost())?;
+        self.in_flight += 1;
+        Ok(())
+    }
+
+    /// Every row so far formatted and written, in order.
+    fn drain(&mut self, out: &mut dyn Write) -> Result<()> {
+        self.dispatch(out)?;
+        while self.in_flight > 0 {
+            self.write_back(out)?;
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Pipeline {
+    fn drop(&mut self) {
+        // Closing the channel ends the thread's loop.
+        self.to_format = None;
+        if let Some(worker) = self.worker.take() {
+            let _ = worker.join();
+        }
+    }
+}
+
+/// The formatting thread is gone (it cannot fail short of a panic).
+fn lost() -> Error {
+    Error::io(
+        "writing output",
+        std::io::Error::other("the formatting thread stopped"),
+    )
+}
+
+/// Writes a CSV table one row at a time.
 ///
-/// Nothing is allocated per row; [`end_row`](Self::end_row) hands the finished line
-/// to the underlying writer, and [`flush`](Self::flush) pushes it out (live capture
-/// flushes every row, files flush at the end).
+/// Nothing is allocated per row. With a second core the rows' values go to a
+/// formatting thread in blocks of `BLOCK_ROWS` (bounded: three blocks in memory) and
+/// come back as text in order, the same bytes as formatting them here, which happens
+/// on one core or with `IMUKIT_THREADS=1`. [`flush`](Self::flush) writes everything
+/// out (live capture flushes every row); dropping the writer writes what is pending,
+/// so that the rows before an error are kept.
 ///
 /// A row holding NaN or ±inf is not written: [`end_row`](Self::end_row) fails naming
 /// the row and column (every imukit table is finite data; a tool that can say why a
 /// value cannot be computed refuses its input before it gets here).
 pub struct TableWriter<W: Write> {
-    out: W,
+    /// Always `Some` but in `into_inner`.
+    out: Option<W>,
     line: Vec<u8>,
     fields: usize,
     precision: Option<usize>,
@@ -27,20 +187,33 @@ pub struct TableWriter<W: Write> {
     names: Vec<String>,
     rows: u64,
     non_finite: Option<(usize, f64)>,
+    pipeline: Option<Pipeline>,
 }
 
 impl<W: Write> TableWriter<W> {
     /// A writer over `out`; `precision` rounds floats to that many decimals.
     pub fn new(out: W, precision: Option<usize>) -> Self {
+        Self::with_pipeline(out, precision, true)
+    }
+
+    /// The same, formatting on the calling thread (`pipelined` false) or, where
+    /// there is a second core, on a thread of its own.
+    pub fn with_pipeline(out: W, precision: Option<usize>, pipelined: bool) -> Self {
+        let precision = precision.map(|p| p.min(MAX_PRECISION));
         TableWriter {
-            out,
+            out: Some(out),
             line: Vec::with_capacity(256),
             fields: 0,
-            precision: precision.map(|p| p.min(MAX_PRECISION)),
+            precision,
             ryu: ryu::Buffer::new(),
             names: Vec::new(),
             rows: 0,
             non_finite: None,
+            pipeline: if pipelined {
+                Pipeline::start(precision)
+            } else {
+                None
+            },
         }
     }
 
@@ -55,7 +228,7 @@ impl<W: Write> TableWriter<W> {
 
     #[inline]
     fn sep(&mut self) {
-        if self.fields > 0 {
+        if self.fields > 0 && self.pipeline.is_none() {
             self.line.push(b',');
         }
         self.fields += 1;
@@ -68,38 +241,66 @@ impl<W: Write> TableWriter<W> {
         if !v.is_finite() && self.non_finite.is_none() {
             self.non_finite = Some((self.fields - 1, v));
         }
-        write_f64(&mut self.line, &mut self.ryu, v, self.precision);
+        match &mut self.pipeline {
+            Some(p) => p.filling.cells.push(Cell::Float(v)),
+            None => write_f64(&mut self.line, &mut self.ryu, v, self.precision),
+        }
     }
 
     /// Appends an integer field.
     #[inline]
     pub fn int(&mut self, v: i64) {
         self.sep();
-        let _ = write!(self.line, "{v}");
+        let line = &mut self.line;
+        let start = line.len();
+        let _ = write!(line, "{v}");
+        self.raw_from(start);
     }
 
     /// Appends a text field, quoted if it holds a comma, quote or line break.
     pub fn text(&mut self, v: &[u8]) {
         self.sep();
+        let line = &mut self.line;
+        let start = line.len();
         if v.iter().any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r')) {
-            self.line.push(b'"');
+            line.push(b'"');
             for &b in v {
                 if b == b'"' {
-                    self.line.push(b'"');
+                    line.push(b'"');
                 }
-                self.line.push(b);
+                line.push(b);
             }
-            self.line.push(b'"');
+            line.push(b'"');
         } else {
-            self.line.extend_from_slice(v);
+            line.extend_from_slice(v);
+        }
+        self.raw_from(start);
+    }
+
+    /// With the pipeline, moves the bytes just rendered into `line` from `start` on to
+    /// the block as one raw cell.
+    #[inline]
+    fn raw_from(&mut self, start: usize) {
+        if let Some(p) = &mut self.pipeline {
+            let b = &mut p.filling;
+            let at = b.raw.len() as u32;
+            b.raw.extend_from_slice(&self.line[start..]);
+            b.cells
+                .push(Cell::Raw(at, (self.line.len() - start) as u32));
+            self.line.truncate(start);
         }
     }
 
-    /// Ends the current row and passes it to the underlying writer.
+    /// Ends the current row and passes it on.
     #[inline]
     pub fn end_row(&mut self) -> Result<()> {
         if let Some((column, v)) = self.non_finite.take() {
             self.line.clear();
+            if let Some(p) = &mut self.pipeline {
+                let b = &mut p.filling;
+                let kept: usize = b.widths.iter().map(|&w| w as usize).sum();
+                b.cells.truncate(kept);
+            }
             self.fields = 0;
             let name = self.names.get(column).map_or_else(
                 || format!("field {}", column + 1),
@@ -111,12 +312,29 @@ impl<W: Write> TableWriter<W> {
                 self.rows
             )));
         }
-        self.line.push(b'\n');
-        let r = self.out.write_all(&self.line);
-        self.line.clear();
+        let r = match &mut self.pipeline {
+            Some(p) => {
+                p.filling.widths.push(self.fields as u32);
+                if p.filling.widths.len() >= BLOCK_ROWS {
+                    p.dispatch(self.out.as_mut().expect("writer in use"))
+                } else {
+                    Ok(())
+                }
+            }
+            None => {
+                self.line.push(b'\n');
+                let r = self
+                    .out
+                    .as_mut()
+                    .expect("writer in use")
+                    .write_all(&self.line);
+                self.line.clear();
+                r.map_err(|e| Error::io("writing output", e))
+            }
+        };
         self.fields = 0;
         self.rows += 1;
-        r.map_err(|e| Error::io("writing output", e))?;
+        r?;
         if self.rows.is_multiple_of(crate::interrupt::POLL_ROWS) {
             crate::interrupt::check()?;
         }
@@ -129,25 +347,110 @@ impl<W: Write> TableWriter<W> {
         self.rows
     }
 
-    /// Flushes the underlying writer.
+    /// Every row so far written to the underlying writer (not flushed).
+    fn drain(&mut self) -> Result<()> {
+        match (&mut self.pipeline, &mut self.out) {
+            (Some(p), Some(out)) => p.drain(out),
+            _ => Ok(()),
+        }
+    }
+
+    /// Writes every row so far and flushes the underlying writer.
     pub fn flush(&mut self) -> Result<()> {
-        self.out.flush().map_err(|e| Error::io("writing output", e))
+        self.drain()?;
+        let out = self.out.as_mut().expect("writer in use");
+        out.flush().map_err(|e| Error::io("writing output", e))
     }
 
-    /// The underlying writer, given back.
-    pub fn into_inner(self) -> W {
-        self.out
+    /// The underlying writer, given back after every row so far is written to it.
+    pub fn into_inner(mut self) -> Result<W> {
+        self.drain()?;
+        self.pipeline = None;
+        Ok(self.out.take().expect("writer in use"))
     }
 
-    /// The underlying writer.
-    pub fn get_mut(&mut self) -> &mut W {
-        &mut self.out
+    /// The underlying writer, after every row so far is written to it (to write
+    /// something else in between).
+    pub fn get_mut(&mut self) -> Result<&mut W> {
+        self.drain()?;
+        Ok(self.out.as_mut().expect("writer in use"))
     }
+}
+
+impl<W: Write> Drop for TableWriter<W> {
+    fn drop(&mut self) {
+        // What was ended before an error or an early return is kept, as a direct
+        // writer would have written it already. A write that fails here has no caller
+        // to tell: it is kept for `take_dropped_failure`, which the tools' runner asks.
+        if let Err(e) = self.drain()
+            && let Ok(mut first) = DROPPED_FAILURE.lock()
+        {
+            first.get_or_insert(e);
+        }
+    }
+}
+
+/// The first write that failed while a writer was dropped with rows pending.
+static DROPPED_FAILURE: std::sync::Mutex<Option<Error>> = std::sync::Mutex::new(None);
+
+/// Takes the first output error met while dropping a writer (see [`TableWriter`]'s
+/// `Drop`): a run that returned `Ok` with its last rows unwritten has failed.
+pub fn take_dropped_failure() -> Option<Error> {
+    DROPPED_FAILURE.lock().ok()?.take()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Rows of every kind of cell, many blocks' worth, through a writer.
+    fn table(pipelined: bool, precision: Option<usize>) -> (Vec<u8>, bool) {
+        let mut w = TableWriter::with_pipeline(Vec::new(), precision, pipelined);
+        let threaded = w.pipeline.is_some();
+        w.header(&["t", "v", "note", "k"]).unwrap();
+        for i in 0..(3 * BLOCK_ROWS + 17) {
+            w.f64(i as f64 * 0.005);
+            w.f64((i as f64).sin() * 1e-7);
+            w.text(if i % 3 == 0 { b"a,\"b\"" } else { b"plain" });
+            w.int(i as i64 - 100);
+            w.end_row().unwrap();
+        }
+        (w.into_inner().unwrap(), threaded)
+    }
+
+    #[test]
+    fn the_pipeline_writes_the_same_bytes() {
+        for precision in [None, Some(4)] {
+            let (direct, _) = table(false, precision);
+            let (piped, threaded) = table(true, precision);
+            assert!(threaded || std::thread::available_parallelism().map_or(1, |n| n.get()) < 2);
+            assert_eq!(direct.len(), piped.len());
+            assert!(direct == piped, "precision {precision:?}: the bytes differ");
+            assert_eq!(
+                direct.iter().filter(|&&b| b == b'\n').count(),
+                3 * BLOCK_ROWS + 18
+            );
+        }
+    }
+
+    #[test]
+    fn dropping_the_writer_writes_what_is_pending() {
+        let mut out = Vec::new();
+        {
+            let mut w = TableWriter::new(&mut out, None);
+            w.header(&["t"]).unwrap();
+            for i in 0..10 {
+                w.f64(i as f64);
+                w.end_row().unwrap();
+            }
+            // A row refused: the ten before it stay, whichever thread formats them.
+            w.f64(f64::INFINITY);
+            assert!(w.end_row().is_err());
+        }
+        let text = String::from_utf8(out).unwrap();
+        assert_eq!(text.lines().count(), 11);
+        assert!(text.ends_with("9.0\n"), "{text}");
+    }
 
     #[test]
     fn writes_rows_and_quotes_text() {
@@ -159,7 +462,7 @@ mod tests {
         w.f64(1.0);
         w.text(b"say \"hi\"");
         w.end_row().unwrap();
-        let s = String::from_utf8(w.out).unwrap();
+        let s = String::from_utf8(w.into_inner().unwrap()).unwrap();
         assert_eq!(s, "t,note\n0.5,\"a,b\"\n1.0,\"say \"\"hi\"\"\"\n");
     }
 
@@ -178,7 +481,7 @@ mod tests {
             "{e}"
         );
         assert_eq!(
-            String::from_utf8(w.out).unwrap(),
+            String::from_utf8(w.into_inner().unwrap()).unwrap(),
             "t,px\n0.000000000000000000000000000000,1.000000000000000000000000000000\n"
         );
     }

@@ -15,6 +15,7 @@ mod integrate;
 mod live_capture;
 mod network;
 mod noise;
+mod pipeline;
 mod properties;
 mod real_data;
 mod repl;

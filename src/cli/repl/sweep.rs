@@ -62,6 +62,6 @@ impl Session {
             w.end_row()?;
         }
         w.flush()?;
-        Ok(w.get_mut().clone())
+        Ok(w.get_mut()?.clone())
     }
 }

@@ -284,7 +284,7 @@ fn write_truth_events(path: &Path, inj: &Injection) -> Result<()> {
         }
         w.end_row()?;
     }
-    w.into_inner().commit()
+    w.into_inner()?.commit()
 }
 
 impl Tool for Args {
@@ -472,7 +472,7 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
                 let counts = arduino::counts(&s.reading.si, a_lsb, g_lsb);
                 line.clear();
                 arduino::format_line(&mut line, &counts, s.dt_ms);
-                out.get_mut()
+                out.get_mut()?
                     .write_all(&line)
                     .map_err(|e| Error::io("writing output", e))?;
             }
@@ -486,7 +486,7 @@ pub fn run(args: &Args, output: &mut dyn Write) -> Result<()> {
     }
     bar.finish_and_clear();
     if let Some(w) = truth {
-        w.into_inner().commit()?;
+        w.into_inner()?.commit()?;
     }
     Ok(())
 }
@@ -518,7 +518,7 @@ fn write_array(
         }
     }
     if let Some(w) = truth {
-        w.into_inner().commit()?;
+        w.into_inner()?.commit()?;
     }
     Ok(())
 }
