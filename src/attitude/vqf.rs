@@ -518,8 +518,8 @@ pub(crate) fn tilt_to_vertical(up: &Vector3<f64>) -> Quaternion<f64> {
 /// and `v`'s direction. A sample's correction is small: below 0.01 rad the quaternion is
 /// (f(s), b g(s), −a g(s), 0) with a, b = v_x/v_z, v_y/v_z, s = a² + b² = tan²θ,
 /// f = cos(θ/2) and g = sin(θ/2)/tanθ as series in s to s⁴ (truncation under 1e-21):
-/// one division instead of two square roots and two divisions. The direction is only
-/// needed by the bias filter, which takes the same small-angle form.
+/// one division instead of two square roots and two divisions. The direction (for the
+/// bias filter) comes from the same series.
 fn tilt_of(v: &Vector3<f64>) -> (Quaternion<f64>, Vector3<f64>) {
     if v.z > 0.0 {
         let r = 1.0 / v.z;

@@ -51,13 +51,14 @@ Examples:
 /// and in motion (from the inclination corrections, unclipped: a departure from the
 /// paper, whose clip biases the estimate on strides), and seeded with the initial
 /// rest's mean rate when that rest is too short for VQF's own rest estimate to settle;
-/// with `--mag` the heading corrected with time constant `--tau-mag`, a field whose norm or dip departs from the
-/// accepted one rejected, and a new field held while turning accepted. `--offline`: the
-/// filter forward and backward over the whole record, the biases fused by their
-/// covariances, the accelerometer filtered with zero phase (the record is held in
-/// memory). `--filter madgwick` (Madgwick 2010; gain `--beta`, rad/s, default 0.033 in
-/// 6D and 0.041 in 9D, the `ahrs` package's) and `--filter mahony` (Mahony, Hamel &
-/// Pflimlin 2008; `--kp` 1/s, `--ki` 1/s², default 1 and 0.3).
+/// with `--mag` the heading corrected with time constant `--tau-mag`, a field whose
+/// norm or dip departs from the accepted one rejected, and a new field held while
+/// turning accepted. `--offline`: the filter forward and backward over the whole
+/// record, the biases fused by their covariances, the accelerometer filtered with zero
+/// phase (the record is held in memory). `--filter madgwick` (Madgwick 2010; gain
+/// `--beta`, rad/s, default 0.033 in 6D and 0.041 in 9D, the `ahrs` package's) and
+/// `--filter mahony` (Mahony, Hamel & Pflimlin 2008; `--kp` 1/s, `--ki` 1/s², default 1
+/// and 0.3).
 ///
 /// Every filter starts levelled on the initial rest (the same finder as imu-integrate's,
 /// said on stderr; on the first sample when the record starts moving), yaw 0, or at
