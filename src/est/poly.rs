@@ -51,30 +51,47 @@ fn frame(t: &[f64], degree: usize) -> (f64, f64, usize) {
 
 impl Shape {
     fn new(tau: Vec<f64>, degree: usize) -> Shape {
-        let mut sums = vec![0.0; 2 * degree + 1];
-        for &x in &tau {
+        let mut shape = Shape {
+            degree,
+            tau,
+            inverse: DMatrix::zeros(0, 0),
+            inv: [[0.0; MAX_COEFFS]; MAX_COEFFS],
+            smoother: std::cell::OnceCell::new(),
+        };
+        shape.factor();
+        shape
+    }
+
+    /// The same shape over new times `t` (origin `t0`, span `scale`), in the buffers
+    /// of this one.
+    fn refill(&mut self, t: &[f64], t0: f64, scale: f64, degree: usize) {
+        self.degree = degree;
+        self.tau.clear();
+        self.tau.extend(t.iter().map(|x| (x - t0) / scale));
+        self.smoother = std::cell::OnceCell::new();
+        self.factor();
+    }
+
+    /// (HᵀH)⁻¹ over the scaled times.
+    fn factor(&mut self) {
+        let degree = self.degree;
+        let mut sums = [0.0; 2 * MAX_COEFFS - 1];
+        for &x in &self.tau {
             let mut p = 1.0;
-            for s in sums.iter_mut() {
+            for s in sums.iter_mut().take(2 * degree + 1) {
                 *s += p;
                 p *= x;
             }
         }
         let hth = DMatrix::from_fn(degree + 1, degree + 1, |i, j| sums[i + j]);
-        let inverse = hth
+        self.inverse = hth
             .try_inverse()
             .unwrap_or_else(|| DMatrix::identity(degree + 1, degree + 1));
-        let mut inv = [[0.0; MAX_COEFFS]; MAX_COEFFS];
-        for (i, row) in inv.iter_mut().enumerate().take(degree + 1) {
+        self.inv = [[0.0; MAX_COEFFS]; MAX_COEFFS];
+        for (i, row) in self.inv.iter_mut().enumerate().take(degree + 1) {
             for (j, v) in row.iter_mut().enumerate().take(degree + 1) {
-                *v = inverse[(i, j)];
+                *v = self.inverse[(i, j)];
             }
-        }
-        Shape {
-            degree,
-            tau,
-            inverse,
-            inv,
-            smoother: std::cell::OnceCell::new(),
         }
     }
 
@@ -144,15 +161,25 @@ impl DesignCache {
                 shape: Rc::clone(shape),
             };
         }
-        let shape = Rc::new(Shape::new(
-            t.iter().map(|x| (x - t0) / scale).collect(),
-            degree,
-        ));
-        if self.entries.len() >= CACHED_PATTERNS {
-            self.entries.pop_front();
-        }
-        self.entries
-            .push_back((self.key.clone(), Rc::clone(&shape)));
+        // A full cache gives up its oldest pattern; its buffers serve the new one when
+        // no design holds it any more (a jittery clock misses on most blocks).
+        let evicted = if self.entries.len() >= CACHED_PATTERNS {
+            self.entries.pop_front()
+        } else {
+            None
+        };
+        let reused = evicted.and_then(|(mut key, mut shape)| {
+            Rc::get_mut(&mut shape)?.refill(t, t0, scale, degree);
+            // The new key into the entry; the old one stays as the next call's scratch.
+            std::mem::swap(&mut key, &mut self.key);
+            Some((key, shape))
+        });
+        let entry = reused.unwrap_or_else(|| {
+            let tau = t.iter().map(|x| (x - t0) / scale).collect();
+            (self.key.clone(), Rc::new(Shape::new(tau, degree)))
+        });
+        let shape = Rc::clone(&entry.1);
+        self.entries.push_back(entry);
         Design { t0, scale, shape }
     }
 }
