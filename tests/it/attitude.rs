@@ -107,6 +107,24 @@ fn biased_sensor(dir: &std::path::Path, bias: [f64; 3], drift: f64) -> std::path
     sensor
 }
 
+/// Asserts that `imu-attitude --bias` on `data` has every axis of the gyro bias within
+/// 0.05 °/s of `bias` (°/s) from 60 s on, and that the record lasts beyond that.
+fn bias_found_by_60_s(data: &[u8], bias: [f64; 3], what: &str) {
+    let out = run(ATTITUDE, &["--bias", "--rates", "instant"], Some(data));
+    let rows = columns(&out, &["t", "bgx", "bgy", "bgz"]);
+    assert!(rows.last().unwrap()[0] > 65.0, "{what}: too short");
+    for r in rows.iter().filter(|r| r[0] >= 60.0) {
+        for k in 0..3 {
+            let err = (r[k + 1].to_degrees() - bias[k]).abs();
+            assert!(
+                err < 0.05,
+                "{what}, t = {}: axis {k} bias off by {err:.3} °/s",
+                r[0]
+            );
+        }
+    }
+}
+
 #[test]
 fn vqf_finds_a_constant_gyro_bias_from_the_rests() {
     // 0.5, −0.3 and 0.4 °/s, with white noise; the session's holds are rests.
@@ -118,19 +136,7 @@ fn vqf_finds_a_constant_gyro_bias_from_the_rests() {
         &["multipos", "--seed", "4"],
         "bias",
     );
-    let out = run(ATTITUDE, &["--bias", "--rates", "instant"], Some(&data));
-    let rows = columns(&out, &["t", "bgx", "bgy", "bgz"]);
-    for r in rows.iter().filter(|r| r[0] >= 60.0) {
-        for k in 0..3 {
-            let err = (r[k + 1].to_degrees() - bias[k]).abs();
-            assert!(
-                err < 0.05,
-                "t = {}: axis {k} bias off by {err:.3} °/s",
-                r[0]
-            );
-        }
-    }
-    assert!(rows.last().unwrap()[0] > 60.0);
+    bias_found_by_60_s(&data, bias, "multipos");
     std::fs::remove_dir_all(dir).ok();
 }
 
@@ -149,19 +155,7 @@ fn vqf_finds_the_gyro_bias_while_walking() {
             &["walk", "--steps", "100", "--speed", speed],
             &format!("walk-{speed}"),
         );
-        let out = run(ATTITUDE, &["--bias", "--rates", "instant"], Some(&data));
-        let rows = columns(&out, &["t", "bgx", "bgy", "bgz"]);
-        assert!(rows.last().unwrap()[0] > 65.0);
-        for r in rows.iter().filter(|r| r[0] >= 60.0) {
-            for k in 0..3 {
-                let err = (r[k + 1].to_degrees() - bias[k]).abs();
-                assert!(
-                    err < 0.05,
-                    "speed {speed}, t = {}: axis {k} bias off by {err:.3} °/s",
-                    r[0]
-                );
-            }
-        }
+        bias_found_by_60_s(&data, bias, &format!("walk at speed {speed}"));
     }
     std::fs::remove_dir_all(dir).ok();
 }

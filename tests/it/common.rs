@@ -19,8 +19,15 @@ pub fn run(bin: &str, args: &[&str], input: Option<&[u8]>) -> Vec<u8> {
 /// Runs `bin` with `args` and `input` on its stdin (written from a thread, so a tool
 /// that writes before it has read everything cannot block); returns what it did.
 pub fn output(bin: impl AsRef<std::ffi::OsStr>, args: &[&str], input: &[u8]) -> Output {
-    let mut child = Command::new(bin)
-        .args(args)
+    let mut cmd = Command::new(bin);
+    cmd.args(args);
+    output_of(&mut cmd, input)
+}
+
+/// Runs `cmd` (its environment set by the caller) with `input` on its stdin, as
+/// [`output`] does.
+pub fn output_of(cmd: &mut Command, input: &[u8]) -> Output {
+    let mut child = cmd
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

@@ -1,29 +1,20 @@
 //! The pipelined table writer: the same bytes as formatting on one thread, for the
 //! tools that write most, on inputs many blocks long.
 
-use std::io::Write;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
-use crate::common::run;
+use crate::common::{output_of, run};
 
 /// `bin args` on `input`, formatting on its own thread or (`IMUKIT_THREADS=1`) not.
 fn with_threads(bin: &str, args: &[&str], input: &[u8], one: bool) -> Vec<u8> {
     let mut cmd = Command::new(bin);
-    cmd.args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
+    cmd.args(args);
     if one {
         cmd.env("IMUKIT_THREADS", "1");
     } else {
         cmd.env_remove("IMUKIT_THREADS");
     }
-    let mut child = cmd.spawn().unwrap();
-    let mut stdin = child.stdin.take().unwrap();
-    let data = input.to_vec();
-    let feeder = std::thread::spawn(move || stdin.write_all(&data));
-    let out = child.wait_with_output().unwrap();
-    let _ = feeder.join();
+    let out = output_of(&mut cmd, input);
     assert!(
         out.status.success(),
         "{bin} {args:?}: {}",
