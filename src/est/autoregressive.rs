@@ -142,8 +142,8 @@ impl<P> super::Estimator<P> for ArFilter<P> {
         }
     }
 
-    fn unfitted(&self) -> Vec<usize> {
-        self.unfitted.clone()
+    fn unfitted(&self) -> &[usize] {
+        &self.unfitted
     }
 }
 
@@ -214,7 +214,7 @@ impl<P> super::Estimator<P> for ArSmoother<P> {
         super::drain_smoothed(&mut self.payloads, &self.smoothed, self.sigmas.len(), f);
     }
 
-    fn unfitted(&self) -> Vec<usize> {
-        self.unfitted.clone()
+    fn unfitted(&self) -> &[usize] {
+        &self.unfitted
     }
 }

@@ -26,8 +26,8 @@ pub trait Estimator<P> {
     fn drain(&mut self, f: &mut Sink<P>);
     /// Columns whose model could not be fitted and which pass through unchanged
     /// (asked once the estimates start coming out; empty for most estimators).
-    fn unfitted(&self) -> Vec<usize> {
-        Vec::new()
+    fn unfitted(&self) -> &[usize] {
+        &[]
     }
 }
 
