@@ -2,8 +2,11 @@
 # One hour of a 200 Hz foot-mounted walk (720,000 rows) through imu-integrate: the
 # plain strapdown, the filter, and filter + smoother, with wall time and peak memory,
 # beside the canonical passthrough (imu-capture reading and writing the same file).
-# Aims: --zupt --smooth within 10x of the passthrough's time and under 1 GB.
+# Aims: --zupt --smooth within 3x of the passthrough's time, --sd within 5x, in less
+# memory than the input text and the states. Best of five: the ratios are what the
+# issue checks, and one slow run of the passthrough would flatter them.
 source "$(dirname "$0")/lib.sh"
+RUNS=${RUNS:-5}
 rows=${1:-720000}
 csv="$dir/walk-labelled-$rows.csv"
 if [ ! -s "$csv" ]; then
@@ -25,3 +28,6 @@ for mode in "" "--zupt" "--zupt --smooth" "--zupt --smooth --sd"; do
   awk -v d="imu-integrate $mode" -v s="$s" -v p="$pass" -v m="$m" \
     'BEGIN { printf "%-33s %6.2f s %6s MB  %5.1fx the passthrough\n", d, s, m, s / p }'
 done
+# The filter and smoother alone, in memory (no table I/O), for where the time goes.
+cargo build --release --quiet --example zupt_rate
+target/release/examples/zupt_rate "$csv"

@@ -7,10 +7,11 @@ bin=target/release
 dir=bench-data
 mkdir -p "$dir"
 
-# best CMD... : the best wall time (s) of three runs, output discarded.
+# best CMD... : the best wall time (s) of $RUNS runs (three unless set), output
+# discarded.
 best() {
   local b=""
-  for _ in 1 2 3; do
+  for _ in $(seq "${RUNS:-3}"); do
     /usr/bin/time -o "$dir/time.out" -f '%e' "$@" > /dev/null 2>&1
     local s; s=$(tail -1 "$dir/time.out")
     if [ -z "$b" ] || awk -v a="$s" -v b="$b" 'BEGIN{exit !(a<b)}'; then b=$s; fi

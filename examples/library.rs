@@ -72,7 +72,7 @@ fn main() {
         })
         .collect();
     let filter = tracker(&Aided::default(), G, &rest, rest.level());
-    let states = smooth(filter, &input, false).states;
+    let states = smooth(filter, &input, false);
     let estimate = Trajectory {
         t: samples.iter().map(|s| s.t).collect(),
         p: states.iter().map(|s| s.x.nav.p).collect(),

@@ -28,5 +28,6 @@ pub mod schema;
 pub mod sensor;
 pub mod sim;
 pub mod table;
+pub mod threads;
 
 pub use error::{Error, Result};

@@ -66,11 +66,28 @@ impl Nominal {
         let block = |i: usize| Vector3::new(dx[i], dx[i + 1], dx[i + 2]);
         self.nav.p += block(idx::P);
         self.nav.v += block(idx::V);
-        self.nav.q = UnitQuaternion::from_scaled_axis(block(idx::TH)) * self.nav.q;
+        self.nav.q = rotation_of(&block(idx::TH)) * self.nav.q;
         self.nav.q.renormalize();
         self.ba += block(idx::BA);
         self.bg += block(idx::BG);
     }
+}
+
+/// exp(θ) as a unit quaternion for a rotation vector θ (rad). The corrections the
+/// filter and smoother inject are small, and there cos(|θ|/2) and sin(|θ|/2)/|θ| come
+/// from their series to h⁸ (h = |θ|/2 ≤ 0.05: the next terms are below 10⁻¹⁸), which
+/// costs a tenth of libm's sincos; larger angles go to nalgebra's exact map.
+#[inline]
+fn rotation_of(theta: &Vector3<f64>) -> UnitQuaternion<f64> {
+    let h2 = theta.norm_squared() * 0.25;
+    if h2 > 0.0025 {
+        return UnitQuaternion::from_scaled_axis(*theta);
+    }
+    let cos = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0 - h2 / 40320.0)));
+    let sinc_half =
+        0.5 * (1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 * (1.0 / 5040.0 - h2 / 362880.0))));
+    let v = theta * sinc_half;
+    UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(cos, v.x, v.y, v.z))
 }
 
 /// The state-transition matrix Φ = I + E of one interval, kept as its three non-zero
@@ -109,51 +126,221 @@ impl Transition {
         phi
     }
 
-    /// Φ M, from the blocks: E adds multiples of M's rows.
+    /// Φ c for one column `c` of 15, in place: E adds multiples of c's blocks (p from v
+    /// first, then v from θ and bₐ, then θ from b_g, so each reads values not yet changed).
+    #[inline(always)]
+    fn apply(&self, c: &mut [f64]) {
+        let (h, a, b) = (self.h, &self.v_th, &self.minus_hr);
+        for r in 0..3 {
+            c[idx::P + r] += h * c[idx::V + r];
+        }
+        let add_v: [f64; 3] = std::array::from_fn(|r| {
+            (0..3).fold(0.0, |acc, l| {
+                acc + a[(r, l)] * c[idx::TH + l] + b[(r, l)] * c[idx::BA + l]
+            })
+        });
+        let add_th: [f64; 3] =
+            std::array::from_fn(|r| (0..3).fold(0.0, |acc, l| acc + b[(r, l)] * c[idx::BG + l]));
+        for r in 0..3 {
+            c[idx::V + r] += add_v[r];
+            c[idx::TH + r] += add_th[r];
+        }
+    }
+
+    /// Φᵀ c for one column `c` of 15, in place (b_g, bₐ and θ from the old v and θ first,
+    /// then v from p).
+    #[inline(always)]
+    fn apply_transposed(&self, c: &mut [f64]) {
+        let (h, a, b) = (self.h, &self.v_th, &self.minus_hr);
+        let dot = |m: &Matrix3<f64>, col: usize, from: usize| {
+            (0..3).fold(0.0, |acc, l| acc + m[(l, col)] * c[from + l])
+        };
+        let add_bg: [f64; 3] = std::array::from_fn(|r| dot(b, r, idx::TH));
+        let add_ba: [f64; 3] = std::array::from_fn(|r| dot(b, r, idx::V));
+        let add_th: [f64; 3] = std::array::from_fn(|r| dot(a, r, idx::V));
+        for r in 0..3 {
+            c[idx::BG + r] += add_bg[r];
+            c[idx::BA + r] += add_ba[r];
+            c[idx::TH + r] += add_th[r];
+            c[idx::V + r] += h * c[idx::P + r];
+        }
+    }
+
+    /// Φ M, from the blocks, column by column.
     pub fn times(&self, p: &Mat15) -> Mat15 {
         let mut m = *p;
-        let rows = |i: usize| p.fixed_rows::<3>(i);
-        let add_p = rows(idx::V) * self.h;
-        let add_v = self.v_th * rows(idx::TH) + self.minus_hr * rows(idx::BA);
-        let add_th = self.minus_hr * rows(idx::BG);
-        m.fixed_rows_mut::<3>(idx::P).add_assign(&add_p);
-        m.fixed_rows_mut::<3>(idx::V).add_assign(&add_v);
-        m.fixed_rows_mut::<3>(idx::TH).add_assign(&add_th);
+        for c in m.as_mut_slice().chunks_exact_mut(N) {
+            self.apply(c);
+        }
         m
     }
 
-    /// Φ P Φᵀ, from the blocks: (ΦP) adds rows, then (ΦP)Φᵀ adds columns.
+    /// P ← Φ P Φᵀ in place for a symmetric P, exactly symmetric again: Φ applied to P's
+    /// columns gives M = ΦP; then MΦᵀ adds multiples of M's columns to its p, v and θ
+    /// columns (their upper parts, in the order of [`Transition::apply`], so each reads
+    /// columns not yet changed), and the lower triangle is mirrored.
+    pub fn propagate_in_place(&self, p: &mut Mat15) {
+        super::wide::avx2(
+            #[inline(always)]
+            || self.propagate_kernel(p),
+        );
+    }
+
+    #[inline(always)]
+    fn propagate_kernel(&self, p: &mut Mat15) {
+        for c in p.as_mut_slice().chunks_exact_mut(N) {
+            self.apply(c);
+        }
+        let m = p.as_mut_slice();
+        let (h, a, b) = (self.h, &self.v_th, &self.minus_hr);
+        for r in 0..3 {
+            add_columns(m, idx::P + r, &[(idx::V + r, h)]);
+        }
+        for r in 0..3 {
+            add_columns(
+                m,
+                idx::V + r,
+                &[
+                    (idx::TH, a[(r, 0)]),
+                    (idx::TH + 1, a[(r, 1)]),
+                    (idx::TH + 2, a[(r, 2)]),
+                    (idx::BA, b[(r, 0)]),
+                    (idx::BA + 1, b[(r, 1)]),
+                    (idx::BA + 2, b[(r, 2)]),
+                ],
+            );
+        }
+        for r in 0..3 {
+            add_columns(
+                m,
+                idx::TH + r,
+                &[
+                    (idx::BG, b[(r, 0)]),
+                    (idx::BG + 1, b[(r, 1)]),
+                    (idx::BG + 2, b[(r, 2)]),
+                ],
+            );
+        }
+        // Columns 9.. are M's own, which are ΦPΦᵀ's (Φ is the identity there).
+        mirror_upper(m, idx::BA);
+    }
+
+    /// Φ P Φᵀ of a symmetric P.
     pub fn propagate(&self, p: &Mat15) -> Mat15 {
-        let m = self.times(p);
-        let mut out = m;
-        let cols = |i: usize| m.fixed_columns::<3>(i);
-        let add_p = cols(idx::V) * self.h;
-        let add_v =
-            cols(idx::TH) * self.v_th.transpose() + cols(idx::BA) * self.minus_hr.transpose();
-        let add_th = cols(idx::BG) * self.minus_hr.transpose();
-        out.fixed_columns_mut::<3>(idx::P).add_assign(&add_p);
-        out.fixed_columns_mut::<3>(idx::V).add_assign(&add_v);
-        out.fixed_columns_mut::<3>(idx::TH).add_assign(&add_th);
-        out
+        let mut m = *p;
+        self.propagate_in_place(&mut m);
+        m
+    }
+
+    /// Λ ← Φᵀ Λ Φ in place for a symmetric Λ (the smoother's adjoint covariance),
+    /// exactly symmetric again: Φᵀ applied to Λ's columns gives M = ΦᵀΛ; then MΦ adds
+    /// multiples of M's columns to the upper parts of its v, θ, bₐ and b_g columns (b_g,
+    /// bₐ and θ first: they read the v and θ columns not yet changed), mirrored below.
+    pub fn propagate_transposed_in_place(&self, l: &mut Mat15) {
+        super::wide::avx2(
+            #[inline(always)]
+            || self.propagate_transposed_kernel(l),
+        );
+    }
+
+    #[inline(always)]
+    fn propagate_transposed_kernel(&self, l: &mut Mat15) {
+        for c in l.as_mut_slice().chunks_exact_mut(N) {
+            self.apply_transposed(c);
+        }
+        let m = l.as_mut_slice();
+        let (h, a, b) = (self.h, &self.v_th, &self.minus_hr);
+        let from = |block: usize, w: &Matrix3<f64>, c: usize| {
+            [
+                (block, w[(0, c)]),
+                (block + 1, w[(1, c)]),
+                (block + 2, w[(2, c)]),
+            ]
+        };
+        for c in 0..3 {
+            add_columns(m, idx::BG + c, &from(idx::TH, b, c));
+        }
+        for c in 0..3 {
+            add_columns(m, idx::BA + c, &from(idx::V, b, c));
+        }
+        for c in 0..3 {
+            add_columns(m, idx::TH + c, &from(idx::V, a, c));
+        }
+        for c in 0..3 {
+            add_columns(m, idx::V + c, &[(idx::P + c, h)]);
+        }
+        mirror_upper(m, N);
     }
 
     /// Φᵀ y.
     pub fn transpose_times(&self, y: &Vec15) -> Vec15 {
         let mut z = *y;
-        let block = |i: usize| y.fixed_rows::<3>(i).into_owned();
-        let (yp, yv, yth) = (block(idx::P), block(idx::V), block(idx::TH));
-        z.fixed_rows_mut::<3>(idx::V).add_assign(&(yp * self.h));
-        z.fixed_rows_mut::<3>(idx::TH)
-            .add_assign(&(self.v_th.transpose() * yv));
-        z.fixed_rows_mut::<3>(idx::BA)
-            .add_assign(&(self.minus_hr.transpose() * yv));
-        z.fixed_rows_mut::<3>(idx::BG)
-            .add_assign(&(self.minus_hr.transpose() * yth));
+        self.apply_transposed(z.as_mut_slice());
         z
     }
 }
 
-use std::ops::AddAssign;
+/// One scalar update of [`Filter::observe`] (H = eᵢᵀ), as the smoother replays it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScalarUpdate {
+    /// The observed error-state component i.
+    pub index: usize,
+    /// Innovation variance s = P[i,i] + R.
+    pub s: f64,
+    /// Innovation: the residual less the correction earlier updates made to component i.
+    pub innovation: f64,
+    /// Kalman gain P[:,i] / s.
+    pub gain: Vec15,
+}
+
+/// Rows 0..=`to` of column `to` of a column-major 15×15 `m` plus Σ w·(column `from`),
+/// for each `(from, w)`; no `from` may be `to`. Only the upper triangle is formed: the
+/// products this feeds are symmetric, and [`mirror_upper`] fills the rest.
+#[inline(always)]
+fn add_columns<const K: usize>(m: &mut [f64], to: usize, from: &[(usize, f64); K]) {
+    let rows = to + 1;
+    let mut sum = [0.0; N];
+    sum[..rows].copy_from_slice(&m[to * N..to * N + rows]);
+    for &(j, w) in from {
+        for (s, x) in sum[..rows].iter_mut().zip(&m[j * N..j * N + rows]) {
+            *s += w * x;
+        }
+    }
+    m[to * N..to * N + rows].copy_from_slice(&sum[..rows]);
+}
+
+/// Column `i` of a 15×15 M (a copy; nalgebra's `column(i).into_owned()` goes through
+/// its generic iterator constructor, ten times the cost).
+#[inline(always)]
+pub fn column_of(m: &Mat15, i: usize) -> Vec15 {
+    let mut c = [0.0; N];
+    c.copy_from_slice(&m.as_slice()[i * N..(i + 1) * N]);
+    Vec15::from(c)
+}
+
+/// M x for a 15×15 M, as a sum of M's columns (four lanes at a time where the
+/// caller is compiled for them; nalgebra's generic product is several times slower).
+#[inline(always)]
+pub fn times_vector(m: &Mat15, x: &Vec15) -> Vec15 {
+    let mut out = [0.0; N];
+    for (col, &w) in m.as_slice().chunks_exact(N).zip(x.iter()) {
+        for (o, c) in out.iter_mut().zip(col) {
+            *o += w * c;
+        }
+    }
+    Vec15::from(out)
+}
+
+/// Copies the upper triangle of a column-major 15×15 `m` onto its lower one, in the
+/// first `columns` columns (the later ones' lower parts are already right), so a
+/// product known to be symmetric is exactly symmetric.
+fn mirror_upper(m: &mut [f64], columns: usize) {
+    for j in 0..columns {
+        for i in j + 1..N {
+            m[j * N + i] = m[i * N + j];
+        }
+    }
+}
 
 /// The filter: nominal state, error covariance and the last two samples.
 #[derive(Debug, Clone)]
@@ -213,7 +400,7 @@ impl Filter {
         self.last_f = f;
         let r = self.x.nav.q.to_rotation_matrix().into_inner();
         let tr = Transition::new(knot.t - last.t, &r, &(knot.a + g));
-        self.cov = tr.propagate(&self.cov);
+        tr.propagate_in_place(&mut self.cov);
         let h = tr.h;
         let n = &self.noise;
         for (i, q) in [
@@ -233,21 +420,58 @@ impl Filter {
     /// each `(index, residual, variance)` says that the measured value minus the
     /// nominal one is `residual` with noise `variance`. Exact for independent noises
     /// (diagonal R). Returns the correction δx, already injected; the error state is
-    /// then reset to zero.
-    pub fn observe(&mut self, rows: &[(usize, f64, f64)]) -> Vec15 {
+    /// then reset to zero. Each update applied is appended to `log` when given (the
+    /// smoother replays them backwards).
+    pub fn observe(
+        &mut self,
+        rows: &[(usize, f64, f64)],
+        log: Option<&mut Vec<ScalarUpdate>>,
+    ) -> Vec15 {
+        let dx = super::wide::avx2(
+            #[inline(always)]
+            || self.update_kernel(rows, log),
+        );
+        self.x.inject(&dx);
+        self.refresh_knots();
+        dx
+    }
+
+    /// The updates of [`Filter::observe`] on the covariance: the correction δx.
+    #[inline(always)]
+    fn update_kernel(
+        &mut self,
+        rows: &[(usize, f64, f64)],
+        mut log: Option<&mut Vec<ScalarUpdate>>,
+    ) -> Vec15 {
         let mut dx = Vec15::zeros();
         for &(i, residual, var) in rows {
             let s = self.cov[(i, i)] + var;
             if s <= 0.0 {
                 continue;
             }
-            let k: Vec15 = self.cov.column(i) / s;
-            dx += k * (residual - dx[i]);
-            self.cov -= k * k.transpose() * s;
+            let col = column_of(&self.cov, i);
+            let inv_s = 1.0 / s;
+            let gain: Vec15 = col * inv_s;
+            let innovation = residual - dx[i];
+            dx += gain * innovation;
+            // P ← P − P[:,i] P[i,:] / s, in place, as g gᵀ with g = P[:,i]/√s: g_r g_c is
+            // the same number at (r, c) and (c, r), so P stays exactly symmetric.
+            let g = col * inv_s.sqrt();
+            for (c, p) in self.cov.as_mut_slice().chunks_exact_mut(N).enumerate() {
+                let gc = g[c];
+                for (p, gr) in p.iter_mut().zip(g.iter()) {
+                    *p -= gr * gc;
+                }
+            }
+            if let Some(log) = log.as_deref_mut() {
+                log.push(ScalarUpdate {
+                    index: i,
+                    s,
+                    innovation,
+                    gain,
+                });
+            }
         }
-        self.cov = (self.cov + self.cov.transpose()) * 0.5;
-        self.x.inject(&dx);
-        self.refresh_knots();
         dx
     }
 
@@ -295,6 +519,22 @@ mod tests {
         assert!((tr.times(&p) - phi * p).abs().max() < 1e-14);
         let y = p.column(3).into_owned();
         assert!((tr.transpose_times(&y) - phi.transpose() * y).abs().max() < 1e-14);
+        let mut l = p;
+        tr.propagate_transposed_in_place(&mut l);
+        assert!((l - phi.transpose() * p * phi).abs().max() < 1e-13);
+    }
+
+    #[test]
+    fn the_small_angle_series_is_the_exponential_map() {
+        for &angle in &[0.0, 1e-9, 1e-4, 0.01, 0.0999, 0.1001, 0.5, 3.0] {
+            let theta = Vector3::new(0.3, -0.8, 0.52).normalize() * angle;
+            let exact = UnitQuaternion::from_scaled_axis(theta);
+            let ours = rotation_of(&theta);
+            assert!(
+                (ours.coords - exact.coords).norm() < 4e-16,
+                "{angle}: {ours:?} against {exact:?}"
+            );
+        }
     }
 
     #[test]
@@ -313,7 +553,7 @@ mod tests {
         };
         let mut f = Filter::new(x, p, noise, 9.8);
         let rows = [(3, 0.1, 0.01), (4, -0.2, 0.02), (5, 0.05, 0.03)];
-        let dx = f.observe(&rows);
+        let dx = f.observe(&rows, None);
         // Batch: H selects 3..6, R = diag.
         let h = SMatrix::<f64, 3, N>::from_fn(|r, c| if c == 3 + r { 1.0 } else { 0.0 });
         let rm = Matrix3::from_diagonal(&Vector3::new(0.01, 0.02, 0.03));

@@ -8,4 +8,5 @@ pub mod navigator;
 pub mod rest;
 pub mod smooth;
 pub mod strapdown;
+pub mod wide;
 pub mod zupt;

@@ -1,22 +1,29 @@
 //! Rauch–Tung–Striebel smoothing of the aided filter over a whole record, in the
-//! error-state form (gaitmap's RtsKalman; Särkkä, "Bayesian Filtering and Smoothing",
-//! 2013, §8.2), with covariance checkpointing.
+//! modified Bryson–Frazier form (Bierman, "Fixed interval smoothing with discrete
+//! measurements", Int. J. Control 18, 1973; the error-state setting of gaitmap's
+//! RtsKalman), with covariance checkpointing.
 //!
-//! Backwards from the last sample, whose smoothed state is the filtered one, the
-//! smoothed error relative to the filtered nominal state x⁺ₖ is
-//! δsₖ = P⁺ₖ Φₖ₊₁ᵀ (P⁻ₖ₊₁)⁻¹ (δsₖ₊₁ + Δₖ₊₁), where Δₖ₊₁ is the correction the
-//! update at k+1 injected (so δsₖ₊₁ + Δₖ₊₁ is the smoothed error relative to the
-//! predicted state), and Pˢₖ = P⁺ₖ + Aₖ (Pˢₖ₊₁ − P⁻ₖ₊₁) Aₖᵀ with
-//! Aₖ = P⁺ₖ Φₖ₊₁ᵀ (P⁻ₖ₊₁)⁻¹.
+//! An adjoint λ (15 error states) runs backwards through the filter's steps, from
+//! λ = 0 after the last sample, whose smoothed state is the filtered one. At sample k,
+//! with λ⁺ₖ after its updates, the smoothed error relative to the filtered nominal
+//! state x⁺ₖ is δsₖ = −P⁺ₖ λ⁺ₖ. Each scalar update of the sample (component i,
+//! innovation ν, its variance s, gain k), last first, takes λ ← λ − eᵢ (ν/s + kᵀλ); the
+//! interval before it takes λ ← Φₖᵀ λ. For the covariance, Pˢₖ = P⁺ₖ − P⁺ₖ Λ⁺ₖ P⁺ₖ
+//! with Λ ← (I − eᵢkᵀ) Λ (I − keᵢᵀ) + eᵢeᵢᵀ/s per update and Λ ← ΦᵀΛΦ per interval.
+//! This is the textbook RTS, δsₖ = P⁺ₖ Φᵀ (P⁻ₖ₊₁)⁻¹ (δsₖ₊₁ + Δₖ₊₁) with Δ the
+//! injected correction (Särkkä, "Bayesian Filtering and Smoothing", 2013, §8.2),
+//! rearranged so that no covariance is ever inverted: a scalar s per update is all it
+//! divides by, so it has nothing to fail on and costs O(15²) a sample, not O(15³).
 //!
-//! Instead of keeping P⁺, P⁻ and Φ for every sample (3.9 GB for an hour at 200 Hz),
-//! the forward pass keeps the filter every √N samples; the backward pass re-runs one
-//! block at a time from its checkpoint. The re-run repeats the same operations, so the
-//! smoothed states are the ones full storage gives, bit for bit.
+//! Instead of keeping P⁺ for every sample (1.3 GB for an hour at 200 Hz), the forward
+//! pass keeps the filter every √N samples; the backward pass re-runs one block at a time
+//! from its checkpoint. The re-run repeats the same operations, so the smoothed states
+//! are the ones full storage gives, bit for bit.
 
-use nalgebra::Cholesky;
+use std::ops::Range;
+use std::sync::mpsc::{channel, sync_channel};
 
-use super::eskf::{Mat15, Nominal, Transition, Vec15};
+use super::eskf::{Mat15, N, Nominal, ScalarUpdate, Transition, Vec15, column_of, times_vector};
 use super::zupt::{Sample, Tracker};
 
 /// A smoothed sample: nominal state and, when asked for, the standard deviations of
@@ -34,50 +41,110 @@ pub fn position_velocity_sd(cov: &Mat15) -> [f64; 6] {
     std::array::from_fn(|i| cov[(i, i)].max(0.0).sqrt())
 }
 
-/// What the backward pass needs from sample k+1 to step to k.
-struct Later {
-    transition: Transition,
-    prior: Mat15,
-    correction: Vec15,
-    error: Vec15,
-    cov: Option<Mat15>,
-}
-
 /// One re-run sample of a block.
 struct Record {
     transition: Option<Transition>,
-    prior: Mat15,
-    correction: Vec15,
+    /// Its scalar updates, in the block's update log.
+    updates: Range<usize>,
     x: Nominal,
     cov: Mat15,
 }
 
-/// (P⁻)⁻¹ applied to `v`, by Cholesky, or by LU when rounding has made P⁻ indefinite;
-/// `None` when P⁻ is singular.
-fn solve(
-    prior: &Mat15,
-    chol: Option<&Cholesky<f64, nalgebra::Const<15>>>,
-    v: &Vec15,
-) -> Option<Vec15> {
-    match chol {
-        Some(c) => Some(c.solve(v)),
-        None => prior.lu().solve(v),
+/// A block of samples re-run from its checkpoint: what the backward pass needs.
+#[derive(Default)]
+struct Rerun {
+    records: Vec<Record>,
+    log: Vec<ScalarUpdate>,
+}
+
+impl Rerun {
+    /// Re-runs `samples` from `checkpoint` into `self`, reusing its buffers.
+    fn fill(&mut self, checkpoint: &Tracker, samples: &[Sample]) {
+        self.records.clear();
+        self.log.clear();
+        let mut t = checkpoint.clone();
+        for s in samples {
+            let from = self.log.len();
+            let step = t.step_logged(s, Some(&mut self.log));
+            self.records.push(Record {
+                transition: step.transition,
+                updates: from..self.log.len(),
+                x: *t.state(),
+                cov: *t.covariance(),
+            });
+        }
     }
 }
 
-/// The smoothed record, and where the smoother had to fall back to the filter.
-#[derive(Debug, Clone)]
-pub struct Smoothing {
-    /// Per sample, the smoothed state.
-    pub states: Vec<Smoothed>,
-    /// Samples at which the predicted covariance could not be inverted: there the
-    /// filter's estimate is kept (no smoothing correction crosses them).
-    pub fallbacks: usize,
+/// The adjoint of the backward pass: λ, and Λ when the covariance is smoothed.
+struct Adjoint {
+    lambda: Vec15,
+    big: Option<Mat15>,
 }
 
-/// Runs `tracker` over `samples` and smooths; `covariance` also smooths P (three
-/// 15×15 products per sample more). Memory: the output, √N checkpoints and one block.
-pub fn smooth(tracker: Tracker, samples: &[Sample], covariance: bool) -> Smoothing {
+impl Adjoint {
+    /// Back through one scalar update (H = eᵢᵀ).
+    fn undo_update(&mut self, u: &ScalarUpdate) {
+        super::wide::avx2(
+            #[inline(always)]
+            || self.undo_update_kernel(u),
+        );
+    }
+
+    #[inline(always)]
+    fn undo_update_kernel(&mut self, u: &ScalarUpdate) {
+        let i = u.index;
+        self.lambda[i] -= u.innovation / u.s + u.gain.dot(&self.lambda);
+        if let Some(l) = &mut self.big {
+            // (I − eᵢkᵀ) Λ (I − keᵢᵀ) = Λ − eᵢuᵀ − ueᵢᵀ + (kᵀu) eᵢeᵢᵀ with u = Λk.
+            let v = times_vector(l, &u.gain);
+            let c = u.gain.dot(&v);
+            for j in 0..N {
+                l[(i, j)] -= v[j];
+                l[(j, i)] -= v[j];
+            }
+            l[(i, i)] += c + 1.0 / u.s;
+        }
+    }
+
+    /// Back through one interval.
+    fn undo_transition(&mut self, tr: &Transition) {
+        self.lambda = tr.transpose_times(&self.lambda);
+        if let Some(l) = &mut self.big {
+            tr.propagate_transposed_in_place(l);
+        }
+    }
+
+    /// The smoothed error at a sample with filtered covariance `cov`, and the σ of its
+    /// position and velocity when Λ is kept.
+    fn smoothed(&self, cov: &Mat15) -> (Vec15, Option<[f64; 6]>) {
+        super::wide::avx2(
+            #[inline(always)]
+            || self.smoothed_kernel(cov),
+        )
+    }
+
+    #[inline(always)]
+    fn smoothed_kernel(&self, cov: &Mat15) -> (Vec15, Option<[f64; 6]>) {
+        let error = -times_vector(cov, &self.lambda);
+        // No closure here: it would not be compiled for the kernel's lanes.
+        let mut sd = None;
+        if let Some(l) = &self.big {
+            // diag(P − PΛP) over p and v: P[:,i]ᵀ Λ P[:,i] for i < 6.
+            let mut diag = [0.0; 6];
+            for (i, d) in diag.iter_mut().enumerate() {
+                let p = column_of(cov, i);
+                *d = (cov[(i, i)] - p.dot(&times_vector(l, &p))).max(0.0).sqrt();
+            }
+            sd = Some(diag);
+        }
+        (error, sd)
+    }
+}
+
+/// Runs `tracker` over `samples` and smooths; `covariance` also smooths P (for the
+/// σ). Memory: the output, √N checkpoints and one block.
+pub fn smooth(tracker: Tracker, samples: &[Sample], covariance: bool) -> Vec<Smoothed> {
     let block = ((samples.len() as f64).sqrt().ceil() as usize).max(1);
     smooth_in_blocks(tracker, samples, covariance, block)
 }
@@ -88,96 +155,164 @@ fn smooth_in_blocks(
     samples: &[Sample],
     covariance: bool,
     block: usize,
-) -> Smoothing {
-    let n = samples.len();
-    let mut fallbacks = 0;
-    if n == 0 {
-        return Smoothing {
-            states: Vec::new(),
-            fallbacks,
+) -> Vec<Smoothed> {
+    let mut smoother = Smoother::new(tracker);
+    for chunk in samples.chunks(block) {
+        smoother.push(chunk.to_vec());
+    }
+    smoother.finish(covariance).into_vec()
+}
+
+/// A block of the record with the filter as it was at the block's first sample.
+struct Block {
+    checkpoint: Tracker,
+    samples: Vec<Sample>,
+}
+
+/// The smoother fed the record a block at a time: each block runs the filter forward
+/// as it comes (so the forward pass can overlap the reading of the next), and
+/// [`Smoother::finish`] runs the backward pass. Memory: the samples, one checkpoint
+/// per block, and while finishing two blocks' re-runs (about 2 kB a sample); blocks of
+/// about √N samples, or of a thousand when N is not known ahead, keep that small.
+pub struct Smoother {
+    tracker: Tracker,
+    blocks: Vec<Block>,
+    samples: usize,
+}
+
+impl Smoother {
+    /// A smoother whose filter starts as `tracker`.
+    pub fn new(tracker: Tracker) -> Smoother {
+        Smoother {
+            tracker,
+            blocks: Vec::new(),
+            samples: 0,
+        }
+    }
+
+    /// The next block of samples, through the filter.
+    pub fn push(&mut self, samples: Vec<Sample>) {
+        if samples.is_empty() {
+            return;
+        }
+        let checkpoint = self.tracker.clone();
+        for s in &samples {
+            self.tracker.step(s);
+        }
+        self.samples += samples.len();
+        self.blocks.push(Block {
+            checkpoint,
+            samples,
+        });
+    }
+
+    /// Samples pushed so far.
+    pub fn len(&self) -> usize {
+        self.samples
+    }
+
+    /// True before any sample.
+    pub fn is_empty(&self) -> bool {
+        self.samples == 0
+    }
+
+    /// The backward pass: the smoothed record; `covariance` also smooths P (for the σ).
+    /// Each block's samples are let go once it is re-run, so the output takes their
+    /// place instead of adding to them.
+    pub fn finish(self, covariance: bool) -> SmoothedRecord {
+        let blank = Smoothed {
+            x: *self.tracker.state(),
+            sd: None,
         };
-    }
-    let mut checkpoints = Vec::with_capacity(n.div_ceil(block));
-    let mut t = tracker;
-    for (k, s) in samples.iter().enumerate() {
-        if k % block == 0 {
-            checkpoints.push(t.clone());
-        }
-        t.step(s);
-    }
-    let blank = Smoothed {
-        x: *t.state(),
-        sd: None,
-    };
-    let mut out = vec![blank; n];
-    let mut later: Option<Later> = None;
-    let mut records: Vec<Record> = Vec::with_capacity(block);
-    for (b, checkpoint) in checkpoints.into_iter().enumerate().rev() {
-        let start = b * block;
-        let end = (start + block).min(n);
-        let mut t = checkpoint;
-        records.clear();
-        for s in &samples[start..end] {
-            let step = t.step(s);
-            records.push(Record {
-                transition: step.transition,
-                prior: step.prior,
-                correction: step.correction,
-                x: *t.state(),
-                cov: *t.covariance(),
+        let mut adjoint = Adjoint {
+            lambda: Vec15::zeros(),
+            big: covariance.then(Mat15::zeros),
+        };
+        let mut done: Vec<Vec<Smoothed>> = Vec::with_capacity(self.blocks.len());
+        let mut sweep = |run: &Rerun| {
+            let mut out = vec![blank; run.records.len()];
+            for (r, o) in run.records.iter().zip(out.iter_mut()).rev() {
+                let (error, sd) = adjoint.smoothed(&r.cov);
+                let mut x = r.x;
+                x.inject(&error);
+                *o = Smoothed { x, sd };
+                for u in run.log[r.updates.clone()].iter().rev() {
+                    adjoint.undo_update(u);
+                }
+                if let Some(tr) = &r.transition {
+                    adjoint.undo_transition(tr);
+                }
+            }
+            done.push(out);
+        };
+        let mut blocks = self.blocks;
+        // The re-runs are independent of each other: with a second core one thread
+        // re-runs the next block back while this one sweeps the last.
+        if crate::threads::second_core() && blocks.len() > 1 {
+            std::thread::scope(|scope| {
+                let (to_sweep, reruns) = sync_channel::<Rerun>(1);
+                let (spare, spares) = channel::<Rerun>();
+                let blocks = &mut blocks;
+                // Should the thread not start, its closure lets go of the blocks, and
+                // the loop below runs them all here.
+                let started = std::thread::Builder::new()
+                    .name("imukit-smooth".into())
+                    .spawn_scoped(scope, move || {
+                        while let Some(b) = blocks.pop() {
+                            let mut run = spares.try_recv().unwrap_or_default();
+                            run.fill(&b.checkpoint, &b.samples);
+                            drop(b);
+                            if to_sweep.send(run).is_err() {
+                                break;
+                            }
+                        }
+                    });
+                if started.is_ok() {
+                    for run in reruns {
+                        sweep(&run);
+                        // The worker may have finished: a spare nobody takes is dropped.
+                        let _ = spare.send(run);
+                    }
+                }
             });
         }
-        for (k, r) in records.iter().enumerate().rev() {
-            let (error, cov) = match &later {
-                None => (Vec15::zeros(), covariance.then_some(r.cov)),
-                Some(l) => back_step(r, l, covariance).unwrap_or_else(|| {
-                    fallbacks += 1;
-                    (Vec15::zeros(), covariance.then_some(r.cov))
-                }),
-            };
-            let mut x = r.x;
-            x.inject(&error);
-            out[start + k] = Smoothed {
-                x,
-                sd: cov.as_ref().map(position_velocity_sd),
-            };
-            later = r.transition.map(|transition| Later {
-                transition,
-                prior: r.prior,
-                correction: r.correction,
-                error,
-                cov,
-            });
+        let mut run = Rerun::default();
+        while let Some(b) = blocks.pop() {
+            run.fill(&b.checkpoint, &b.samples);
+            drop(b);
+            sweep(&run);
         }
-    }
-    Smoothing {
-        states: out,
-        fallbacks,
+        done.reverse();
+        SmoothedRecord { blocks: done }
     }
 }
 
-/// The smoothed error (and covariance) at sample k from sample k+1's; `None` when the
-/// predicted covariance cannot be inverted.
-fn back_step(r: &Record, l: &Later, covariance: bool) -> Option<(Vec15, Option<Mat15>)> {
-    let chol = Cholesky::new(l.prior);
-    let y = solve(&l.prior, chol.as_ref(), &(l.error + l.correction))?;
-    let error = r.cov * l.transition.transpose_times(&y);
-    let cov = match (covariance, l.cov) {
-        (true, Some(next)) => {
-            // Aᵀ = (P⁻)⁻¹ Φ P⁺, column by column.
-            let phi_p = l.transition.times(&r.cov);
-            let mut at = Mat15::zeros();
-            for c in 0..15 {
-                let col = solve(&l.prior, chol.as_ref(), &phi_p.column(c).into_owned())?;
-                at.set_column(c, &col);
-            }
-            let a = at.transpose();
-            let p = r.cov + a * (next - l.prior) * at;
-            Some((p + p.transpose()) * 0.5)
-        }
-        _ => None,
-    };
-    Some((error, cov))
+/// The smoothed record, as the blocks it was smoothed in.
+#[derive(Debug, Clone, Default)]
+pub struct SmoothedRecord {
+    blocks: Vec<Vec<Smoothed>>,
+}
+
+impl SmoothedRecord {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.blocks.iter().map(Vec::len).sum()
+    }
+
+    /// True without samples.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The samples in order.
+    pub fn iter(&self) -> impl Iterator<Item = &Smoothed> {
+        self.blocks.iter().flatten()
+    }
+
+    /// The samples as one vector.
+    pub fn into_vec(self) -> Vec<Smoothed> {
+        self.blocks.concat()
+    }
 }
 
 #[cfg(test)]
@@ -228,40 +363,58 @@ mod tests {
             .collect()
     }
 
-    /// The textbook smoother with every P⁺, P⁻ and Φ stored, on dense matrices.
-    fn stored(tracker: Tracker, samples: &[Sample]) -> Vec<Nominal> {
+    /// The textbook RTS smoother with every P⁺, P⁻ and Φ stored, on dense matrices,
+    /// inverting P⁻: the smoothed states and covariances.
+    fn stored(tracker: Tracker, samples: &[Sample]) -> Vec<(Nominal, Mat15)> {
         let mut t = tracker;
         let mut recs = Vec::new();
         for s in samples {
-            let step = t.step(s);
-            recs.push((step, *t.state(), *t.covariance()));
+            let mut log = Vec::new();
+            let step = t.step_logged(s, Some(&mut log));
+            // P⁻ from P⁺ by undoing the rank-one downdates of the updates.
+            let mut prior = *t.covariance();
+            for u in &log {
+                prior += u.gain * u.gain.transpose() * u.s;
+            }
+            recs.push((step, prior, *t.state(), *t.covariance()));
         }
-        let mut out = vec![recs.last().unwrap().1; samples.len()];
+        let last = recs.last().unwrap();
+        let mut out = vec![(last.2, last.3); samples.len()];
         let mut error = Vec15::zeros();
+        let mut cov = last.3;
         for k in (0..samples.len() - 1).rev() {
-            let (next, _, _) = &recs[k + 1];
+            let (next, prior, _, _) = &recs[k + 1];
             let phi = next.transition.unwrap().matrix();
-            let a = recs[k].2 * phi.transpose() * next.prior.try_inverse().unwrap();
+            let a = recs[k].3 * phi.transpose() * prior.try_inverse().unwrap();
             error = a * (error + next.correction);
-            let mut x = recs[k].1;
+            cov = recs[k].3 + a * (cov - prior) * a.transpose();
+            let mut x = recs[k].2;
             x.inject(&error);
-            out[k] = x;
+            out[k] = (x, cov);
         }
         out
     }
 
     #[test]
-    fn checkpointing_gives_the_stored_smoother_to_rounding() {
+    fn the_adjoint_form_gives_the_textbook_smoother_to_rounding() {
         let s = samples(500);
         let full = stored(tracker(), &s);
-        let ours = smooth(tracker(), &s, false).states;
+        let ours = smooth(tracker(), &s, true);
         for (a, b) in full.iter().zip(&ours) {
-            assert!((a.nav.p - b.x.nav.p).norm() < 1e-9);
-            assert!((a.nav.v - b.x.nav.v).norm() < 1e-9);
+            assert!((a.0.nav.p - b.x.nav.p).norm() < 1e-9);
+            assert!((a.0.nav.v - b.x.nav.v).norm() < 1e-9);
+            let sd = position_velocity_sd(&a.1);
+            for (x, y) in sd.iter().zip(&b.sd.unwrap()) {
+                assert!((x - y).abs() <= 1e-6 * x + 1e-9, "σ {x} against {y}");
+            }
         }
-        // Bit for bit what one block (no re-run from a checkpoint) gives.
-        let whole = smooth_in_blocks(tracker(), &s, true, s.len()).states;
-        let blocks = smooth_in_blocks(tracker(), &s, true, 23).states;
+    }
+
+    #[test]
+    fn checkpointing_gives_the_one_block_smoother_bit_for_bit() {
+        let s = samples(500);
+        let whole = smooth_in_blocks(tracker(), &s, true, s.len());
+        let blocks = smooth_in_blocks(tracker(), &s, true, 23);
         for (a, b) in whole.iter().zip(&blocks) {
             assert_eq!(a.x, b.x);
             assert_eq!(a.sd, b.sd);
@@ -277,7 +430,7 @@ mod tests {
             t.step(x);
             filtered.push(*t.covariance());
         }
-        let ours = smooth(tracker(), &s, true).states;
+        let ours = smooth(tracker(), &s, true);
         let last = ours.last().unwrap();
         assert_eq!(last.x, *t.state());
         assert_eq!(last.sd.unwrap(), position_velocity_sd(t.covariance()));

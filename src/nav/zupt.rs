@@ -6,7 +6,7 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
-use super::eskf::{Filter, Mat15, Nominal, Transition, Vec15, idx};
+use super::eskf::{Filter, Mat15, Nominal, ScalarUpdate, Transition, Vec15, idx};
 
 /// One input sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,8 +50,6 @@ pub struct Aiding {
 pub struct Step {
     /// The interval's transition (none for the first sample).
     pub transition: Option<Transition>,
-    /// The covariance after prediction, before any update (P⁻).
-    pub prior: Mat15,
     /// The correction the updates injected (zero without update).
     pub correction: Vec15,
 }
@@ -91,8 +89,12 @@ impl Tracker {
 
     /// Takes one sample: predicts, then applies the rest's pseudo-measurements.
     pub fn step(&mut self, s: &Sample) -> Step {
+        self.step_logged(s, None)
+    }
+
+    /// [`Tracker::step`], appending the scalar updates it applied to `log` when given.
+    pub fn step_logged(&mut self, s: &Sample, log: Option<&mut Vec<ScalarUpdate>>) -> Step {
         let transition = self.filter.predict(s.t, s.f, s.w);
-        let prior = self.filter.cov;
         // Up to 10 rows: zero velocity, zero rate, height, attitude; no allocation per sample.
         let mut rows = [(0usize, 0.0f64, 0.0f64); 10];
         let mut n = 0;
@@ -128,14 +130,13 @@ impl Tracker {
             self.floor = self.filter.x.nav.p.z;
         }
         let correction = if n > 0 {
-            self.filter.observe(&rows[..n])
+            self.filter.observe(&rows[..n], log)
         } else {
             Vec15::zeros()
         };
         self.resting = s.still;
         Step {
             transition,
-            prior,
             correction,
         }
     }

@@ -68,7 +68,17 @@ impl Layout {
         record: &ByteRecord,
         values: &[f64],
     ) -> Result<()> {
-        for (i, field) in record.iter().enumerate() {
+        self.write_fields(w, record.iter(), values)
+    }
+
+    /// [`Layout::write`] from the input row's fields, however they are kept.
+    pub fn write_fields<'f, W: Write>(
+        &self,
+        w: &mut TableWriter<W>,
+        fields: impl Iterator<Item = &'f [u8]>,
+        values: &[f64],
+    ) -> Result<()> {
+        for (i, field) in fields.enumerate() {
             match self.replace.get(i).copied().flatten() {
                 Some(k) => self.value(w, k, values[k]),
                 None => w.text(field),

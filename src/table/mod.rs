@@ -12,6 +12,7 @@ pub mod imu;
 pub mod layout;
 pub mod number;
 mod reader;
+pub mod records;
 pub mod summary;
 mod whitespace;
 mod writer;

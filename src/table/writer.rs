@@ -29,6 +29,16 @@ enum Cell {
     Raw(u32, u32),
 }
 
+/// The bytes that make a text field need quotes: separator, quote, line breaks.
+static NEEDS_QUOTES: [bool; 256] = {
+    let mut t = [false; 256];
+    t[b',' as usize] = true;
+    t[b'"' as usize] = true;
+    t[b'\n' as usize] = true;
+    t[b'\r' as usize] = true;
+    t
+};
+
 /// Rows on their way to the formatting thread, and their text on the way back.
 #[derive(Default)]
 struct Block {
@@ -81,9 +91,7 @@ impl Pipeline {
     /// A formatting thread, or `None` on a single core, when `IMUKIT_THREADS=1` asks
     /// for one thread, or when the thread cannot be started.
     fn start(precision: Option<usize>) -> Option<Pipeline> {
-        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let one = std::env::var("IMUKIT_THREADS").is_ok_and(|v| v.trim() == "1");
-        if cores < 2 || one {
+        if !crate::threads::second_core() {
             return None;
         }
         let (to_format, inbox) = sync_channel::<Block>(IN_FLIGHT);
@@ -260,9 +268,18 @@ impl<W: Write> TableWriter<W> {
     /// Appends a text field, quoted if it holds a comma, quote or line break.
     pub fn text(&mut self, v: &[u8]) {
         self.sep();
+        let plain = !v.iter().any(|&b| NEEDS_QUOTES[usize::from(b)]);
+        if plain && let Some(p) = &mut self.pipeline {
+            // Straight to the block: no staging in `line`.
+            let b = &mut p.filling;
+            let at = b.raw.len() as u32;
+            b.raw.extend_from_slice(v);
+            b.cells.push(Cell::Raw(at, v.len() as u32));
+            return;
+        }
         let line = &mut self.line;
         let start = line.len();
-        if v.iter().any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r')) {
+        if !plain {
             line.push(b'"');
             for &b in v {
                 if b == b'"' {

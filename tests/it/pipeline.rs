@@ -1,5 +1,6 @@
-//! The pipelined table writer: the same bytes as formatting on one thread, for the
-//! tools that write most, on inputs many blocks long.
+//! The second thread (the pipelined table writer, imu-integrate's filter and smoother
+//! threads): the same bytes as on one thread, for the tools that write most, on inputs
+//! many blocks long.
 
 use std::process::Command;
 
@@ -51,8 +52,22 @@ fn every_writer_thread_count_writes_the_same_bytes() {
         ),
         (env!("CARGO_BIN_EXE_imu-attitude"), &["--bias"]),
         (env!("CARGO_BIN_EXE_imu-integrate"), &[]),
+        (
+            env!("CARGO_BIN_EXE_imu-integrate"),
+            &["--zupt", "--smooth", "--sd"],
+        ),
     ];
-    for (bin, args) in cases {
+    // With a still column, imu-integrate's filter runs forward while the rest is read.
+    let labelled = run(env!("CARGO_BIN_EXE_imu-detect"), &[], Some(data));
+    let labelled_cases: &[(&str, &[&str])] = &[(
+        env!("CARGO_BIN_EXE_imu-integrate"),
+        &["--zupt", "--smooth", "--sd", "--zaru"],
+    )];
+    let inputs = cases
+        .iter()
+        .map(|c| (c, data))
+        .chain(labelled_cases.iter().map(|c| (c, &labelled[..])));
+    for ((bin, args), data) in inputs {
         let piped = with_threads(bin, args, data, false);
         let direct = with_threads(bin, args, data, true);
         assert!(

@@ -2,6 +2,7 @@
 //! zero-velocity updates and smoothed.
 
 use std::io::{BufRead, BufReader, Read, Write};
+use std::sync::mpsc::sync_channel;
 
 use clap::Parser;
 use nalgebra::UnitQuaternion;
@@ -10,15 +11,16 @@ use super::{IoArgs, NoiseArgs};
 use crate::detect::labeller::{self, Threshold, WindowLength};
 use crate::detect::stats::Detector;
 use crate::error::{Error, Result};
-use crate::nav::finder::{self, Found};
+use crate::nav::finder::{Found, RestFinder};
 use crate::nav::navigator::{self, Aided, Navigator};
 use crate::nav::rest::Rest;
-use crate::nav::smooth::smooth;
+use crate::nav::smooth::{SmoothedRecord, Smoother};
 use crate::nav::strapdown::{Method, State};
-use crate::nav::zupt::Sample;
+use crate::nav::zupt::{Sample, Tracker};
 use crate::schema;
 use crate::sensor::Sample as Reading;
 use crate::table::header;
+use crate::table::records::Records;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 mod columns;
@@ -68,9 +70,10 @@ Examples:
 /// the initial rest's scatter; bias random walks from `--accel-bias-rw/--gyro-bias-rw`.
 /// `--zaru` adds zero angular rate at rest (the gyro bias along gravity becomes
 /// observable); `--level` holds the height of each rest to the previous rest's (a flat
-/// floor). `--smooth`: Rauch–Tung–Striebel over the whole record (held in memory,
-/// covariance checkpointed every √N samples); the last smoothed state is the filtered
-/// one. `--sd`: standard deviations of position and velocity from the covariance.
+/// floor). `--smooth`: Rauch–Tung–Striebel over the whole record (held in memory; in
+/// Bierman's modified Bryson–Frazier form, with the filter checkpointed every 1024
+/// samples and re-run backwards); the last smoothed state is the filtered one. `--sd`:
+/// standard deviations of position and velocity from the covariance.
 ///
 /// `--attitude columns`: the attitude is the input's qw..qz (imu-attitude's, or any
 /// filter's) instead of the gyro's: the strapdown rotates the specific force by it;
@@ -247,11 +250,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         header::peek_names(buf).map(|h| h.iter().any(|c| c == schema::STILL))
     };
     if plan.smooth || (plan.nav.aided.is_some() && labelled != Some(true)) {
-        let mut data = Vec::new();
-        input
-            .read_to_end(&mut data)
-            .map_err(|e| Error::io("reading input", e))?;
-        return whole(&plan, &data, output);
+        return whole(
+            &plan,
+            TableReader::new(input, &ReadOptions::default())?,
+            output,
+        );
     }
     stream(
         &plan,
@@ -322,77 +325,157 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
     w.header(out.header())?;
     for (record, s) in &held {
         let (state, sd) = nav.step(s);
-        out.write(&mut w, record, None, &state, sd)?;
+        out.write(&mut w, record.iter(), None, &state, sd)?;
     }
     while r.read()? {
         let (state, sd) = nav.step(&cols.read(&r)?);
-        out.write(&mut w, r.record(), None, &state, sd)?;
+        out.write(&mut w, r.record().iter(), None, &state, sd)?;
     }
     w.flush()
 }
 
 /// Labels (when the input has no `still` column), filters and smooths the whole
 /// record, then writes it.
-fn whole(plan: &Plan, data: &[u8], output: &mut dyn Write) -> Result<()> {
-    let mut r = TableReader::new(data, &ReadOptions::default())?;
+fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> {
+    // The input rows are kept to be written beside the states once all are known.
+    let mut records = Records::new();
     let cols = Columns::locate(&r, plan.attitude)?;
     say_attitude_sd(plan, &cols);
-    let mut samples: Vec<Sample> = Vec::new();
+    // The samples up to where the initial rest is decided.
+    let mut finder = RestFinder::new(super::rest::config(plan.init_rest, plan.nav.g));
+    let mut head: Vec<Sample> = Vec::new();
     while r.read()? {
-        samples.push(cols.read(&r)?);
+        let s = cols.read(&r)?;
+        records.push(r.record());
+        head.push(s);
+        if finder.push(reading(&s)) {
+            break;
+        }
     }
-    let readings: Vec<Reading> = samples.iter().map(reading).collect();
-    let found = finder::find(&readings, super::rest::config(plan.init_rest, plan.nav.g));
+    let found = finder.finish();
     let rest = *found_rest(&found)?;
     super::rest::report(NAME, &found);
     let label = cols.still.is_none() && plan.nav.aided.is_some();
-    let mut labels = Vec::new();
-    if label {
-        labels = auto_labels(plan, &rest, &readings)?;
-        for (s, (still, _)) in samples.iter_mut().zip(&labels) {
-            s.still = *still;
-        }
-    }
     let q0 = initial_attitude(plan, &rest)?;
-    let out: Vec<(State, Option<[f64; 6]>)> = match (&plan.nav.aided, plan.smooth) {
-        (Some(aided), true) => {
-            let smoothed = smooth(
-                navigator::tracker(aided, plan.nav.g, &rest, q0),
-                &samples,
-                plan.sd,
-            );
-            if smoothed.fallbacks > 0 {
-                super::warn(
-                    NAME,
-                    &format!(
-                        "the smoother could not invert the predicted covariance at {} samples: \
-                         the filter's estimate is kept there",
-                        smoothed.fallbacks
-                    ),
-                );
+    let mut labels = Vec::new();
+    let out: Vec<(State, Option<[f64; 6]>)>;
+    let smoothed: SmoothedRecord;
+    let states: &mut dyn Iterator<Item = (&State, Option<[f64; 6]>)> =
+        match (&plan.nav.aided, plan.smooth) {
+            (Some(aided), true) if !label => {
+                // Labelled: the filter runs forward while the rest is read.
+                let tracker = navigator::tracker(aided, plan.nav.g, &rest, q0);
+                let smoother = forward_while_reading(tracker, head, &mut r, &cols, &mut records)?;
+                smoothed = smoother.finish(plan.sd);
+                &mut smoothed.iter().map(|s| (&s.x.nav, s.sd))
             }
-            smoothed
-                .states
-                .into_iter()
-                .map(|s| (s.x.nav, s.sd))
-                .collect()
-        }
-        _ => {
-            let mut nav = Navigator::new(&plan.nav, &rest, q0);
-            samples.iter().map(|s| nav.step(s)).collect()
-        }
-    };
-    let mut r = TableReader::new(data, &ReadOptions::default())?;
+            _ => {
+                let mut samples = head;
+                while r.read()? {
+                    samples.push(cols.read(&r)?);
+                    records.push(r.record());
+                }
+                if label {
+                    let readings: Vec<Reading> = samples.iter().map(reading).collect();
+                    labels = auto_labels(plan, &rest, &readings)?;
+                    for (s, (still, _)) in samples.iter_mut().zip(&labels) {
+                        s.still = *still;
+                    }
+                }
+                match (&plan.nav.aided, plan.smooth) {
+                    (Some(aided), true) => {
+                        let tracker = navigator::tracker(aided, plan.nav.g, &rest, q0);
+                        let mut smoother = Smoother::new(tracker);
+                        for block in samples.chunks(FORWARD_BLOCK) {
+                            smoother.push(block.to_vec());
+                        }
+                        drop(samples);
+                        smoothed = smoother.finish(plan.sd);
+                        &mut smoothed.iter().map(|s| (&s.x.nav, s.sd))
+                    }
+                    _ => {
+                        let mut nav = Navigator::new(&plan.nav, &rest, q0);
+                        out = samples.iter().map(|s| nav.step(s)).collect();
+                        &mut out.iter().map(|(s, sd)| (s, *sd))
+                    }
+                }
+            }
+        };
     let mut writer = Output::new(plan, r.headers(), label);
     let mut w = TableWriter::new(output, plan.precision);
     w.header(writer.header())?;
-    for (k, s) in out.iter().enumerate() {
-        if !r.read()? {
-            break;
-        }
-        writer.write(&mut w, r.record(), labels.get(k).copied(), &s.0, s.1)?;
+    for (k, (state, sd)) in states.enumerate() {
+        writer.write(&mut w, records.fields(k), labels.get(k).copied(), state, sd)?;
     }
     w.flush()
+}
+
+/// Samples per block handed to the forward pass while the rest of the record is read.
+const FORWARD_BLOCK: usize = 1024;
+
+/// Reads the rest of `r` after `head`, the filter running forward over the samples on
+/// a second thread as they come (on one thread when there is no second core).
+fn forward_while_reading(
+    tracker: Tracker,
+    head: Vec<Sample>,
+    r: &mut TableReader,
+    cols: &Columns,
+    records: &mut Records,
+) -> Result<Smoother> {
+    let mut smoother = Smoother::new(tracker);
+    if !crate::threads::second_core() {
+        smoother.push(head);
+        let mut block = Vec::with_capacity(FORWARD_BLOCK);
+        while r.read()? {
+            block.push(cols.read(r)?);
+            records.push(r.record());
+            if block.len() == FORWARD_BLOCK {
+                smoother.push(std::mem::replace(
+                    &mut block,
+                    Vec::with_capacity(FORWARD_BLOCK),
+                ));
+            }
+        }
+        smoother.push(block);
+        return Ok(smoother);
+    }
+    std::thread::scope(|scope| {
+        let (to_filter, blocks) = sync_channel::<Vec<Sample>>(8);
+        let worker = std::thread::Builder::new()
+            .name("imukit-filter".into())
+            .spawn_scoped(scope, move || {
+                for block in blocks {
+                    smoother.push(block);
+                }
+                smoother
+            })
+            .map_err(|e| Error::io("starting the filter's thread", e))?;
+        let read = || -> Result<()> {
+            // A send fails only when the worker has stopped: its join says why.
+            if to_filter.send(head).is_err() {
+                return Ok(());
+            }
+            let mut block = Vec::with_capacity(FORWARD_BLOCK);
+            while r.read()? {
+                block.push(cols.read(r)?);
+                records.push(r.record());
+                if block.len() == FORWARD_BLOCK {
+                    let full = std::mem::replace(&mut block, Vec::with_capacity(FORWARD_BLOCK));
+                    if to_filter.send(full).is_err() {
+                        return Ok(());
+                    }
+                }
+            }
+            let _ = to_filter.send(block);
+            Ok(())
+        };
+        let read = read();
+        drop(to_filter);
+        let smoother = worker
+            .join()
+            .map_err(|_| Error::input("the filter's thread failed"))?;
+        read.map(|()| smoother)
+    })
 }
 
 fn check(args: &Args) -> Result<()> {

@@ -2,8 +2,6 @@
 
 use std::io::Write;
 
-use csv::ByteRecord;
-
 use super::Plan;
 use crate::error::Result;
 use crate::nav::strapdown::State;
@@ -51,10 +49,11 @@ impl Output {
         self.layout.header()
     }
 
-    pub(super) fn write<W: Write>(
+    /// One output row: the input row's `fields`, the labels and the state.
+    pub(super) fn write<'f, W: Write>(
         &mut self,
         w: &mut TableWriter<W>,
-        record: &ByteRecord,
+        fields: impl Iterator<Item = &'f [u8]>,
         label: Option<(bool, f64)>,
         s: &State,
         sd: Option<[f64; 6]>,
@@ -79,6 +78,6 @@ impl Output {
             let (roll, pitch, yaw) = s.q.euler_angles();
             v[k..k + 3].copy_from_slice(&[roll.to_degrees(), pitch.to_degrees(), yaw.to_degrees()]);
         }
-        self.layout.write(w, record, &self.values)
+        self.layout.write_fields(w, fields, &self.values)
     }
 }

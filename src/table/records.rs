@@ -1,0 +1,133 @@
+//! A table's records kept in memory compactly, for tools that must read a whole record
+//! before they write it (imu-integrate's smoother): every field's bytes back to back
+//! and where each field ends, about the size of the CSV text itself, instead of the
+//! text kept and parsed twice or a `ByteRecord` (three allocations) per row.
+
+use csv::ByteRecord;
+
+/// Records in one chunk of a [`Records`].
+const CHUNK: usize = 4096;
+
+/// Records appended one at a time and read back by index or in order. They are kept
+/// in chunks of a few thousand, so that growing never copies what is stored (a
+/// doubling vector would copy, and for a moment hold, the whole table twice).
+#[derive(Debug, Clone, Default)]
+pub struct Records {
+    chunks: Vec<Chunk>,
+}
+
+#[derive(Debug, Clone, Default)]
+struct Chunk {
+    bytes: Vec<u8>,
+    /// Per field, its end relative to its record's first byte.
+    ends: Vec<u32>,
+    /// Per record, its first byte and its first entry in `ends`; one more at the end.
+    starts: Vec<(usize, usize)>,
+}
+
+impl Chunk {
+    /// An empty chunk sized like `like` (the previous one), so it does not regrow.
+    fn sized_like(like: Option<&Chunk>) -> Chunk {
+        let (bytes, ends) = like.map_or((0, 0), |c| (c.bytes.len(), c.ends.len()));
+        let mut starts = Vec::with_capacity(CHUNK + 1);
+        starts.push((0, 0));
+        Chunk {
+            bytes: Vec::with_capacity(bytes + bytes / 8),
+            ends: Vec::with_capacity(ends + ends / 8),
+            starts,
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.starts.len() - 1
+    }
+}
+
+impl Records {
+    /// No records.
+    pub fn new() -> Records {
+        Records::default()
+    }
+
+    /// Appends a copy of `record`.
+    ///
+    /// Panics if one record's fields hold 4 GiB or more.
+    pub fn push(&mut self, record: &ByteRecord) {
+        if self.chunks.last().is_none_or(|c| c.len() == CHUNK) {
+            let next = Chunk::sized_like(self.chunks.last());
+            self.chunks.push(next);
+        }
+        let Some(c) = self.chunks.last_mut() else {
+            unreachable!("a chunk was just made")
+        };
+        // A ByteRecord keeps its fields back to back: one copy, then the ends.
+        c.bytes.extend_from_slice(record.as_slice());
+        let mut end = 0usize;
+        for field in record {
+            end += field.len();
+            c.ends
+                .push(u32::try_from(end).expect("a record under 4 GiB"));
+        }
+        c.starts.push((c.bytes.len(), c.ends.len()));
+    }
+
+    /// Number of records.
+    pub fn len(&self) -> usize {
+        self.chunks.iter().map(Chunk::len).sum()
+    }
+
+    /// True without records.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The fields of record `i` (0-based), in order.
+    pub fn fields(&self, i: usize) -> impl Iterator<Item = &[u8]> {
+        let c = &self.chunks[i / CHUNK];
+        let i = i % CHUNK;
+        let (start, first) = c.starts[i];
+        let (_, last) = c.starts[i + 1];
+        let row = &c.bytes[start..];
+        let mut from = 0;
+        c.ends[first..last].iter().map(move |&end| {
+            let field = &row[from..end as usize];
+            from = end as usize;
+            field
+        })
+    }
+
+    /// Record `i` into `record`, reusing its buffers.
+    pub fn get(&self, i: usize, record: &mut ByteRecord) {
+        record.clear();
+        for field in self.fields(i) {
+            record.push_field(field);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn records_come_back_as_they_went_in() {
+        let rows = [
+            vec!["0.0", "1.5", ""],
+            vec!["a,b", "\"q\"", "x"],
+            vec![],
+            vec!["last"],
+        ];
+        // Enough to fill more than two chunks.
+        let many = (0..2 * CHUNK + 7).map(|i| &rows[i % rows.len()]);
+        let mut store = Records::new();
+        for row in many.clone() {
+            store.push(&ByteRecord::from(row.clone()));
+        }
+        assert_eq!(store.len(), 2 * CHUNK + 7);
+        let mut back = ByteRecord::new();
+        for (i, row) in many.enumerate() {
+            store.get(i, &mut back);
+            assert_eq!(back, ByteRecord::from(row.clone()), "record {i}");
+        }
+    }
+}
