@@ -21,7 +21,7 @@
 //! are the ones full storage gives, bit for bit.
 
 use std::ops::Range;
-use std::sync::mpsc::{channel, sync_channel};
+use std::sync::mpsc::{Receiver, Sender, channel};
 
 use super::eskf::{Mat15, N, Nominal, ScalarUpdate, Transition, Vec15, column_of, times_vector};
 use super::zupt::{Sample, Tracker};
@@ -219,72 +219,104 @@ impl Smoother {
     /// The backward pass: the smoothed record; `covariance` also smooths P (for the σ).
     /// Each block's samples are let go once it is re-run, so the output takes their
     /// place instead of adding to them.
+    ///
+    /// With a second core the blocks alternate between two threads: each re-runs its
+    /// next block while the other sweeps, then sweeps it itself (its records still in
+    /// its cache) once the adjoint comes back from the block after it.
     pub fn finish(self, covariance: bool) -> SmoothedRecord {
         let blank = Smoothed {
             x: *self.tracker.state(),
             sd: None,
         };
-        let mut adjoint = Adjoint {
+        let adjoint = Adjoint {
             lambda: Vec15::zeros(),
             big: covariance.then(Mat15::zeros),
         };
-        let mut done: Vec<Vec<Smoothed>> = Vec::with_capacity(self.blocks.len());
-        let mut sweep = |run: &Rerun| {
-            let mut out = vec![blank; run.records.len()];
-            for (r, o) in run.records.iter().zip(out.iter_mut()).rev() {
-                let (error, sd) = adjoint.smoothed(&r.cov);
-                let mut x = r.x;
-                x.inject(&error);
-                *o = Smoothed { x, sd };
-                for u in run.log[r.updates.clone()].iter().rev() {
-                    adjoint.undo_update(u);
-                }
-                if let Some(tr) = &r.transition {
-                    adjoint.undo_transition(tr);
-                }
-            }
-            done.push(out);
-        };
-        let mut blocks = self.blocks;
-        // The re-runs are independent of each other: with a second core one thread
-        // re-runs the next block back while this one sweeps the last.
-        if crate::threads::second_core() && blocks.len() > 1 {
-            std::thread::scope(|scope| {
-                let (to_sweep, reruns) = sync_channel::<Rerun>(1);
-                let (spare, spares) = channel::<Rerun>();
-                let blocks = &mut blocks;
-                // Should the thread not start, its closure lets go of the blocks, and
-                // the loop below runs them all here.
+        let n = self.blocks.len();
+        let mut lanes: [Vec<(usize, Block)>; 2] = [Vec::new(), Vec::new()];
+        // Lane 0 takes the last block and every second one before it.
+        for (i, b) in self.blocks.into_iter().enumerate() {
+            lanes[(n - 1 - i) % 2].push((i, b));
+        }
+        let [mut first, mut second] = lanes;
+        let (to_first, first_inbox) = channel::<Adjoint>();
+        let (to_second, second_inbox) = channel::<Adjoint>();
+        // Sending on a channel whose receiver is here cannot fail.
+        let _ = to_first.send(adjoint);
+        let mut results = Vec::with_capacity(n);
+        let threaded = crate::threads::second_core()
+            && !second.is_empty()
+            && std::thread::scope(|scope| {
+                let second = &mut second;
+                let back = to_first.clone();
+                // Should the thread not start, its closure lets go of its blocks and
+                // channel ends, and everything runs on this thread below.
                 let started = std::thread::Builder::new()
                     .name("imukit-smooth".into())
-                    .spawn_scoped(scope, move || {
-                        while let Some(b) = blocks.pop() {
-                            let mut run = spares.try_recv().unwrap_or_default();
-                            run.fill(&b.checkpoint, &b.samples);
-                            drop(b);
-                            if to_sweep.send(run).is_err() {
-                                break;
-                            }
-                        }
-                    });
-                if started.is_ok() {
-                    for run in reruns {
-                        sweep(&run);
-                        // The worker may have finished: a spare nobody takes is dropped.
-                        let _ = spare.send(run);
-                    }
-                }
+                    .spawn_scoped(scope, move || lane(second, &second_inbox, &back, &blank));
+                let Ok(worker) = started else { return false };
+                results = lane(&mut first, &first_inbox, &to_second, &blank);
+                // A panic there is a bug: pass it on.
+                results.extend(
+                    worker
+                        .join()
+                        .unwrap_or_else(|p| std::panic::resume_unwind(p)),
+                );
+                true
             });
+        if !threaded {
+            // One lane, handing the adjoint to itself.
+            let mut all: Vec<(usize, Block)> = first.into_iter().chain(second).collect();
+            all.sort_by_key(|(i, _)| *i);
+            results = lane(&mut all, &first_inbox, &to_first, &blank);
         }
-        let mut run = Rerun::default();
-        while let Some(b) = blocks.pop() {
-            run.fill(&b.checkpoint, &b.samples);
-            drop(b);
-            sweep(&run);
+        results.sort_by_key(|(i, _)| *i);
+        SmoothedRecord {
+            blocks: results.into_iter().map(|(_, out)| out).collect(),
         }
-        done.reverse();
-        SmoothedRecord { blocks: done }
     }
+}
+
+/// One thread's share of the backward pass: its blocks (in record order; taken from
+/// the end), each re-run and then swept with the adjoint received from `inbox`, which
+/// goes on to `outbox`. Returns each block's index and smoothed samples.
+fn lane(
+    blocks: &mut Vec<(usize, Block)>,
+    inbox: &Receiver<Adjoint>,
+    outbox: &Sender<Adjoint>,
+    blank: &Smoothed,
+) -> Vec<(usize, Vec<Smoothed>)> {
+    let mut run = Rerun::default();
+    let mut done = Vec::new();
+    while let Some((i, b)) = blocks.pop() {
+        run.fill(&b.checkpoint, &b.samples);
+        drop(b);
+        // The sender keeps its end until it has passed the adjoint on.
+        let Ok(mut adjoint) = inbox.recv() else { break };
+        done.push((i, sweep(&run, &mut adjoint, blank)));
+        // The other lane may be done: then nobody needs the adjoint.
+        let _ = outbox.send(adjoint);
+    }
+    done
+}
+
+/// Smooths one re-run block backwards from `adjoint` (the state after the block),
+/// leaving in it the state before the block.
+fn sweep(run: &Rerun, adjoint: &mut Adjoint, blank: &Smoothed) -> Vec<Smoothed> {
+    let mut out = vec![*blank; run.records.len()];
+    for (r, o) in run.records.iter().zip(out.iter_mut()).rev() {
+        let (error, sd) = adjoint.smoothed(&r.cov);
+        let mut x = r.x;
+        x.inject(&error);
+        *o = Smoothed { x, sd };
+        for u in run.log[r.updates.clone()].iter().rev() {
+            adjoint.undo_update(u);
+        }
+        if let Some(tr) = &r.transition {
+            adjoint.undo_transition(tr);
+        }
+    }
+    out
 }
 
 /// The smoothed record, as the blocks it was smoothed in.
