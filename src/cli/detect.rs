@@ -5,6 +5,8 @@ use std::path::{Path, PathBuf};
 
 use clap::{Parser, ValueEnum};
 use csv::ByteRecord;
+
+use crate::table::records::RecordPool;
 use nalgebra::Vector3;
 
 use super::rest::Head;
@@ -263,7 +265,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         sink.drain(&mut labeller)?;
     }
     while let Some(s) = read_sample(&mut r, &cols)? {
-        labeller.push(s, r.record().clone());
+        labeller.push(s, sink.pool.copy_of(r.record()));
         sink.drain(&mut labeller)?;
     }
     labeller.finish();
@@ -280,6 +282,8 @@ struct Sink<W: Write> {
     json: bool,
     g: f64,
     options: events::Options,
+    /// Rows written come back here for the reader to fill: no allocation per row.
+    pool: RecordPool,
 }
 
 const EVENT_COLUMNS: [&str; 18] = [
@@ -327,12 +331,14 @@ impl<W: Write> Sink<W> {
                 },
                 ..Default::default()
             },
+            pool: RecordPool::new(),
         })
     }
 
     fn drain(&mut self, labeller: &mut Labeller<ByteRecord>) -> Result<()> {
         while let Some(l) = labeller.pop() {
             self.emit(&l)?;
+            self.pool.give_back(l.payload);
         }
         Ok(())
     }

@@ -18,6 +18,7 @@ use crate::est::crlb::{CrlbReport, SigmaSource, column_bound};
 use crate::est::filtering::{KalmanEstimator, RtsEstimator, Setup};
 use crate::est::kalman::SignalModel;
 use crate::schema;
+use crate::table::records::RecordPool;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-est";
@@ -309,7 +310,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         s
     };
     // Records written go back to the pool the reader fills: no allocation per row.
-    let pool = std::cell::RefCell::new(Vec::<ByteRecord>::new());
+    let pool = std::cell::RefCell::new(RecordPool::new());
     let mut write = |record: ByteRecord, est: &[f64], sd: &[f64]| -> Result<()> {
         for (i, s) in slots.iter().enumerate() {
             match s {
@@ -322,7 +323,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                 w.f64(*v);
             }
         }
-        pool.borrow_mut().push(record);
+        pool.borrow_mut().give_back(record);
         w.end_row()
     };
     let sigmas: Vec<Option<f64>> = targets.iter().map(|t| t.sigma).collect();
@@ -363,16 +364,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     };
     let mut warned = false;
     while let Some(t) = rows.next(&mut r)? {
-        let record = match pool.borrow_mut().pop() {
-            Some(mut record) => {
-                record.clear();
-                for field in r.record() {
-                    record.push_field(field);
-                }
-                record
-            }
-            None => r.record().clone(),
-        };
+        let record = pool.borrow_mut().copy_of(r.record());
         est.push(t, &rows.values, record);
         warn_unfitted(est.as_ref(), &targets, &mut warned);
         drain(est.as_mut(), &mut write)?;

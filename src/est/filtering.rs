@@ -59,6 +59,8 @@ pub struct KalmanEstimator<P> {
     sigmas: Vec<Option<f64>>,
     filters: Option<Vec<Filter>>,
     held: VecDeque<Held<P>>,
+    /// Value buffers of rows handed out, refilled by the next rows: none allocated per row.
+    spare: Vec<Vec<f64>>,
     est: Vec<f64>,
     sd: Vec<f64>,
 }
@@ -71,6 +73,7 @@ impl<P> KalmanEstimator<P> {
             sigmas: sigmas.to_vec(),
             filters: None,
             held: VecDeque::new(),
+            spare: Vec::new(),
             est: vec![0.0; sigmas.len()],
             sd: vec![0.0; sigmas.len()],
         }
@@ -82,9 +85,12 @@ impl<P> KalmanEstimator<P> {
             .held
             .front()
             .is_some_and(|f| t - f.t > self.setup.fit_window);
+        let mut buffer = self.spare.pop().unwrap_or_default();
+        buffer.clear();
+        buffer.extend_from_slice(values);
         self.held.push_back(Held {
             t,
-            values: values.to_vec(),
+            values: buffer,
             payload,
         });
         if self.filters.is_none() && past {
@@ -123,6 +129,7 @@ impl<P> KalmanEstimator<P> {
                 self.sd[k] = e.variance.sqrt();
             }
             f(h.payload, &self.est, &self.sd);
+            self.spare.push(h.values);
         }
     }
 }

@@ -105,9 +105,54 @@ impl Records {
     }
 }
 
+/// Spent records kept for reuse, for tools that hold rows while a filter decides
+/// them (imu-detect's labeller, imu-est's estimators): a copy into a spent record
+/// reuses its buffers, where `ByteRecord::clone` allocates three times a row.
+#[derive(Debug, Default)]
+pub struct RecordPool {
+    spent: Vec<ByteRecord>,
+}
+
+impl RecordPool {
+    /// An empty pool.
+    pub fn new() -> RecordPool {
+        RecordPool::default()
+    }
+
+    /// A copy of `record`, in a spent record's buffers when there is one.
+    pub fn copy_of(&mut self, record: &ByteRecord) -> ByteRecord {
+        match self.spent.pop() {
+            Some(mut copy) => {
+                copy.clear();
+                for field in record {
+                    copy.push_field(field);
+                }
+                copy
+            }
+            None => record.clone(),
+        }
+    }
+
+    /// Takes back a record that is no longer needed.
+    pub fn give_back(&mut self, record: ByteRecord) {
+        self.spent.push(record);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_pooled_copy_is_the_record() {
+        let mut pool = RecordPool::new();
+        let first = ByteRecord::from(vec!["1.0", "2.0", "three"]);
+        let copy = pool.copy_of(&first);
+        assert_eq!(copy, first);
+        pool.give_back(copy);
+        let second = ByteRecord::from(vec!["4", ""]);
+        assert_eq!(pool.copy_of(&second), second);
+    }
 
     #[test]
     fn records_come_back_as_they_went_in() {
