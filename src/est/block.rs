@@ -107,6 +107,8 @@ pub struct BlockEstimator<P> {
     cache: DesignCache,
     /// The times of the block being fitted.
     times: Vec<f64>,
+    /// Per column, the fitted value being summed (Savitzky–Golay rows).
+    sums: Vec<f64>,
     /// Slots handed out, kept for the next rows: the per-row path allocates nothing
     /// once the window is full.
     spare: Vec<Slot<P>>,
@@ -141,6 +143,7 @@ impl<P> BlockEstimator<P> {
         BlockEstimator {
             model,
             block_start: vec![0; columns.len()],
+            sums: vec![0.0; columns.len()],
             columns,
             rows: VecDeque::new(),
             base: 0,
@@ -218,6 +221,12 @@ impl<P> BlockEstimator<P> {
 
     /// Computes every estimate that the rows pushed so far (all of them at the end) allow.
     fn process(&mut self) {
+        if let LinearModel::Sg(_) = self.model
+            && let Some(first) = self.columns.first()
+            && self.columns.iter().all(|c| c.n == first.n)
+        {
+            return self.process_sg_rows(first.n);
+        }
         let eof = self.eof;
         for k in 0..self.columns.len() {
             let col = self.columns[k];
@@ -264,8 +273,9 @@ impl<P> BlockEstimator<P> {
     }
 
     /// Fits column `k` over rows `[a, b)` and writes the fit at the rows of `at`.
-    fn fit_range(&mut self, k: usize, a: usize, b: usize, at: std::ops::Range<usize>) {
-        let d = match self
+    /// The design of rows `[a, b)`: one of the recent windows', or made (from the cache).
+    fn design_index(&mut self, a: usize, b: usize) -> usize {
+        match self
             .designs
             .iter()
             .position(|(da, db, _)| *da == a && *db == b)
@@ -282,7 +292,48 @@ impl<P> BlockEstimator<P> {
                 self.designs.push((a, b, design));
                 self.designs.len() - 1
             }
-        };
+        }
+    }
+
+    /// Savitzky–Golay when every column has the same n: each row's window is fitted
+    /// once for all columns (one design lookup, one pass over the window's rows), the
+    /// same sums in the same order as column by column.
+    fn process_sg_rows(&mut self, n: usize) {
+        let left = (n - 1) / 2;
+        let right = n - 1 - left;
+        for i in self.next..self.read {
+            if self.row_at(i).done.iter().all(|d| *d) {
+                continue;
+            }
+            if (i + right + 1).max(n) > self.read && !self.eof {
+                break;
+            }
+            let start = i.saturating_sub(left).min(self.read.saturating_sub(n));
+            let end = (start + n).min(self.read);
+            let d = self.design_index(start, end);
+            let design = &self.designs[d].2;
+            let base = self.base;
+            let sums = &mut self.sums;
+            // As `.sum()` does: from −0.0, in window order.
+            sums.fill(-0.0);
+            for (w, j) in design.smoothing_row(i - start).iter().zip(start..end) {
+                for (s, v) in sums.iter_mut().zip(&self.rows[j - base].values) {
+                    *s += w * v;
+                }
+            }
+            let row = &mut self.rows[i - base];
+            for (k, col) in self.columns.iter().enumerate() {
+                row.est[k] = sums[k];
+                row.sd[k] = col
+                    .sigma
+                    .map_or(f64::NAN, |s| design.value_variance(row.t, s).sqrt());
+                row.done[k] = true;
+            }
+        }
+    }
+
+    fn fit_range(&mut self, k: usize, a: usize, b: usize, at: std::ops::Range<usize>) {
+        let d = self.design_index(a, b);
         let design = &self.designs[d].2;
         let sigma = self.columns[k].sigma;
         let base = self.base;
@@ -304,6 +355,45 @@ impl<P> BlockEstimator<P> {
                 let value = design.eval(&c, row.t);
                 set(row, value);
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every row's estimates, pushing `values(k)` at jittered times.
+    fn run(columns: &[Column], rows: usize) -> Vec<Vec<f64>> {
+        let mut est = BlockEstimator::new(LinearModel::Sg(2), columns);
+        let mut out = Vec::new();
+        let mut t = 0.0;
+        for k in 0..rows {
+            t += 0.005 + 0.001 * ((k * 7919) % 3) as f64;
+            let x = k as f64;
+            let values: Vec<f64> = (0..columns.len())
+                .map(|c| (x * 0.1 + c as f64).sin() + 0.01 * ((k * 104729 + c) % 17) as f64)
+                .collect();
+            est.push(t, &values, ());
+            est.drain(|_, e, _| out.push(e.to_vec()));
+        }
+        est.finish();
+        est.drain(|_, e, _| out.push(e.to_vec()));
+        out
+    }
+
+    #[test]
+    fn one_window_for_all_columns_gives_the_column_by_column_numbers() {
+        let c = |n| Column {
+            n,
+            sigma: Some(0.1),
+        };
+        // Equal n: the rows path; a third column of another n: column by column.
+        let together = run(&[c(7), c(7)], 300);
+        let apart = run(&[c(7), c(7), c(5)], 300);
+        assert_eq!(together.len(), 300);
+        for (a, b) in together.iter().zip(&apart) {
+            assert_eq!(a[..], b[..2]);
         }
     }
 }

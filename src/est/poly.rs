@@ -226,6 +226,13 @@ impl Design {
         c
     }
 
+    /// Row `i` of the smoothing matrix H(HᵀH)⁻¹Hᵀ: the weights that give the fitted
+    /// value at the design's `i`-th time from the values at its times.
+    pub fn smoothing_row(&self, i: usize) -> &[f64] {
+        let n = self.shape.tau.len();
+        &self.shape.smoother()[i * n..(i + 1) * n]
+    }
+
     /// The fitted value at the design's `i`-th time from the values `x` at its times:
     /// row i of the smoothing matrix H(HᵀH)⁻¹Hᵀ applied to x (the same as [`fit`](Self::fit)
     /// then [`eval`](Self::eval) there, in n multiply-adds once the matrix is built).
