@@ -16,9 +16,10 @@
 //! divides by, so it has nothing to fail on and costs O(15²) a sample, not O(15³).
 //!
 //! Instead of keeping P⁺ for every sample (1.3 GB for an hour at 200 Hz), the forward
-//! pass keeps the filter every √N samples; the backward pass re-runs one block at a time
-//! from its checkpoint. The re-run repeats the same operations, so the smoothed states
-//! are the ones full storage gives, bit for bit.
+//! pass keeps the filter at the start of each block of samples (√N of them for
+//! [`smooth`], whatever [`Smoother::push`] is given); the backward pass re-runs one
+//! block at a time from its checkpoint. The re-run repeats the same operations, so the
+//! smoothed states are the ones full storage gives, bit for bit.
 
 use std::ops::Range;
 use std::sync::mpsc::{Receiver, Sender, channel};

@@ -414,7 +414,7 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
 const FORWARD_BLOCK: usize = 1024;
 
 /// Reads the rest of `r` after `head`, the filter running forward over the samples on
-/// a second thread as they come (on one thread when there is no second core).
+/// a second thread as they come (on this one without a second core).
 fn forward_while_reading(
     tracker: Tracker,
     head: Vec<Sample>,
@@ -422,60 +422,67 @@ fn forward_while_reading(
     cols: &Columns,
     records: &mut Records,
 ) -> Result<Smoother> {
-    let mut smoother = Smoother::new(tracker);
-    if !crate::threads::second_core() {
-        smoother.push(head);
-        let mut block = Vec::with_capacity(FORWARD_BLOCK);
-        while r.read()? {
-            block.push(cols.read(r)?);
-            records.push(r.record());
-            if block.len() == FORWARD_BLOCK {
-                smoother.push(std::mem::replace(
-                    &mut block,
-                    Vec::with_capacity(FORWARD_BLOCK),
-                ));
-            }
+    let mut head = head;
+    if crate::threads::second_core() {
+        let threaded = std::thread::scope(|scope| {
+            let (to_filter, blocks) = sync_channel::<Vec<Sample>>(8);
+            let mut smoother = Smoother::new(tracker.clone());
+            let worker = std::thread::Builder::new()
+                .name("imukit-filter".into())
+                .spawn_scoped(scope, move || {
+                    for block in blocks {
+                        smoother.push(block);
+                    }
+                    smoother
+                });
+            // No thread: everything below runs here instead.
+            let Ok(worker) = worker else { return Err(head) };
+            // A send fails only when the worker has stopped (a panic, passed on below).
+            let read = read_blocks(head, r, cols, records, |b| to_filter.send(b).is_ok());
+            drop(to_filter);
+            let smoother = worker
+                .join()
+                .unwrap_or_else(|p| std::panic::resume_unwind(p));
+            Ok(read.map(|()| smoother))
+        });
+        match threaded {
+            Ok(done) => return done,
+            Err(back) => head = back,
         }
-        smoother.push(block);
-        return Ok(smoother);
     }
-    std::thread::scope(|scope| {
-        let (to_filter, blocks) = sync_channel::<Vec<Sample>>(8);
-        let worker = std::thread::Builder::new()
-            .name("imukit-filter".into())
-            .spawn_scoped(scope, move || {
-                for block in blocks {
-                    smoother.push(block);
-                }
-                smoother
-            })
-            .map_err(|e| Error::io("starting the filter's thread", e))?;
-        let read = || -> Result<()> {
-            // A send fails only when the worker has stopped: its join says why.
-            if to_filter.send(head).is_err() {
+    let mut smoother = Smoother::new(tracker);
+    read_blocks(head, r, cols, records, |b| {
+        smoother.push(b);
+        true
+    })?;
+    Ok(smoother)
+}
+
+/// Hands `head`, then the rest of `r` in blocks of [`FORWARD_BLOCK`] samples, to `take`
+/// (which says whether to go on), keeping each row in `records`.
+fn read_blocks(
+    head: Vec<Sample>,
+    r: &mut TableReader,
+    cols: &Columns,
+    records: &mut Records,
+    mut take: impl FnMut(Vec<Sample>) -> bool,
+) -> Result<()> {
+    if !take(head) {
+        return Ok(());
+    }
+    let mut block = Vec::with_capacity(FORWARD_BLOCK);
+    while r.read()? {
+        block.push(cols.read(r)?);
+        records.push(r.record());
+        if block.len() == FORWARD_BLOCK {
+            let full = std::mem::replace(&mut block, Vec::with_capacity(FORWARD_BLOCK));
+            if !take(full) {
                 return Ok(());
             }
-            let mut block = Vec::with_capacity(FORWARD_BLOCK);
-            while r.read()? {
-                block.push(cols.read(r)?);
-                records.push(r.record());
-                if block.len() == FORWARD_BLOCK {
-                    let full = std::mem::replace(&mut block, Vec::with_capacity(FORWARD_BLOCK));
-                    if to_filter.send(full).is_err() {
-                        return Ok(());
-                    }
-                }
-            }
-            let _ = to_filter.send(block);
-            Ok(())
-        };
-        let read = read();
-        drop(to_filter);
-        let smoother = worker
-            .join()
-            .map_err(|_| Error::input("the filter's thread failed"))?;
-        read.map(|()| smoother)
-    })
+        }
+    }
+    take(block);
+    Ok(())
 }
 
 fn check(args: &Args) -> Result<()> {
