@@ -183,12 +183,16 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
     }
 
     fn finish(&mut self) {
-        self.smoothed = self
+        // The columns are independent: half of them on a second thread.
+        let columns: Vec<(Option<f64>, &[f64])> = self
             .sigmas
             .iter()
             .zip(&self.z)
-            .map(|(s, z)| smooth_column(&self.setup, *s, &self.t, z))
+            .map(|(s, z)| (*s, z.as_slice()))
             .collect();
+        let (setup, t) = (&self.setup, &self.t);
+        self.smoothed =
+            crate::threads::map_halves(&columns, |(s, z)| smooth_column(setup, *s, t, z));
     }
 
     fn drain(&mut self, f: &mut super::Sink<P>) {
