@@ -5,8 +5,6 @@ use std::path::{Path, PathBuf};
 
 use clap::{Parser, ValueEnum};
 use csv::ByteRecord;
-
-use crate::table::records::RecordPool;
 use nalgebra::Vector3;
 
 use super::rest::Head;
@@ -20,6 +18,7 @@ use crate::schema;
 use crate::sensor::Sample;
 use crate::table::imu::ImuColumns;
 use crate::table::layout::Layout;
+use crate::table::records::RecordPool;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-detect";

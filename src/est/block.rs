@@ -252,19 +252,13 @@ impl<P> BlockEstimator<P> {
                     }
                 }
                 LinearModel::Sg(_) => {
-                    let left = (col.n - 1) / 2;
-                    let right = col.n - 1 - left;
                     for i in self.next..self.read {
                         if self.row_at(i).done[k] {
                             continue;
                         }
-                        // The window needs n rows: at the start more than i + right.
-                        if (i + right + 1).max(col.n) > self.read && !eof {
+                        let Some((start, end)) = self.sg_window(i, col.n) else {
                             break;
-                        }
-                        // A window of n rows centred on i, shifted inward at the ends.
-                        let start = i.saturating_sub(left).min(self.read.saturating_sub(col.n));
-                        let end = (start + col.n).min(self.read);
+                        };
                         self.fit_range(k, start, end, i..i + 1);
                     }
                 }
@@ -295,21 +289,30 @@ impl<P> BlockEstimator<P> {
         }
     }
 
+    /// The rows `[start, end)` of row `i`'s Savitzky–Golay window of `n`: centred on i,
+    /// shifted inward at the ends; `None` while the rows it needs are still to come.
+    fn sg_window(&self, i: usize, n: usize) -> Option<(usize, usize)> {
+        let left = (n - 1) / 2;
+        let right = n - 1 - left;
+        // The window needs n rows: at the start more than i + right.
+        if (i + right + 1).max(n) > self.read && !self.eof {
+            return None;
+        }
+        let start = i.saturating_sub(left).min(self.read.saturating_sub(n));
+        Some((start, (start + n).min(self.read)))
+    }
+
     /// Savitzky–Golay when every column has the same n: each row's window is fitted
     /// once for all columns (one design lookup, one pass over the window's rows), the
     /// same sums in the same order as column by column.
     fn process_sg_rows(&mut self, n: usize) {
-        let left = (n - 1) / 2;
-        let right = n - 1 - left;
         for i in self.next..self.read {
             if self.row_at(i).done.iter().all(|d| *d) {
                 continue;
             }
-            if (i + right + 1).max(n) > self.read && !self.eof {
+            let Some((start, end)) = self.sg_window(i, n) else {
                 break;
-            }
-            let start = i.saturating_sub(left).min(self.read.saturating_sub(n));
-            let end = (start + n).min(self.read);
+            };
             let d = self.design_index(start, end);
             let design = &self.designs[d].2;
             let base = self.base;

@@ -237,9 +237,11 @@ impl Design {
     /// row i of the smoothing matrix H(HᵀH)⁻¹Hᵀ applied to x (the same as [`fit`](Self::fit)
     /// then [`eval`](Self::eval) there, in n multiply-adds once the matrix is built).
     pub fn fitted_at(&self, i: usize, x: impl IntoIterator<Item = f64>) -> f64 {
-        let n = self.shape.tau.len();
-        let w = &self.shape.smoother()[i * n..(i + 1) * n];
-        w.iter().zip(x).map(|(a, b)| a * b).sum()
+        self.smoothing_row(i)
+            .iter()
+            .zip(x)
+            .map(|(a, b)| a * b)
+            .sum()
     }
 
     /// The fitted polynomial at time `t`.

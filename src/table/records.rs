@@ -95,14 +95,6 @@ impl Records {
             field
         })
     }
-
-    /// Record `i` into `record`, reusing its buffers.
-    pub fn get(&self, i: usize, record: &mut ByteRecord) {
-        record.clear();
-        for field in self.fields(i) {
-            record.push_field(field);
-        }
-    }
 }
 
 /// Spent records kept for reuse, for tools that hold rows while a filter decides
@@ -169,9 +161,8 @@ mod tests {
             store.push(&ByteRecord::from(row.clone()));
         }
         assert_eq!(store.len(), 2 * CHUNK + 7);
-        let mut back = ByteRecord::new();
         for (i, row) in many.enumerate() {
-            store.get(i, &mut back);
+            let back = ByteRecord::from(store.fields(i).collect::<Vec<_>>());
             assert_eq!(back, ByteRecord::from(row.clone()), "record {i}");
         }
     }

@@ -370,15 +370,16 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
                 &mut smoothed.iter().map(|s| (&s.x.nav, s.sd))
             }
             _ => {
-                let mut samples = head;
-                while r.read()? {
-                    samples.push(cols.read(&r)?);
-                    records.push(r.record());
-                }
+                // Read in the smoother's blocks, so they go to it without a copy.
+                let mut blocks: Vec<Vec<Sample>> = Vec::new();
+                read_blocks(head, &mut r, &cols, &mut records, |b| {
+                    blocks.push(b);
+                    true
+                })?;
                 if label {
-                    let readings: Vec<Reading> = samples.iter().map(reading).collect();
+                    let readings: Vec<Reading> = blocks.iter().flatten().map(reading).collect();
                     labels = auto_labels(plan, &rest, &readings)?;
-                    for (s, (still, _)) in samples.iter_mut().zip(&labels) {
+                    for (s, (still, _)) in blocks.iter_mut().flatten().zip(&labels) {
                         s.still = *still;
                     }
                 }
@@ -386,16 +387,15 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
                     (Some(aided), true) => {
                         let tracker = navigator::tracker(aided, plan.nav.g, &rest, q0);
                         let mut smoother = Smoother::new(tracker);
-                        for block in samples.chunks(FORWARD_BLOCK) {
-                            smoother.push(block.to_vec());
+                        for block in blocks {
+                            smoother.push(block);
                         }
-                        drop(samples);
                         smoothed = smoother.finish(plan.sd);
                         &mut smoothed.iter().map(|s| (&s.x.nav, s.sd))
                     }
                     _ => {
                         let mut nav = Navigator::new(&plan.nav, &rest, q0);
-                        out = samples.iter().map(|s| nav.step(s)).collect();
+                        out = blocks.iter().flatten().map(|s| nav.step(s)).collect();
                         &mut out.iter().map(|(s, sd)| (s, *sd))
                     }
                 }
