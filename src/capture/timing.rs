@@ -1,5 +1,7 @@
 //! Sample-timing bookkeeping for a capture: rate, duplicated stamps, steps back, gaps.
 
+use std::hash::{BuildHasherDefault, Hasher};
+
 /// How many leading intervals set the reference dt for gap detection.
 const REFERENCE_INTERVALS: usize = 255;
 /// An interval longer than this many reference dts is reported as a gap.
@@ -10,10 +12,37 @@ pub const GAP_FACTOR: f64 = 5.0;
 /// memory, exact for the few distinct intervals a logger loop produces.
 #[derive(Debug, Clone, Default)]
 pub struct Intervals {
-    counts: std::collections::HashMap<i64, u64>,
+    counts: std::collections::HashMap<i64, u64, BuildHasherDefault<KeyHasher>>,
     /// Quantum, ns.
     quantum: i64,
     total: u64,
+}
+
+/// Hashes an interval key (ns over the quantum) with one multiplication: the keys
+/// are few and come from a clock, not an adversary, and SipHash cost 4 % of a capture.
+#[derive(Debug, Clone, Copy, Default)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn finish(&self) -> u64 {
+        // The product's high bits are its well-mixed ones; the table indexes by
+        // the low ones.
+        self.0.rotate_left(26)
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+
+    fn write_i64(&mut self, v: i64) {
+        self.write_u64(v as u64);
+    }
 }
 
 /// Distinct interval values held before the quantum coarsens.
