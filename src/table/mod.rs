@@ -4,6 +4,7 @@
 //! errors that name line, column and value) and write with [`TableWriter`]
 //! (shortest round-trip floats, one reused line buffer).
 
+mod ahead;
 pub mod columns;
 pub mod fastload;
 pub mod filter;
@@ -13,6 +14,7 @@ pub mod layout;
 pub mod number;
 mod reader;
 pub mod records;
+mod splitter;
 pub mod summary;
 mod whitespace;
 mod writer;

@@ -15,15 +15,25 @@ pub fn parse_f64(bytes: &[u8]) -> Option<f64> {
     fast_float2::parse(b).ok()
 }
 
-/// Writes `v` in shortest round-trip form (ryu), or with `precision` decimals.
+/// Writes `v` in shortest round-trip form, or with `precision` decimals.
+///
+/// The shortest form is Żmij's digits (twice as fast as ryu's, the same digits)
+/// laid out as ryu lays them out, the format of imukit's tables from the start:
+/// `1e16`, `1.5e-7`, `0.005`, `3.0`.
 #[inline]
-pub fn write_f64(out: &mut Vec<u8>, buf: &mut ryu::Buffer, v: f64, precision: Option<usize>) {
+pub fn write_f64(out: &mut Vec<u8>, buf: &mut zmij::Buffer, v: f64, precision: Option<usize>) {
     match precision {
         None => {
-            if v.is_finite() {
-                out.extend_from_slice(buf.format_finite(v).as_bytes());
+            let text = buf.format(v).as_bytes();
+            // Only a positive exponent has a sign to drop, and only |v| >= 1e16
+            // has one.
+            if v.abs() >= 1e15
+                && let Some(plus) = memchr::memchr(b'+', text)
+            {
+                out.extend_from_slice(&text[..plus]);
+                out.extend_from_slice(&text[plus + 1..]);
             } else {
-                out.extend_from_slice(buf.format(v).as_bytes());
+                append_short(out, text);
             }
         }
         Some(p) => {
@@ -33,9 +43,72 @@ pub fn write_f64(out: &mut Vec<u8>, buf: &mut ryu::Buffer, v: f64, precision: Op
     }
 }
 
+/// Appends `bytes` (a number's text, at most 24 bytes) in fixed-size pieces: a
+/// copy of a length known only at run time is a call to `memcpy`, which took a
+/// tenth of a passthrough's formatting thread.
+#[inline]
+fn append_short(out: &mut Vec<u8>, bytes: &[u8]) {
+    let n = bytes.len();
+    if !(8..=24).contains(&n) {
+        out.extend_from_slice(bytes);
+        return;
+    }
+    let word = |at: usize| -> [u8; 8] { bytes[at..at + 8].try_into().expect("8 bytes") };
+    out.reserve(24);
+    let start = out.len();
+    out.extend_from_slice(&word(0));
+    if n > 16 {
+        out.extend_from_slice(&word(8));
+    }
+    // The last eight bytes, overlapping what is there already.
+    out.truncate(start + n - 8);
+    out.extend_from_slice(&word(n - 8));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn short_appends_are_whole() {
+        let text: Vec<u8> = (0..30u8).collect();
+        for n in 0..=30 {
+            let mut out = b"ab".to_vec();
+            append_short(&mut out, &text[..n]);
+            assert_eq!(&out[..2], b"ab");
+            assert_eq!(&out[2..], &text[..n], "{n} bytes");
+        }
+    }
+
+    #[test]
+    fn writes_what_ryu_writes() {
+        let mut buf = zmij::Buffer::new();
+        let mut ryu = ryu::Buffer::new();
+        let mut out = b"x,".to_vec();
+        let mut bits = 0x9e37_79b9_7f4a_7c15_u64;
+        let specials = [
+            0.0, -0.0, 1.0, 1e15, 1e16, 9.999e15, 1e-5, 1e-4, 1.5e-7, 5e-324,
+        ];
+        let specials = specials
+            .into_iter()
+            .chain([f64::NAN, f64::INFINITY, -1e300]);
+        for k in 0..300_000 {
+            bits ^= bits << 13;
+            bits ^= bits >> 7;
+            bits ^= bits << 17;
+            // Any bits, then the kinds of numbers tables hold: time stamps, readings.
+            let v = match k % 3 {
+                0 => f64::from_bits(bits),
+                1 => (bits % 1_000_000) as f64 * 0.005,
+                _ => (bits as f64 / u64::MAX as f64 - 0.5) * 10f64.powi((k % 40) - 20),
+            };
+            for v in std::iter::once(v).chain(specials.clone().filter(|_| k == 0)) {
+                out.truncate(2);
+                write_f64(&mut out, &mut buf, v, None);
+                assert_eq!(&out[2..], ryu.format(v).as_bytes(), "{v:e}");
+            }
+        }
+    }
 
     #[test]
     fn parse_and_round_trip() {
@@ -43,7 +116,7 @@ mod tests {
         assert_eq!(parse_f64(b"1.2.3"), None);
         assert_eq!(parse_f64(b""), None);
         let mut out = Vec::new();
-        let mut buf = ryu::Buffer::new();
+        let mut buf = zmij::Buffer::new();
         for v in [0.1, 9.80665, 1e-300, -123456.789, std::f64::consts::PI] {
             out.clear();
             write_f64(&mut out, &mut buf, v, None);

@@ -4,8 +4,10 @@ use std::io::{BufReader, Cursor, Read};
 
 use csv::ByteRecord;
 
+use super::ahead::{Block, ReadAhead};
 use super::header;
 use super::number::parse_f64;
+use super::splitter::{SplitError, Splitter};
 use super::whitespace::WhitespaceToComma;
 use crate::error::{Error, NameList, Result};
 
@@ -32,13 +34,48 @@ pub struct ReadOptions {
     pub keep_comments: bool,
 }
 
+/// Records read before the rest are cut and parsed on a second thread: a small table
+/// is read without starting one.
+const AHEAD_AFTER: u64 = 4096;
+
+/// Where the records come from.
+// One per reader, matched on every field read: boxing a variant would only add a
+// pointer to follow.
+#[allow(clippy::large_enum_variant)]
+enum Rows<'a> {
+    /// Cut here, one at a time, into `TableReader::record`.
+    Here(Splitter<'a>),
+    /// Cut and parsed on a second thread: the current block and the next record's
+    /// index in it.
+    Ahead {
+        ahead: ReadAhead<'a>,
+        block: Block,
+        next: usize,
+    },
+    /// Switching between the two, or stopped at an error.
+    Stopped,
+}
+
 /// A streaming reader of one CSV table that holds one record at a time.
 ///
-/// Header names are trimmed and a leading `#` is removed from the first one.
+/// Header names are trimmed and a leading `#` is removed from the first one. Past
+/// the first few thousand records, and where [`crate::threads::second_core`] allows,
+/// the records are cut and parsed on a second thread ahead of the caller; the
+/// records, values and errors are the same.
 pub struct TableReader<'a> {
-    csv: csv::Reader<Box<dyn Read + 'a>>,
+    rows_from: Rows<'a>,
+    delimiter: u8,
+    /// Records read before reading ahead; `None`: never.
+    ahead_after: Option<u64>,
     headers: Vec<String>,
+    /// The current record when cut here.
     record: ByteRecord,
+    /// The current record when read ahead, made when asked for.
+    made: std::cell::OnceCell<ByteRecord>,
+    /// The buffers of the last one made.
+    spare: std::cell::Cell<Option<ByteRecord>>,
+    /// Line of the current record, counted from the header line.
+    record_line: u64,
     skipped_lines: u64,
     rows: u64,
     last_time: std::cell::Cell<Option<f64>>,
@@ -67,24 +104,29 @@ impl<'a> TableReader<'a> {
             Delimiter::Byte(b) => (chained, b),
             Delimiter::Auto => unreachable!("resolved above"),
         };
-        let mut csv = csv::ReaderBuilder::new()
-            .delimiter(byte)
-            .has_headers(opts.names.is_none())
-            .from_reader(source);
+        let mut split = Splitter::new(source, byte);
+        split.start().map_err(|e| split_error(e, skipped_lines))?;
+        let mut record = ByteRecord::new();
         let headers = match &opts.names {
             Some(names) => names.clone(),
             None => {
-                let h = csv
-                    .byte_headers()
-                    .map_err(|e| csv_error(e, skipped_lines))?;
-                header::names(h.iter())
+                // The first line is not blank, so it is a record.
+                split
+                    .next_record(&mut record)
+                    .map_err(|e| split_error(e, skipped_lines))?;
+                header::names(record.iter())
             }
         };
         header::unique(&headers)?;
         Ok(TableReader {
-            csv,
+            rows_from: Rows::Here(split),
+            delimiter: byte,
+            ahead_after: crate::threads::second_core().then_some(AHEAD_AFTER),
             headers,
-            record: ByteRecord::new(),
+            record,
+            made: std::cell::OnceCell::new(),
+            spare: std::cell::Cell::new(None),
+            record_line: 0,
             skipped_lines,
             rows: 0,
             last_time: std::cell::Cell::new(None),
@@ -128,38 +170,130 @@ impl<'a> TableReader<'a> {
 
     /// Reads the next record; `false` at the end of the input.
     pub fn read(&mut self) -> Result<bool> {
-        match self.csv.read_byte_record(&mut self.record) {
-            Ok(more) => {
-                if more {
-                    self.rows += 1;
-                    if self.rows.is_multiple_of(crate::interrupt::POLL_ROWS) {
-                        crate::interrupt::check()?;
+        if let Some(made) = self.made.take() {
+            self.spare.set(Some(made));
+        }
+        let line = self
+            .next_line()
+            .map_err(|e| split_error(e, self.skipped_lines))?;
+        let Some(line) = line else {
+            return Ok(false);
+        };
+        self.record_line = line;
+        self.rows += 1;
+        if self.rows.is_multiple_of(crate::interrupt::POLL_ROWS) {
+            crate::interrupt::check()?;
+        }
+        Ok(true)
+    }
+
+    /// Moves to the next record, wherever it comes from; its line.
+    fn next_line(&mut self) -> std::result::Result<Option<u64>, SplitError> {
+        loop {
+            match &mut self.rows_from {
+                Rows::Here(split) => {
+                    if self.ahead_after.is_some_and(|n| self.rows >= n) {
+                        self.ahead_after = None;
+                        self.read_ahead();
+                        continue;
                     }
+                    return split.next_record(&mut self.record);
                 }
-                Ok(more)
+                Rows::Ahead { ahead, block, next } => {
+                    if *next < block.len() {
+                        *next += 1;
+                        return Ok(Some(block.line(*next - 1)));
+                    }
+                    if let Some(e) = block.take_error() {
+                        self.rows_from = Rows::Stopped;
+                        return Err(e);
+                    }
+                    if let Some(b) = ahead.next_block() {
+                        ahead.recycle(std::mem::replace(block, b));
+                        *next = 0;
+                        continue;
+                    }
+                    // No more from the thread: the end, or a quote to cut here.
+                    let Rows::Ahead { ahead, .. } =
+                        std::mem::replace(&mut self.rows_from, Rows::Stopped)
+                    else {
+                        unreachable!("matched above")
+                    };
+                    self.rows_from = Rows::Here(ahead.finish()?);
+                }
+                Rows::Stopped => return Ok(None),
             }
-            Err(e) => Err(csv_error(e, self.skipped_lines)),
+        }
+    }
+
+    /// Goes on cutting and parsing on a second thread (if it starts).
+    fn read_ahead(&mut self) {
+        let Rows::Here(split) = std::mem::replace(&mut self.rows_from, Rows::Stopped) else {
+            return;
+        };
+        self.rows_from = match ReadAhead::start(split.into_parts(), self.delimiter) {
+            Ok(ahead) => Rows::Ahead {
+                ahead,
+                block: Block::default(),
+                next: 0,
+            },
+            Err((leftover, source, eof, at)) => {
+                Rows::Here(Splitter::resume(leftover, source, eof, self.delimiter, at))
+            }
+        };
+    }
+
+    /// The record being read ahead, and its index in its block.
+    fn ahead(&self) -> Option<(&Block, usize)> {
+        match &self.rows_from {
+            Rows::Ahead { block, next, .. } if *next > 0 => Some((block, *next - 1)),
+            _ => None,
         }
     }
 
     /// The current record (valid after a successful [`read`](Self::read)).
     pub fn record(&self) -> &ByteRecord {
-        &self.record
+        let Some((block, r)) = self.ahead() else {
+            return &self.record;
+        };
+        self.made.get_or_init(|| {
+            let mut record = self.spare.take().unwrap_or_default();
+            record.clear();
+            for field in block.fields(r) {
+                record.push_field(field);
+            }
+            record
+        })
     }
 
     /// Raw bytes of field `idx` of the current record.
     pub fn field(&self, idx: usize) -> &[u8] {
-        self.record.get(idx).unwrap_or(b"")
+        match self.ahead() {
+            Some((block, r)) => block.field(r, idx),
+            None => self.record.get(idx).unwrap_or(b""),
+        }
     }
 
     /// Field `idx` as a finite f64; the error names the line, column and value.
     pub fn f64(&self, idx: usize) -> Result<f64> {
-        let raw = self.field(idx);
-        match parse_f64(raw) {
+        let parsed = match self.ahead() {
+            Some((block, r)) => block.number(r, idx),
+            None => parse_f64(self.field(idx)),
+        };
+        match parsed {
             Some(v) if v.is_finite() => Ok(v),
-            Some(_) => Err(self.field_error(idx, "is not a finite number")),
-            None if raw.is_empty() => Err(self.field_error(idx, "is empty, a number is needed")),
-            None => Err(self.field_error(idx, "is not a number")),
+            _ => Err(self.number_error(idx, parsed)),
+        }
+    }
+
+    /// Why field `idx`, read as `parsed`, is not a finite number.
+    #[cold]
+    fn number_error(&self, idx: usize, parsed: Option<f64>) -> Error {
+        let raw = self.field(idx);
+        match parsed {
+            Some(_) => self.field_error(idx, "is not a finite number"),
+            None if raw.is_empty() => self.field_error(idx, "is empty, a number is needed"),
+            None => self.field_error(idx, "is not a number"),
         }
     }
 
@@ -190,7 +324,7 @@ impl<'a> TableReader<'a> {
 
     /// 1-based line number of the current record in the whole input.
     pub fn line(&self) -> u64 {
-        self.record.position().map_or(0, |p| p.line()) + self.skipped_lines
+        self.record_line + self.skipped_lines
     }
 
     /// Number of records read so far.
@@ -208,23 +342,18 @@ fn detect_delimiter(line: &[u8]) -> Delimiter {
     Delimiter::Whitespace
 }
 
-fn csv_error(e: csv::Error, skipped_lines: u64) -> Error {
-    let line = e.position().map(|p| p.line() + skipped_lines);
-    match e.into_kind() {
-        csv::ErrorKind::Io(io) => Error::io("reading input", io),
-        csv::ErrorKind::UnequalLengths {
-            expected_len, len, ..
+fn split_error(e: SplitError, skipped_lines: u64) -> Error {
+    match e {
+        SplitError::Io(io) => Error::io("reading input", io),
+        SplitError::Ragged {
+            line,
+            expected,
+            found,
         } => Error::Data {
-            line,
+            line: Some(line + skipped_lines),
             column: None,
             value: None,
-            reason: format!("has {len} fields, the header has {expected_len}"),
-        },
-        other => Error::Data {
-            line,
-            column: None,
-            value: None,
-            reason: format!("malformed CSV ({other:?})"),
+            reason: format!("has {found} fields, the header has {expected}"),
         },
     }
 }
@@ -232,6 +361,81 @@ fn csv_error(e: csv::Error, skipped_lines: u64) -> Error {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every record's line, fields and numbers, and the error that ended the
+    /// reading, read ahead after `ahead_after` rows (`None`: never).
+    fn everything(text: &[u8], ahead_after: Option<u64>) -> (Vec<String>, Option<String>) {
+        let mut r = TableReader::new(text, &ReadOptions::default()).unwrap();
+        r.ahead_after = ahead_after;
+        let mut seen = Vec::new();
+        loop {
+            match r.read() {
+                Ok(true) => {}
+                Ok(false) => return (seen, None),
+                Err(e) => return (seen, Some(e.to_string())),
+            }
+            let numbers: Vec<String> = (0..r.headers().len() + 1)
+                .map(|i| match r.f64(i) {
+                    Ok(v) => v.to_string(),
+                    Err(e) => e.to_string(),
+                })
+                .collect();
+            let fields: Vec<String> = r
+                .record()
+                .iter()
+                .map(|f| String::from_utf8_lossy(f).into_owned())
+                .collect();
+            assert_eq!(fields.len(), r.headers().len());
+            for (i, f) in fields.iter().enumerate() {
+                assert_eq!(r.field(i), f.as_bytes());
+            }
+            seen.push(format!("{} {fields:?} {numbers:?}", r.line()));
+        }
+    }
+
+    #[test]
+    fn reading_ahead_reads_what_reading_here_reads() {
+        // Many chunks of rows, with what the second thread must hand back: blank
+        // lines, CRLF and lone CR line ends, text, then a quote (the rest is cut
+        // here), or a ragged row.
+        let mut body = String::from("# comment\nt,ax,note\n");
+        for i in 0..30_000 {
+            let end = match i % 7 {
+                0 => "\r\n",
+                3 => "\r",
+                _ => "\n",
+            };
+            let note = if i % 11 == 0 { "NaN" } else { "x" };
+            body.push_str(&format!(
+                "{},{},{note}{end}",
+                i as f64 * 0.005,
+                (i as f64).sin()
+            ));
+            if i % 1000 == 5 {
+                body.push_str("\n\n");
+            }
+        }
+        let quoted = format!("{body}9,\"1,5\",\"two\nlines\"\n10,2,y\n11,,z\n");
+        let ragged = format!("{body}9,1\n10,2,y\n");
+        let cases = [(body, None), (quoted, Some("11,,z")), (ragged, None)];
+        for (i, (text, last)) in cases.into_iter().enumerate() {
+            let here = everything(text.as_bytes(), None);
+            assert!(here.0.len() >= 30_000);
+            if let Some(last) = last {
+                let fields = last.split(',').collect::<Vec<_>>();
+                assert!(here.0.last().unwrap().contains(&format!("{fields:?}")));
+            }
+            assert_eq!(here.1.is_some(), i == 2, "{:?}", here.1);
+            for after in [0, 1, 4096] {
+                let ahead = everything(text.as_bytes(), Some(after));
+                assert_eq!(ahead.1, here.1, "read ahead after {after}");
+                assert!(
+                    ahead.0 == here.0,
+                    "read ahead after {after}: the records differ"
+                );
+            }
+        }
+    }
 
     fn open(text: &str) -> TableReader<'_> {
         TableReader::new(text.as_bytes(), &ReadOptions::default()).unwrap()

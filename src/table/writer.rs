@@ -2,8 +2,9 @@
 //! rows' values are collected in blocks and formatted on a second thread where the
 //! machine has one, so that a tool's parsing and work overlap its formatting.
 
+use std::collections::VecDeque;
 use std::io::Write;
-use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::sync::mpsc::{Receiver, SyncSender, TryRecvError, sync_channel};
 use std::thread::JoinHandle;
 
 use super::number::write_f64;
@@ -16,9 +17,12 @@ pub const MAX_PRECISION: usize = 30;
 /// Rows a block carries to the formatting thread.
 const BLOCK_ROWS: usize = 1024;
 
-/// Blocks handed over and not yet written back: with the block being filled, the
-/// memory held is three blocks whatever the table's length.
+/// Blocks with the formatting thread at once.
 const IN_FLIGHT: usize = 2;
+
+/// Blocks formatted or being formatted and not yet written: with the block being
+/// filled, the memory held is five blocks whatever the table's length.
+const QUEUED: usize = 4;
 
 /// One field, as the formatting thread receives it.
 #[derive(Clone, Copy)]
@@ -58,7 +62,7 @@ impl Block {
     }
 
     /// Formats the rows into `text`: the same bytes as the direct path writes.
-    fn format(&mut self, ryu: &mut ryu::Buffer, precision: Option<usize>) {
+    fn format(&mut self, digits: &mut zmij::Buffer, precision: Option<usize>) {
         let mut cells = self.cells.iter();
         for &width in &self.widths {
             for (k, cell) in cells.by_ref().take(width as usize).enumerate() {
@@ -66,7 +70,7 @@ impl Block {
                     self.text.push(b',');
                 }
                 match *cell {
-                    Cell::Float(v) => write_f64(&mut self.text, ryu, v, precision),
+                    Cell::Float(v) => write_f64(&mut self.text, digits, v, precision),
                     Cell::Raw(start, len) => self
                         .text
                         .extend_from_slice(&self.raw[start as usize..(start + len) as usize]),
@@ -77,13 +81,29 @@ impl Block {
     }
 }
 
+/// A block handed over and not yet written, in row order.
+enum Pending {
+    /// With the formatting thread: it comes back through `formatted`, in order.
+    Away,
+    /// Formatted here while the thread had its hands full.
+    Here(Block),
+}
+
 /// The formatting thread and the blocks between it and the writer.
+///
+/// When the thread already holds `IN_FLIGHT` blocks, the next one is formatted on the
+/// calling thread instead of waiting, so a tool that reads faster than one thread can
+/// format shares the formatting between both cores; the blocks are written in order
+/// either way.
 struct Pipeline {
     to_format: Option<SyncSender<Block>>,
     formatted: Receiver<Block>,
+    queue: VecDeque<Pending>,
     in_flight: usize,
     filling: Block,
     spare: Vec<Block>,
+    precision: Option<usize>,
+    digits: zmij::Buffer,
     worker: Option<JoinHandle<()>>,
 }
 
@@ -99,9 +119,9 @@ impl Pipeline {
         let worker = std::thread::Builder::new()
             .name("imukit-format".into())
             .spawn(move || {
-                let mut ryu = ryu::Buffer::new();
+                let mut digits = zmij::Buffer::new();
                 for mut block in inbox {
-                    block.format(&mut ryu, precision);
+                    block.format(&mut digits, precision);
                     if outbox.send(block).is_err() {
                         break;
                     }
@@ -111,46 +131,68 @@ impl Pipeline {
         Some(Pipeline {
             to_format: Some(to_format),
             formatted,
+            queue: VecDeque::with_capacity(QUEUED + 1),
             in_flight: 0,
             filling: Block::default(),
             spare: Vec::new(),
+            precision,
+            digits: zmij::Buffer::new(),
             worker: Some(worker),
         })
     }
 
-    /// Writes one formatted block back (waiting for it), keeping its buffers.
-    fn write_back(&mut self, out: &mut dyn Write) -> Result<()> {
-        let mut block = self.formatted.recv().map_err(|_| lost())?;
-        self.in_flight -= 1;
+    /// Writes the oldest pending block if it is formatted (waiting for the thread's
+    /// when `wait`), keeping its buffers; whether one was written.
+    fn write_front(&mut self, out: &mut dyn Write, wait: bool) -> Result<bool> {
+        let mut block = match self.queue.front_mut() {
+            None => return Ok(false),
+            Some(Pending::Here(block)) => std::mem::take(block),
+            Some(Pending::Away) if wait => self.formatted.recv().map_err(|_| lost())?,
+            Some(Pending::Away) => match self.formatted.try_recv() {
+                Ok(block) => block,
+                Err(TryRecvError::Empty) => return Ok(false),
+                Err(TryRecvError::Disconnected) => return Err(lost()),
+            },
+        };
+        if let Some(Pending::Away) = self.queue.pop_front() {
+            self.in_flight -= 1;
+        }
         let r = out.write_all(&block.text);
         block.clear();
         self.spare.push(block);
-        r.map_err(|e| Error::io("writing output", e))
+        r.map_err(|e| Error::io("writing output", e))?;
+        Ok(true)
     }
 
-    /// Hands the block being filled over, first writing back the oldest when
-    /// `IN_FLIGHT` are out already.
+    /// Passes the block being filled on: to the thread, or formatted here when the
+    /// thread holds `IN_FLIGHT` already; then writes what is ready, waiting only when
+    /// `QUEUED` blocks are pending.
     fn dispatch(&mut self, out: &mut dyn Write) -> Result<()> {
         if self.filling.widths.is_empty() {
             return Ok(());
         }
-        while self.in_flight >= IN_FLIGHT {
-            self.write_back(out)?;
-        }
+        while self.write_front(out, false)? {}
         let next = self.spare.pop().unwrap_or_default();
-        let block = std::mem::replace(&mut self.filling, next);
-        let sender = self.to_format.as_ref().ok_or_else(lost)?;
-        sender.send(block).map_err(|_| lost())?;
-        self.in_flight += 1;
+        let mut block = std::mem::replace(&mut self.filling, next);
+        if self.in_flight < IN_FLIGHT {
+            let sender = self.to_format.as_ref().ok_or_else(lost)?;
+            sender.send(block).map_err(|_| lost())?;
+            self.in_flight += 1;
+            self.queue.push_back(Pending::Away);
+        } else {
+            block.format(&mut self.digits, self.precision);
+            self.queue.push_back(Pending::Here(block));
+        }
+        while self.queue.len() > QUEUED {
+            self.write_front(out, true)?;
+        }
         Ok(())
     }
 
     /// Every row so far formatted and written, in order.
     fn drain(&mut self, out: &mut dyn Write) -> Result<()> {
         self.dispatch(out)?;
-        while self.in_flight > 0 {
-            self.write_back(out)?;
-        }
+        while self.write_front(out, true)? {}
         Ok(())
     }
 }
@@ -176,9 +218,10 @@ fn lost() -> Error {
 /// Writes a CSV table one row at a time.
 ///
 /// Nothing is allocated per row. With a second core the rows' values go to a
-/// formatting thread in blocks of `BLOCK_ROWS` (bounded: three blocks in memory) and
+/// formatting thread in blocks of `BLOCK_ROWS` (bounded: five blocks in memory) and
 /// come back as text in order, the same bytes as formatting them here, which happens
-/// on one core or with `IMUKIT_THREADS=1`. [`flush`](Self::flush) writes everything
+/// on one core or with `IMUKIT_THREADS=1` (and for a block now and then when the
+/// thread is busy). [`flush`](Self::flush) writes everything
 /// out (live capture flushes every row); dropping the writer writes what is pending,
 /// so that the rows before an error are kept.
 ///
@@ -191,7 +234,7 @@ pub struct TableWriter<W: Write> {
     line: Vec<u8>,
     fields: usize,
     precision: Option<usize>,
-    ryu: ryu::Buffer,
+    digits: zmij::Buffer,
     names: Vec<String>,
     rows: u64,
     non_finite: Option<(usize, f64)>,
@@ -213,7 +256,7 @@ impl<W: Write> TableWriter<W> {
             line: Vec::with_capacity(256),
             fields: 0,
             precision,
-            ryu: ryu::Buffer::new(),
+            digits: zmij::Buffer::new(),
             names: Vec::new(),
             rows: 0,
             non_finite: None,
@@ -251,7 +294,7 @@ impl<W: Write> TableWriter<W> {
         }
         match &mut self.pipeline {
             Some(p) => p.filling.cells.push(Cell::Float(v)),
-            None => write_f64(&mut self.line, &mut self.ryu, v, self.precision),
+            None => write_f64(&mut self.line, &mut self.digits, v, self.precision),
         }
     }
 

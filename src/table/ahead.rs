@@ -1,0 +1,312 @@
+//! Reading ahead: a table's records cut and their numbers parsed on a second thread,
+//! a block at a time, while the tool works on the block before.
+//!
+//! The calling thread keeps the source: it reads chunks that end at a line end and
+//! hands them over. A chunk holding a quote is not handed over; from there on the
+//! calling thread cuts the records itself ([`Splitter`]), as a quoted field may span
+//! lines. Records, lines, errors and their order are those of the [`Splitter`].
+
+use std::io::Read;
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::thread::JoinHandle;
+
+use super::number::parse_f64;
+use super::splitter::{Position, SplitError, Splitter};
+
+/// Bytes read into a chunk before it is cut at its last line end.
+const CHUNK: usize = 1 << 17;
+
+/// Chunks with the cutting thread at once: one being cut, one waiting.
+const IN_FLIGHT: usize = 2;
+
+/// The records of one chunk: field bounds and every field parsed as a number.
+#[derive(Default)]
+pub struct Block {
+    chunk: Vec<u8>,
+    /// Start and end of each field in `chunk`.
+    bounds: Vec<(usize, usize)>,
+    /// Each record's line and first field (an index into `bounds`).
+    records: Vec<(u64, usize)>,
+    /// Fields in every record.
+    width: usize,
+    /// Each field as [`parse_f64`] reads it.
+    numbers: Vec<Option<f64>>,
+    /// Why cutting stopped after the last record, if it did.
+    error: Option<SplitError>,
+    /// Where the input is after this block.
+    at: Position,
+}
+
+impl Block {
+    /// Records in the block.
+    pub fn len(&self) -> usize {
+        self.records.len()
+    }
+
+    /// The line record `r` starts on.
+    pub fn line(&self, r: usize) -> u64 {
+        self.records[r].0
+    }
+
+    /// Bytes of field `i` of record `r` (empty past the last field).
+    #[inline]
+    pub fn field(&self, r: usize, i: usize) -> &[u8] {
+        if i >= self.width {
+            return b"";
+        }
+        let (a, b) = self.bounds[self.records[r].1 + i];
+        &self.chunk[a..b]
+    }
+
+    /// Fields of record `r`.
+    pub fn fields(&self, r: usize) -> impl Iterator<Item = &[u8]> {
+        let first = self.records[r].1;
+        self.bounds[first..first + self.width]
+            .iter()
+            .map(|&(a, b)| &self.chunk[a..b])
+    }
+
+    /// Field `i` of record `r` as [`parse_f64`] read it.
+    #[inline]
+    pub fn number(&self, r: usize, i: usize) -> Option<f64> {
+        if i >= self.width {
+            return None;
+        }
+        self.numbers[self.records[r].1 + i]
+    }
+
+    /// The error cutting stopped at, after the last record.
+    pub fn take_error(&mut self) -> Option<SplitError> {
+        self.error.take()
+    }
+
+    fn clear(&mut self) {
+        self.chunk.clear();
+        self.bounds.clear();
+        self.records.clear();
+        self.numbers.clear();
+        self.error = None;
+    }
+
+    /// Cuts the chunk (no quotes; it ends at a line end unless it is the input's
+    /// last) into records from `at` on, the rules of [`Splitter`], and parses them.
+    fn cut(&mut self, delimiter: u8, at: &mut Position) {
+        let text = &self.chunk;
+        let mut start = 0;
+        while start < text.len() {
+            let (end, terminator) = match memchr::memchr2(b'\n', b'\r', &text[start..]) {
+                Some(i) => (start + i, Some(text[start + i])),
+                None => (text.len(), None),
+            };
+            let empty = start == end;
+            let line = match terminator {
+                Some(t) => at.end_line(t, empty),
+                None => at.line,
+            };
+            if !empty {
+                let first = self.bounds.len();
+                let mut from = start;
+                for sep in memchr::memchr_iter(delimiter, &text[start..end]) {
+                    self.bounds.push((from, start + sep));
+                    from = start + sep + 1;
+                }
+                self.bounds.push((from, end));
+                if let Err(e) = at.check_width(self.bounds.len() - first, line) {
+                    self.bounds.truncate(first);
+                    self.error = Some(e);
+                    break;
+                }
+                self.records.push((line, first));
+            }
+            start = end + 1;
+        }
+        let text = &self.chunk;
+        self.numbers
+            .extend(self.bounds.iter().map(|&(a, b)| parse_f64(&text[a..b])));
+        self.width = at.width.unwrap_or(0);
+        self.at = *at;
+    }
+}
+
+/// The calling thread's end: the source, and the chunks out and back.
+pub struct ReadAhead<'a> {
+    source: Box<dyn Read + 'a>,
+    delimiter: u8,
+    to_cut: Option<SyncSender<Block>>,
+    cut: Receiver<Block>,
+    worker: Option<JoinHandle<()>>,
+    in_flight: usize,
+    /// Bytes after the last chunk's last line end.
+    tail: Vec<u8>,
+    eof: bool,
+    /// Read but kept back because it holds a quote.
+    withheld: Option<Vec<u8>>,
+    failed: Option<std::io::Error>,
+    spare: Vec<Block>,
+    /// Where the input is after the last block received.
+    at: Position,
+}
+
+impl<'a> ReadAhead<'a> {
+    /// Goes on from a splitter's parts ([`Splitter::into_parts`]) with a cutting
+    /// thread; the parts back if the thread cannot start.
+    #[allow(clippy::type_complexity)]
+    pub fn start(
+        parts: (Vec<u8>, Box<dyn Read + 'a>, bool, Position),
+        delimiter: u8,
+    ) -> Result<Self, (Vec<u8>, Box<dyn Read + 'a>, bool, Position)> {
+        let (to_cut, inbox) = sync_channel::<Block>(IN_FLIGHT);
+        let (outbox, cut) = sync_channel::<Block>(IN_FLIGHT);
+        let mut at = parts.3;
+        let worker = std::thread::Builder::new()
+            .name("imukit-read".into())
+            .spawn(move || {
+                let mut failed = false;
+                for mut block in inbox {
+                    if !failed {
+                        block.cut(delimiter, &mut at);
+                        failed = block.error.is_some();
+                    }
+                    if outbox.send(block).is_err() {
+                        break;
+                    }
+                }
+            });
+        let Ok(worker) = worker else {
+            return Err(parts);
+        };
+        let (leftover, source, eof, at) = parts;
+        Ok(ReadAhead {
+            source,
+            delimiter,
+            to_cut: Some(to_cut),
+            cut,
+            worker: Some(worker),
+            in_flight: 0,
+            tail: leftover,
+            eof,
+            withheld: None,
+            failed: None,
+            spare: Vec::new(),
+            at,
+        })
+    }
+
+    /// The next block of records, or `None` when the thread has no more: then
+    /// [`finish`](Self::finish) gives what is left.
+    pub fn next_block(&mut self) -> Option<Block> {
+        while self.in_flight < IN_FLIGHT && self.hand_over() {}
+        if self.in_flight == 0 {
+            return None;
+        }
+        let block = self.cut.recv().ok()?;
+        self.in_flight -= 1;
+        self.at = block.at;
+        Some(block)
+    }
+
+    /// A block's buffers, for the chunks to come.
+    pub fn recycle(&mut self, mut block: Block) {
+        block.clear();
+        self.spare.push(block);
+    }
+
+    /// Reads one chunk and hands it over; false when there is none to hand over
+    /// (the input ended or failed, or the chunk holds a quote).
+    fn hand_over(&mut self) -> bool {
+        if self.eof || self.withheld.is_some() || self.failed.is_some() {
+            return false;
+        }
+        let mut block = self.spare.pop().unwrap_or_default();
+        let mut buf = std::mem::take(&mut block.chunk);
+        buf.append(&mut self.tail);
+        let mut want = CHUNK;
+        let cut = loop {
+            if self.eof {
+                break buf.len();
+            }
+            if buf.len() >= want {
+                if let Some(i) = memchr::memrchr2(b'\n', b'\r', &buf) {
+                    break i + 1;
+                }
+                // A line longer than the chunk.
+                want *= 2;
+            }
+            match read_more(&mut self.source, &mut buf, want) {
+                Ok(0) => self.eof = true,
+                Ok(_) => {}
+                Err(e) => {
+                    self.failed = Some(e);
+                    break memchr::memrchr2(b'\n', b'\r', &buf).map_or(0, |i| i + 1);
+                }
+            }
+        };
+        if memchr::memchr(b'"', &buf[..cut]).is_some() {
+            self.withheld = Some(buf);
+            return false;
+        }
+        self.tail.extend_from_slice(&buf[cut..]);
+        buf.truncate(cut);
+        if buf.is_empty() {
+            return false;
+        }
+        block.chunk = buf;
+        let Some(to_cut) = &self.to_cut else {
+            return false;
+        };
+        // The thread ends only when this end closes the channel.
+        let sent = to_cut.send(block).is_ok();
+        self.in_flight += usize::from(sent);
+        sent
+    }
+
+    /// The rest of the input for a splitter on the calling thread (after
+    /// [`next_block`](Self::next_block) gave `None`), or the read error that ended it.
+    pub fn finish(mut self) -> Result<Splitter<'a>, SplitError> {
+        self.stop();
+        if let Some(e) = self.failed.take() {
+            return Err(SplitError::Io(e));
+        }
+        let leftover = self
+            .withheld
+            .take()
+            .unwrap_or(std::mem::take(&mut self.tail));
+        let source = std::mem::replace(&mut self.source, Box::new(std::io::empty()));
+        Ok(Splitter::resume(
+            leftover,
+            source,
+            self.eof,
+            self.delimiter,
+            self.at,
+        ))
+    }
+
+    fn stop(&mut self) {
+        // Closing the channel ends the thread's loop.
+        self.to_cut = None;
+        if let Some(worker) = self.worker.take() {
+            let _ = worker.join();
+        }
+    }
+}
+
+impl Drop for ReadAhead<'_> {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
+
+/// Reads into `buf` until it holds `want` bytes, or at least once; bytes read (0 at
+/// the end of the source).
+fn read_more(source: &mut dyn Read, buf: &mut Vec<u8>, want: usize) -> std::io::Result<usize> {
+    let old = buf.len();
+    buf.resize(want.max(old + 4096), 0);
+    let result = loop {
+        match source.read(&mut buf[old..]) {
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            r => break r,
+        }
+    };
+    buf.truncate(old + *result.as_ref().unwrap_or(&0));
+    result
+}
