@@ -264,7 +264,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         sink.drain(&mut labeller)?;
     }
     while let Some(s) = read_sample(&mut r, &cols)? {
-        labeller.push(s, sink.pool.copy_of(r.record()));
+        labeller.push(s, sink.pool.record_of(r.fields()));
         sink.drain(&mut labeller)?;
     }
     labeller.finish();

@@ -18,7 +18,7 @@ use crate::est::crlb::{CrlbReport, SigmaSource, column_bound};
 use crate::est::filtering::{KalmanEstimator, RtsEstimator, Setup};
 use crate::est::kalman::SignalModel;
 use crate::schema;
-use crate::table::records::RecordPool;
+use crate::table::records::{RecordPool, Records};
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-est";
@@ -309,23 +309,6 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         }
         s
     };
-    // Records written go back to the pool the reader fills: no allocation per row.
-    let pool = std::cell::RefCell::new(RecordPool::new());
-    let mut write = |record: ByteRecord, est: &[f64], sd: &[f64]| -> Result<()> {
-        for (i, s) in slots.iter().enumerate() {
-            match s {
-                Some(k) => w.f64(est[*k]),
-                None => w.text(record.get(i).unwrap_or(b"")),
-            }
-        }
-        if args.sd {
-            for v in sd {
-                w.f64(*v);
-            }
-        }
-        pool.borrow_mut().give_back(record);
-        w.end_row()
-    };
     let sigmas: Vec<Option<f64>> = targets.iter().map(|t| t.sigma).collect();
     let smooth = matches!(args.model, Model::Rts | Model::Ar);
     let signal = match (args.model, args.signal) {
@@ -344,7 +327,14 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         ma_order: args.ma_order,
         fit_window: args.fit_window,
     };
-    let mut est: Box<dyn Estimator<ByteRecord>> = match linear {
+    let mut out = Out {
+        w: &mut w,
+        slots: &slots,
+        sd: args.sd,
+    };
+    // A smoother holds every row to the end: their text waits compactly in one
+    // store. The other estimators hold a few rows, in records they give back.
+    match linear {
         Some(model) => {
             let columns: Vec<Column> = targets
                 .iter()
@@ -353,29 +343,160 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                     sigma: t.sigma,
                 })
                 .collect();
-            Box::new(BlockEstimator::new(model, &columns))
+            let est = BlockEstimator::new(model, &columns);
+            estimate(
+                est,
+                Pooled::default(),
+                &mut r,
+                &mut rows,
+                &targets,
+                &mut out,
+            )
         }
         None if signal.is_none() && smooth => {
-            Box::new(ArSmoother::new(ar_setup, &sigmas, given, args.sd))
+            let est = ArSmoother::new(ar_setup, &sigmas, given, args.sd);
+            estimate(est, Held::default(), &mut r, &mut rows, &targets, &mut out)
         }
-        None if signal.is_none() => Box::new(ArFilter::new(ar_setup, &sigmas, given)),
-        None if smooth => Box::new(RtsEstimator::new(setup, &sigmas)),
-        None => Box::new(KalmanEstimator::new(setup, &sigmas)),
-    };
+        None if signal.is_none() => {
+            let est = ArFilter::new(ar_setup, &sigmas, given);
+            estimate(
+                est,
+                Pooled::default(),
+                &mut r,
+                &mut rows,
+                &targets,
+                &mut out,
+            )
+        }
+        None if smooth => {
+            let est = RtsEstimator::new(setup, &sigmas);
+            estimate(est, Held::default(), &mut r, &mut rows, &targets, &mut out)
+        }
+        None => {
+            let est = KalmanEstimator::new(setup, &sigmas);
+            estimate(
+                est,
+                Pooled::default(),
+                &mut r,
+                &mut rows,
+                &targets,
+                &mut out,
+            )
+        }
+    }
+}
+
+/// Where the rows' text waits while an estimator holds them.
+trait RowStore {
+    /// What the estimator carries for a row.
+    type Row;
+    /// Keeps the reader's current record.
+    fn keep(&mut self, r: &TableReader) -> Self::Row;
+    /// Writes the fields of `row` with `write`, then forgets it.
+    fn write(&mut self, row: Self::Row, write: &mut dyn FnMut(usize, &[u8]));
+}
+
+/// Records given back once written and reused: no allocation per row.
+#[derive(Default)]
+struct Pooled(RecordPool);
+
+impl RowStore for Pooled {
+    type Row = ByteRecord;
+
+    fn keep(&mut self, r: &TableReader) -> ByteRecord {
+        self.0.record_of(r.fields())
+    }
+
+    fn write(&mut self, row: ByteRecord, write: &mut dyn FnMut(usize, &[u8])) {
+        for (i, field) in row.iter().enumerate() {
+            write(i, field);
+        }
+        self.0.give_back(row);
+    }
+}
+
+/// Every row kept in one compact store (the smoothers write nothing before the end).
+#[derive(Default)]
+struct Held(Records);
+
+impl RowStore for Held {
+    type Row = usize;
+
+    fn keep(&mut self, r: &TableReader) -> usize {
+        self.0.push_fields(r.fields());
+        self.0.len() - 1
+    }
+
+    fn write(&mut self, row: usize, write: &mut dyn FnMut(usize, &[u8])) {
+        for (i, field) in self.0.fields(row).enumerate() {
+            write(i, field);
+        }
+    }
+}
+
+/// Where an estimated row goes: the estimates in their columns, the other fields as
+/// they came, then the σ if asked.
+struct Out<'w, 'o> {
+    w: &'w mut TableWriter<&'o mut dyn Write>,
+    /// For each input column, the target it holds, if any.
+    slots: &'w [Option<usize>],
+    sd: bool,
+}
+
+impl Out<'_, '_> {
+    fn row<S: RowStore>(
+        &mut self,
+        store: &mut S,
+        row: S::Row,
+        est: &[f64],
+        sd: &[f64],
+    ) -> Result<()> {
+        let (w, slots) = (&mut *self.w, self.slots);
+        store.write(row, &mut |i, field| match slots.get(i).copied().flatten() {
+            Some(k) => w.f64(est[k]),
+            None => w.text(field),
+        });
+        if self.sd {
+            for v in sd {
+                self.w.f64(*v);
+            }
+        }
+        self.w.end_row()
+    }
+}
+
+/// Runs `est` over the input, its rows waiting in `store`.
+fn estimate<S: RowStore>(
+    mut est: impl Estimator<S::Row>,
+    mut store: S,
+    r: &mut TableReader,
+    rows: &mut Rows,
+    targets: &[Target],
+    out: &mut Out,
+) -> Result<()> {
     let mut warned = false;
-    while let Some(t) = rows.next(&mut r)? {
-        let record = pool.borrow_mut().copy_of(r.record());
-        est.push(t, &rows.values, record);
-        warn_unfitted(est.as_ref(), &targets, &mut warned);
-        drain(est.as_mut(), &mut write)?;
+    let mut drain = |est: &mut dyn Estimator<S::Row>, store: &mut S| -> Result<()> {
+        let mut result = Ok(());
+        est.drain(&mut |row, e, s| {
+            if result.is_ok() {
+                result = out.row(store, row, e, s);
+            }
+        });
+        result
+    };
+    while let Some(t) = rows.next(r)? {
+        let row = store.keep(r);
+        est.push(t, &rows.values, row);
+        warn_unfitted(&est, targets, &mut warned);
+        drain(&mut est, &mut store)?;
     }
     est.finish();
-    warn_unfitted(est.as_ref(), &targets, &mut warned);
-    drain(est.as_mut(), &mut write)
+    warn_unfitted(&est, targets, &mut warned);
+    drain(&mut est, &mut store)
 }
 
 /// Says once, per column, that its model could not be fitted and it passes through.
-fn warn_unfitted(est: &dyn Estimator<ByteRecord>, targets: &[Target], warned: &mut bool) {
+fn warn_unfitted<R>(est: &dyn Estimator<R>, targets: &[Target], warned: &mut bool) {
     if *warned {
         return;
     }
@@ -394,20 +515,6 @@ fn warn_unfitted(est: &dyn Estimator<ByteRecord>, targets: &[Target], warned: &m
             ),
         );
     }
-}
-
-/// What writes one estimated row.
-type RowWriter<'a> = dyn FnMut(ByteRecord, &[f64], &[f64]) -> Result<()> + 'a;
-
-/// Writes every row the estimator has ready; stops at the first failed write.
-fn drain(est: &mut dyn Estimator<ByteRecord>, write: &mut RowWriter) -> Result<()> {
-    let mut result = Ok(());
-    est.drain(&mut |p, e, s| {
-        if result.is_ok() {
-            result = write(p, e, s);
-        }
-    });
-    result
 }
 
 /// Reads the rows: time checked to increase, the targets' values, calibrated.

@@ -43,6 +43,11 @@ impl Block {
         self.records.len()
     }
 
+    /// Fields in every record.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
     /// The line record `r` starts on.
     pub fn line(&self, r: usize) -> u64 {
         self.records[r].0

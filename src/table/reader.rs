@@ -266,6 +266,16 @@ impl<'a> TableReader<'a> {
         })
     }
 
+    /// The fields of the current record, in order (without making a `ByteRecord`
+    /// of a record read ahead, as [`record`](Self::record) does).
+    pub fn fields(&self) -> impl Iterator<Item = &[u8]> {
+        let width = match self.ahead() {
+            Some((block, _)) => block.width(),
+            None => self.record.len(),
+        };
+        (0..width).map(|i| self.field(i))
+    }
+
     /// Raw bytes of field `idx` of the current record.
     pub fn field(&self, idx: usize) -> &[u8] {
         match self.ahead() {
@@ -385,6 +395,7 @@ mod tests {
                 .iter()
                 .map(|f| String::from_utf8_lossy(f).into_owned())
                 .collect();
+            assert!(r.fields().eq(r.record().iter()));
             assert_eq!(fields.len(), r.headers().len());
             for (i, f) in fields.iter().enumerate() {
                 assert_eq!(r.field(i), f.as_bytes());

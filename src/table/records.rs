@@ -53,6 +53,13 @@ impl Records {
     ///
     /// Panics if one record's fields hold 4 GiB or more.
     pub fn push(&mut self, record: &ByteRecord) {
+        self.push_fields(record.iter());
+    }
+
+    /// Appends a record made of `fields`.
+    ///
+    /// Panics if one record's fields hold 4 GiB or more.
+    pub fn push_fields<'f>(&mut self, fields: impl Iterator<Item = &'f [u8]>) {
         if self.chunks.last().is_none_or(|c| c.len() == CHUNK) {
             let next = Chunk::sized_like(self.chunks.last());
             self.chunks.push(next);
@@ -60,13 +67,11 @@ impl Records {
         let Some(c) = self.chunks.last_mut() else {
             unreachable!("a chunk was just made")
         };
-        // A ByteRecord keeps its fields back to back: one copy, then the ends.
-        c.bytes.extend_from_slice(record.as_slice());
-        let mut end = 0usize;
-        for field in record {
-            end += field.len();
+        let start = c.bytes.len();
+        for field in fields {
+            c.bytes.extend_from_slice(field);
             c.ends
-                .push(u32::try_from(end).expect("a record under 4 GiB"));
+                .push(u32::try_from(c.bytes.len() - start).expect("a record under 4 GiB"));
         }
         c.starts.push((c.bytes.len(), c.ends.len()));
     }
@@ -113,16 +118,17 @@ impl RecordPool {
 
     /// A copy of `record`, in a spent record's buffers when there is one.
     pub fn copy_of(&mut self, record: &ByteRecord) -> ByteRecord {
-        match self.spent.pop() {
-            Some(mut copy) => {
-                copy.clear();
-                for field in record {
-                    copy.push_field(field);
-                }
-                copy
-            }
-            None => record.clone(),
+        self.record_of(record.iter())
+    }
+
+    /// A record made of `fields`, in a spent record's buffers when there is one.
+    pub fn record_of<'f>(&mut self, fields: impl Iterator<Item = &'f [u8]>) -> ByteRecord {
+        let mut record = self.spent.pop().unwrap_or_default();
+        record.clear();
+        for field in fields {
+            record.push_field(field);
         }
+        record
     }
 
     /// Takes back a record that is no longer needed.

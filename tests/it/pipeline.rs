@@ -1,6 +1,6 @@
-//! The second thread (the pipelined table writer, imu-integrate's filter and smoother
-//! threads): the same bytes as on one thread, for the tools that write most, on inputs
-//! many blocks long.
+//! The second threads (the table reader reading ahead, the pipelined table writer,
+//! imu-integrate's filter and smoother threads): the same bytes as on one thread, for
+//! the tools that write most, on inputs many blocks long.
 
 use std::process::Command;
 
