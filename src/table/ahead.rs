@@ -226,20 +226,26 @@ impl<'a> ReadAhead<'a> {
         let mut buf = std::mem::take(&mut block.chunk);
         buf.append(&mut self.tail);
         let mut want = CHUNK;
+        let mut fresh = false;
         let cut = loop {
             if self.eof {
                 break buf.len();
             }
-            if buf.len() >= want {
+            // Once something has come (a pipe hands over what it has, a file a whole
+            // chunk), the rows up to the last line end go: rows that arrive slowly
+            // are not held back waiting for a chunk's worth.
+            if fresh || buf.len() >= want {
                 if let Some(i) = memchr::memrchr2(b'\n', b'\r', &buf) {
                     break i + 1;
                 }
-                // A line longer than the chunk.
-                want *= 2;
+                if buf.len() >= want {
+                    // A line longer than the chunk.
+                    want *= 2;
+                }
             }
             match read_more(&mut self.source, &mut buf, want) {
                 Ok(0) => self.eof = true,
-                Ok(_) => {}
+                Ok(_) => fresh = true,
                 Err(e) => {
                     self.failed = Some(e);
                     break memchr::memrchr2(b'\n', b'\r', &buf).map_or(0, |i| i + 1);

@@ -375,7 +375,21 @@ mod tests {
     /// Every record's line, fields and numbers, and the error that ended the
     /// reading, read ahead after `ahead_after` rows (`None`: never).
     fn everything(text: &[u8], ahead_after: Option<u64>) -> (Vec<String>, Option<String>) {
-        let mut r = TableReader::new(text, &ReadOptions::default()).unwrap();
+        // A pipe's way: a few hundred bytes at a time.
+        struct Trickle<'t>(&'t [u8]);
+        impl Read for Trickle<'_> {
+            fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+                let n = buf.len().min(self.0.len()).min(777);
+                buf[..n].copy_from_slice(&self.0[..n]);
+                self.0 = &self.0[n..];
+                Ok(n)
+            }
+        }
+        let source: Box<dyn Read> = match ahead_after {
+            Some(1) => Box::new(Trickle(text)),
+            _ => Box::new(text),
+        };
+        let mut r = TableReader::new(source, &ReadOptions::default()).unwrap();
         r.ahead_after = ahead_after;
         let mut seen = Vec::new();
         loop {
