@@ -296,7 +296,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     let mut w = TableWriter::new(output, args.precision);
     w.header(&header)?;
     let out_names: Vec<&str> = targets.iter().map(|t| t.output_name.as_str()).collect();
-    let mut rows = Rows {
+    let rows = Rows {
         targets: &targets,
         calib: calib.as_ref().map(|c| (c, c.triads_in(&out_names))),
         t_col,
@@ -332,6 +332,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         slots: &slots,
         sd: args.sd,
     };
+    let mut input = Input {
+        r: &mut r,
+        rows,
+        targets: &targets,
+    };
     // A smoother holds every row to the end: their text waits compactly in one
     // store. The other estimators hold a few rows, in records they give back.
     match linear {
@@ -344,44 +349,23 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
                 })
                 .collect();
             let est = BlockEstimator::new(model, &columns);
-            estimate(
-                est,
-                Pooled::default(),
-                &mut r,
-                &mut rows,
-                &targets,
-                &mut out,
-            )
+            estimate(est, Pooled::default(), &mut input, &mut out)
         }
         None if signal.is_none() && smooth => {
             let est = ArSmoother::new(ar_setup, &sigmas, given, args.sd);
-            estimate(est, Held::default(), &mut r, &mut rows, &targets, &mut out)
+            estimate(est, Held::default(), &mut input, &mut out)
         }
         None if signal.is_none() => {
             let est = ArFilter::new(ar_setup, &sigmas, given);
-            estimate(
-                est,
-                Pooled::default(),
-                &mut r,
-                &mut rows,
-                &targets,
-                &mut out,
-            )
+            estimate(est, Pooled::default(), &mut input, &mut out)
         }
         None if smooth => {
             let est = RtsEstimator::new(setup, &sigmas);
-            estimate(est, Held::default(), &mut r, &mut rows, &targets, &mut out)
+            estimate(est, Held::default(), &mut input, &mut out)
         }
         None => {
             let est = KalmanEstimator::new(setup, &sigmas);
-            estimate(
-                est,
-                Pooled::default(),
-                &mut r,
-                &mut rows,
-                &targets,
-                &mut out,
-            )
+            estimate(est, Pooled::default(), &mut input, &mut out)
         }
     }
 }
@@ -465,15 +449,21 @@ impl Out<'_, '_> {
     }
 }
 
+/// The rows to estimate: the reader, its target columns read into values.
+struct Input<'i, 'r> {
+    r: &'i mut TableReader<'r>,
+    rows: Rows<'i>,
+    targets: &'i [Target],
+}
+
 /// Runs `est` over the input, its rows waiting in `store`.
 fn estimate<S: RowStore>(
     mut est: impl Estimator<S::Row>,
     mut store: S,
-    r: &mut TableReader,
-    rows: &mut Rows,
-    targets: &[Target],
+    input: &mut Input,
     out: &mut Out,
 ) -> Result<()> {
+    let Input { r, rows, targets } = input;
     let mut warned = false;
     let mut drain = |est: &mut dyn Estimator<S::Row>, store: &mut S| -> Result<()> {
         let mut result = Ok(());
