@@ -22,7 +22,10 @@ const IN_FLIGHT: usize = 2;
 /// The records of one chunk: field bounds and every field parsed as a number.
 #[derive(Default)]
 pub struct Block {
+    /// The chunk's bytes are `chunk[..valid]`; the rest of the buffer stays, so
+    /// that reading into it again does not zero it again.
     chunk: Vec<u8>,
+    valid: usize,
     /// Start and end of each field in `chunk`.
     bounds: Vec<(usize, usize)>,
     /// Each record's line and first field (an index into `bounds`).
@@ -86,7 +89,7 @@ impl Block {
     }
 
     fn clear(&mut self) {
-        self.chunk.clear();
+        self.valid = 0;
         self.bounds.clear();
         self.records.clear();
         self.numbers.clear();
@@ -96,40 +99,73 @@ impl Block {
     /// Cuts the chunk (no quotes; it ends at a line end unless it is the input's
     /// last) into records from `at` on, the rules of [`Splitter`], and parses them.
     fn cut(&mut self, delimiter: u8, at: &mut Position) {
-        let text = &self.chunk;
-        let mut start = 0;
-        while start < text.len() {
-            let (end, terminator) = match memchr::memchr2(b'\n', b'\r', &text[start..]) {
-                Some(i) => (start + i, Some(text[start + i])),
-                None => (text.len(), None),
-            };
-            let empty = start == end;
-            let line = match terminator {
-                Some(t) => at.end_line(t, empty),
-                None => at.line,
-            };
-            if !empty {
-                let first = self.bounds.len();
-                let mut from = start;
-                for sep in memchr::memchr_iter(delimiter, &text[start..end]) {
-                    self.bounds.push((from, start + sep));
-                    from = start + sep + 1;
-                }
-                self.bounds.push((from, end));
-                if let Err(e) = at.check_width(self.bounds.len() - first, line) {
-                    self.bounds.truncate(first);
-                    self.error = Some(e);
-                    break;
-                }
-                self.records.push((line, first));
+        let text = &self.chunk[..self.valid];
+        let mut cut = Cutting {
+            bounds: &mut self.bounds,
+            records: &mut self.records,
+            field_start: 0,
+            first: 0,
+            error: None,
+        };
+        let mut line_start = 0;
+        super::scan::separators(text, delimiter, |pos| {
+            if text[pos] == delimiter {
+                cut.bounds.push((cut.field_start, pos));
+                cut.field_start = pos + 1;
+                return true;
             }
-            start = end + 1;
+            let empty = pos == line_start;
+            let line = at.end_line(text[pos], empty);
+            line_start = pos + 1;
+            if empty {
+                cut.field_start = line_start;
+                return true;
+            }
+            cut.end_record(pos, line, at)
+        });
+        if cut.error.is_none() && line_start < text.len() {
+            // The input's last line, without a line end.
+            let line = at.line;
+            cut.end_record(text.len(), line, at);
         }
-        let text = &self.chunk;
+        self.error = cut.error;
         self.numbers
             .extend(self.bounds.iter().map(|&(a, b)| parse_f64(&text[a..b])));
         self.width = at.width.unwrap_or(0);
         self.at = *at;
+    }
+}
+
+/// A block's records as they are being cut.
+struct Cutting<'b> {
+    bounds: &'b mut Vec<(usize, usize)>,
+    records: &'b mut Vec<(u64, usize)>,
+    /// The current field's first byte.
+    field_start: usize,
+    /// The current record's first field.
+    first: usize,
+    error: Option<SplitError>,
+}
+
+impl Cutting<'_> {
+    /// Ends the record on `line` at byte `end`; false (and the error kept) if it
+    /// has another number of fields than the first.
+    fn end_record(&mut self, end: usize, line: u64, at: &mut Position) -> bool {
+        self.bounds.push((self.field_start, end));
+        let fields = self.bounds.len() - self.first;
+        match at.check_width(fields, line) {
+            Ok(()) => {
+                self.records.push((line, self.first));
+                self.field_start = end + 1;
+                self.first = self.bounds.len();
+                true
+            }
+            Err(e) => {
+                self.bounds.truncate(self.first);
+                self.error = Some(e);
+                false
+            }
+        }
     }
 }
 
@@ -204,7 +240,13 @@ impl<'a> ReadAhead<'a> {
         if self.in_flight == 0 {
             return None;
         }
-        let block = self.cut.recv().ok()?;
+        let Ok(block) = self.cut.recv() else {
+            // Only a panic ends the thread early: its chunks are lost, so the rest
+            // must not read as if they had been cut.
+            self.failed = Some(std::io::Error::other("the reading thread stopped"));
+            self.in_flight = 0;
+            return None;
+        };
         self.in_flight -= 1;
         self.at = block.at;
         Some(block)
@@ -216,52 +258,60 @@ impl<'a> ReadAhead<'a> {
         self.spare.push(block);
     }
 
-    /// Reads one chunk and hands it over; false when there is none to hand over
-    /// (the input ended or failed, or the chunk holds a quote).
+    /// Reads a chunk (a whole one from a file, what has come from a pipe) and hands
+    /// it over up to its last line end; false when there is none to hand over (the
+    /// input ended or failed, or the chunk holds a quote).
     fn hand_over(&mut self) -> bool {
         if self.eof || self.withheld.is_some() || self.failed.is_some() {
             return false;
         }
         let mut block = self.spare.pop().unwrap_or_default();
         let mut buf = std::mem::take(&mut block.chunk);
-        buf.append(&mut self.tail);
+        // Bytes of `buf` filled; what lies past them is old.
+        let mut len = self.tail.len();
+        if buf.len() < len {
+            buf.resize(len, 0);
+        }
+        buf[..len].copy_from_slice(&self.tail);
+        self.tail.clear();
         let mut want = CHUNK;
         let mut fresh = false;
         let cut = loop {
             if self.eof {
-                break buf.len();
+                break len;
             }
             // Once something has come (a pipe hands over what it has, a file a whole
             // chunk), the rows up to the last line end go: rows that arrive slowly
             // are not held back waiting for a chunk's worth.
-            if fresh || buf.len() >= want {
-                if let Some(i) = memchr::memrchr2(b'\n', b'\r', &buf) {
+            if fresh || len >= want {
+                if let Some(i) = memchr::memrchr2(b'\n', b'\r', &buf[..len]) {
                     break i + 1;
                 }
-                if buf.len() >= want {
+                if len >= want {
                     // A line longer than the chunk.
                     want *= 2;
                 }
             }
-            match read_more(&mut self.source, &mut buf, want) {
+            match read_more(&mut self.source, &mut buf, &mut len, want) {
                 Ok(0) => self.eof = true,
                 Ok(_) => fresh = true,
                 Err(e) => {
                     self.failed = Some(e);
-                    break memchr::memrchr2(b'\n', b'\r', &buf).map_or(0, |i| i + 1);
+                    break memchr::memrchr2(b'\n', b'\r', &buf[..len]).map_or(0, |i| i + 1);
                 }
             }
         };
         if memchr::memchr(b'"', &buf[..cut]).is_some() {
+            buf.truncate(len);
             self.withheld = Some(buf);
             return false;
         }
-        self.tail.extend_from_slice(&buf[cut..]);
-        buf.truncate(cut);
-        if buf.is_empty() {
+        self.tail.extend_from_slice(&buf[cut..len]);
+        if cut == 0 {
             return false;
         }
         block.chunk = buf;
+        block.valid = cut;
         let Some(to_cut) = &self.to_cut else {
             return false;
         };
@@ -307,17 +357,26 @@ impl Drop for ReadAhead<'_> {
     }
 }
 
-/// Reads into `buf` until it holds `want` bytes, or at least once; bytes read (0 at
-/// the end of the source).
-fn read_more(source: &mut dyn Read, buf: &mut Vec<u8>, want: usize) -> std::io::Result<usize> {
-    let old = buf.len();
-    buf.resize(want.max(old + 4096), 0);
-    let result = loop {
-        match source.read(&mut buf[old..]) {
+/// Reads into `buf` after its first `len` bytes, which it grows to hold `want`
+/// (4096 more at least); bytes read, added to `len` (0 at the end of the source).
+fn read_more(
+    source: &mut dyn Read,
+    buf: &mut Vec<u8>,
+    len: &mut usize,
+    want: usize,
+) -> std::io::Result<usize> {
+    let room = want.max(*len + 4096);
+    if buf.len() < room {
+        buf.resize(room, 0);
+    }
+    loop {
+        match source.read(&mut buf[*len..]) {
             Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-            r => break r,
+            Ok(n) => {
+                *len += n;
+                return Ok(n);
+            }
+            Err(e) => return Err(e),
         }
-    };
-    buf.truncate(old + *result.as_ref().unwrap_or(&0));
-    result
+    }
 }

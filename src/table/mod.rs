@@ -14,6 +14,7 @@ pub mod layout;
 pub mod number;
 mod reader;
 pub mod records;
+mod scan;
 mod splitter;
 pub mod summary;
 mod whitespace;

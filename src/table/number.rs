@@ -49,20 +49,32 @@ pub fn write_f64(out: &mut Vec<u8>, buf: &mut zmij::Buffer, v: f64, precision: O
 #[inline]
 fn append_short(out: &mut Vec<u8>, bytes: &[u8]) {
     let n = bytes.len();
-    if !(8..=24).contains(&n) {
-        out.extend_from_slice(bytes);
-        return;
-    }
-    let word = |at: usize| -> [u8; 8] { bytes[at..at + 8].try_into().expect("8 bytes") };
     out.reserve(24);
     let start = out.len();
-    out.extend_from_slice(&word(0));
-    if n > 16 {
-        out.extend_from_slice(&word(8));
+    match n {
+        0..4 => {
+            for &b in bytes {
+                out.push(b);
+            }
+        }
+        4..8 => {
+            let word = |at: usize| -> [u8; 4] { bytes[at..at + 4].try_into().expect("4 bytes") };
+            out.extend_from_slice(&word(0));
+            out.truncate(start + n - 4);
+            out.extend_from_slice(&word(n - 4));
+        }
+        8..=24 => {
+            let word = |at: usize| -> [u8; 8] { bytes[at..at + 8].try_into().expect("8 bytes") };
+            out.extend_from_slice(&word(0));
+            if n > 16 {
+                out.extend_from_slice(&word(8));
+            }
+            // The last eight bytes, overlapping what is there already.
+            out.truncate(start + n - 8);
+            out.extend_from_slice(&word(n - 8));
+        }
+        _ => out.extend_from_slice(bytes),
     }
-    // The last eight bytes, overlapping what is there already.
-    out.truncate(start + n - 8);
-    out.extend_from_slice(&word(n - 8));
 }
 
 #[cfg(test)]
