@@ -43,11 +43,11 @@ pub fn write_f64(out: &mut Vec<u8>, buf: &mut zmij::Buffer, v: f64, precision: O
     }
 }
 
-/// Appends `bytes` (a number's text, at most 24 bytes) in fixed-size pieces: a
-/// copy of a length known only at run time is a call to `memcpy`, which took a
-/// tenth of a passthrough's formatting thread.
+/// Appends `bytes` (a number's text, say) in fixed-size pieces when it is at most
+/// 24 bytes long: a copy of a length known only at run time is a call to `memcpy`,
+/// which took a tenth of a passthrough's formatting thread.
 #[inline]
-fn append_short(out: &mut Vec<u8>, bytes: &[u8]) {
+pub(crate) fn append_short(out: &mut Vec<u8>, bytes: &[u8]) {
     let n = bytes.len();
     out.reserve(24);
     let start = out.len();

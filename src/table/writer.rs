@@ -7,7 +7,7 @@ use std::io::Write;
 use std::sync::mpsc::{Receiver, SyncSender, TryRecvError, sync_channel};
 use std::thread::JoinHandle;
 
-use super::number::write_f64;
+use super::number::{append_short, write_f64};
 use crate::error::{Error, Result};
 
 /// The most decimals `--precision` may ask for: beyond 17 significant digits an f64
@@ -316,7 +316,7 @@ impl<W: Write> TableWriter<W> {
             // Straight to the block: no staging in `line`.
             let b = &mut p.filling;
             let at = b.raw.len() as u32;
-            b.raw.extend_from_slice(v);
+            append_short(&mut b.raw, v);
             b.cells.push(Cell::Raw(at, v.len() as u32));
             return;
         }

@@ -329,7 +329,7 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
     }
     while r.read()? {
         let (state, sd) = nav.step(&cols.read(&r)?);
-        out.write(&mut w, r.record().iter(), None, &state, sd)?;
+        out.write(&mut w, r.fields(), None, &state, sd)?;
     }
     w.flush()
 }
@@ -346,7 +346,7 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
     let mut head: Vec<Sample> = Vec::new();
     while r.read()? {
         let s = cols.read(&r)?;
-        records.push(r.record());
+        records.push_fields(r.fields());
         head.push(s);
         if finder.push(reading(&s)) {
             break;
@@ -473,7 +473,7 @@ fn read_blocks(
     let mut block = Vec::with_capacity(FORWARD_BLOCK);
     while r.read()? {
         block.push(cols.read(r)?);
-        records.push(r.record());
+        records.push_fields(r.fields());
         if block.len() == FORWARD_BLOCK {
             let full = std::mem::replace(&mut block, Vec::with_capacity(FORWARD_BLOCK));
             if !take(full) {
