@@ -16,6 +16,11 @@ use super::splitter::{Position, SplitError, Splitter};
 /// Bytes read into a chunk before it is cut at its last line end.
 const CHUNK: usize = 1 << 17;
 
+/// A chunk smaller than this came from a source with little in it (a live
+/// recording's pipe); from a file or a busy pipe a read brings a whole chunk or a
+/// pipe's 64 KiB.
+const SHORT: usize = CHUNK / 8;
+
 /// Chunks with the cutting thread at once: one being cut, one waiting.
 const IN_FLIGHT: usize = 2;
 
@@ -183,6 +188,10 @@ pub struct ReadAhead<'a> {
     /// Read but kept back because it holds a quote.
     withheld: Option<Vec<u8>>,
     failed: Option<std::io::Error>,
+    /// The last chunk handed over was shorter than [`SHORT`] (a pipe with little in
+    /// it): the next is read only when its rows are wanted, as reading would wait
+    /// for the writer at the other end with rows ready here.
+    short: bool,
     spare: Vec<Block>,
     /// Where the input is after the last block received.
     at: Position,
@@ -228,6 +237,7 @@ impl<'a> ReadAhead<'a> {
             eof,
             withheld: None,
             failed: None,
+            short: false,
             spare: Vec::new(),
             at,
         })
@@ -236,7 +246,9 @@ impl<'a> ReadAhead<'a> {
     /// The next block of records, or `None` when the thread has no more: then
     /// [`finish`](Self::finish) gives what is left.
     pub fn next_block(&mut self) -> Option<Block> {
-        while self.in_flight < IN_FLIGHT && self.hand_over() {}
+        while self.in_flight < IN_FLIGHT && !(self.in_flight > 0 && self.short) && self.hand_over()
+        {
+        }
         if self.in_flight == 0 {
             return None;
         }
@@ -285,6 +297,7 @@ impl<'a> ReadAhead<'a> {
             // are not held back waiting for a chunk's worth.
             if fresh || len >= want {
                 if let Some(i) = memchr::memrchr2(b'\n', b'\r', &buf[..len]) {
+                    self.short = len < SHORT;
                     break i + 1;
                 }
                 if len >= want {

@@ -419,6 +419,57 @@ mod tests {
     }
 
     #[test]
+    fn rows_from_a_slow_pipe_do_not_wait_for_more() {
+        use std::cell::Cell;
+        use std::rc::Rc;
+        // A pipe that holds only the bytes released so far: a read with nothing
+        // there would wait for the writer, which waits for the row asked for.
+        struct Pipe {
+            text: Vec<u8>,
+            at: usize,
+            released: Rc<Cell<usize>>,
+        }
+        impl Read for Pipe {
+            fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+                let available = self.released.get() - self.at;
+                assert!(
+                    available > 0 || self.at == self.text.len(),
+                    "read at byte {} with the rows asked for already there",
+                    self.at
+                );
+                let n = buf.len().min(available).min(777);
+                buf[..n].copy_from_slice(&self.text[self.at..self.at + n]);
+                self.at += n;
+                Ok(n)
+            }
+        }
+        let mut text = b"t,ax\n".to_vec();
+        let mut ends = Vec::new();
+        for i in 0..20_000 {
+            text.extend_from_slice(format!("{i},{}\n", i % 7).as_bytes());
+            ends.push(text.len());
+        }
+        let released = Rc::new(Cell::new(ends[0]));
+        let pipe = Pipe {
+            text: text.clone(),
+            at: 0,
+            released: released.clone(),
+        };
+        let mut r = TableReader::new(pipe, &ReadOptions::default()).unwrap();
+        r.ahead_after = Some(AHEAD_AFTER);
+        for (k, &end) in ends.iter().enumerate() {
+            released.set(end.max(released.get()));
+            assert!(r.read().unwrap());
+            assert_eq!(r.f64(0).unwrap(), k as f64);
+            if k == 10_000 {
+                assert!(matches!(r.rows_from, Rows::Ahead { .. }));
+            }
+        }
+        released.set(text.len());
+        assert!(!r.read().unwrap());
+    }
+
+    #[test]
     fn reading_ahead_reads_what_reading_here_reads() {
         // Many chunks of rows, with what the second thread must hand back: blank
         // lines, CRLF and lone CR line ends, text, then a quote (the rest is cut
