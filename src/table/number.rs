@@ -80,6 +80,7 @@ pub(crate) fn append_short(out: &mut Vec<u8>, bytes: &[u8]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{Rng, SeedableRng};
 
     #[test]
     fn short_appends_are_whole() {
@@ -97,7 +98,7 @@ mod tests {
         let mut buf = zmij::Buffer::new();
         let mut ryu = ryu::Buffer::new();
         let mut out = b"x,".to_vec();
-        let mut bits = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(13);
         let specials = [
             0.0, -0.0, 1.0, 1e15, 1e16, 9.999e15, 1e-5, 1e-4, 1.5e-7, 5e-324,
         ];
@@ -105,9 +106,7 @@ mod tests {
             .into_iter()
             .chain([f64::NAN, f64::INFINITY, -1e300]);
         for k in 0..300_000 {
-            bits ^= bits << 13;
-            bits ^= bits >> 7;
-            bits ^= bits << 17;
+            let bits: u64 = rng.random();
             // Any bits, then the kinds of numbers tables hold: time stamps, readings.
             let v = match k % 3 {
                 0 => f64::from_bits(bits),

@@ -61,19 +61,15 @@ fn sixteen_at_a_time(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{Rng, SeedableRng};
 
     #[test]
     fn finds_what_a_byte_loop_finds() {
         let alphabet = b"ab,;\n\r\t9";
-        let mut state = 0x853c_49e6_748f_ea9b_u64;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
         for len in 0..200 {
             let text: Vec<u8> = (0..len)
-                .map(|_| {
-                    state ^= state << 13;
-                    state ^= state >> 7;
-                    state ^= state << 17;
-                    alphabet[(state % alphabet.len() as u64) as usize]
-                })
+                .map(|_| alphabet[rng.random_range(0..alphabet.len())])
                 .collect();
             for delimiter in [b',', b';'] {
                 let expected: Vec<usize> = (0..text.len())

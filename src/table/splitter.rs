@@ -198,9 +198,11 @@ impl<'a> Splitter<'a> {
                     if rest.is_empty() {
                         return Ok(None);
                     }
-                    let (start, end) = (self.pos, self.end);
+                    // The last line, without a line end.
+                    let (start, end, line) = (self.pos, self.end, self.at.line);
                     self.pos = end;
-                    return self.cut(start, end, record).map(Some);
+                    self.cut_at(start, end, line, record)?;
+                    return Ok(Some(line));
                 }
                 self.refill()?;
                 continue;
@@ -216,18 +218,6 @@ impl<'a> Splitter<'a> {
                 return Ok(Some(line));
             }
         }
-    }
-
-    /// The last line, without a line end.
-    fn cut(
-        &mut self,
-        start: usize,
-        end: usize,
-        record: &mut ByteRecord,
-    ) -> Result<u64, SplitError> {
-        let line = self.at.line;
-        self.cut_at(start, end, line, record)?;
-        Ok(line)
     }
 
     /// Cuts `buf[start..end]`, a line without quotes, at the separators.
@@ -330,6 +320,7 @@ impl<'a> Splitter<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{Rng, SeedableRng};
 
     /// Every record the csv crate reads from `text`, with its line, or its error.
     fn by_csv(text: &[u8]) -> Records {
@@ -451,16 +442,11 @@ mod tests {
     fn random_text_splits_as_the_csv_crate_does() {
         // Bytes drawn from the ones that matter to the grammar.
         let alphabet = b"a1,,\"\r\n\n ";
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
         for case in 0..3000 {
             let len = case % 60;
             let text: Vec<u8> = (0..len)
-                .map(|_| {
-                    state ^= state << 13;
-                    state ^= state >> 7;
-                    state ^= state << 17;
-                    alphabet[(state % alphabet.len() as u64) as usize]
-                })
+                .map(|_| alphabet[rng.random_range(0..alphabet.len())])
                 .collect();
             for chunk in [1, 5, 1 << 20] {
                 assert_eq!(
