@@ -45,35 +45,49 @@ pub fn write_f64(out: &mut Vec<u8>, buf: &mut zmij::Buffer, v: f64, precision: O
 
 /// Appends `bytes` (a number's text, say) in fixed-size pieces when it is at most
 /// 24 bytes long: a copy of a length known only at run time is a call to `memcpy`,
-/// which took a tenth of a passthrough's formatting thread.
+/// which took a tenth of a passthrough's formatting thread, and going through the
+/// `Vec` for each piece cost as much again as the copy.
 #[inline]
 pub(crate) fn append_short(out: &mut Vec<u8>, bytes: &[u8]) {
     let n = bytes.len();
+    if n > 24 {
+        out.extend_from_slice(bytes);
+        return;
+    }
     out.reserve(24);
-    let start = out.len();
-    match n {
-        0..4 => {
-            for &b in bytes {
-                out.push(b);
+    let len = out.len();
+    let src = bytes.as_ptr();
+    // SAFETY: `reserve` made room for 24 bytes past `len`, and every read below is
+    // within `bytes` (n bytes): words are read at 0 and at n − 8 (n ≥ 8), or at 0
+    // and n − 4 (4 ≤ n < 8), overlapping in the middle; the writes land at the same
+    // offsets past `len`, so the n bytes past `len` are `bytes` and `set_len` covers
+    // exactly them. Unaligned reads and writes of plain integers.
+    unsafe {
+        let dst = out.as_mut_ptr().add(len);
+        match n {
+            0..4 => {
+                for k in 0..n {
+                    *dst.add(k) = *src.add(k);
+                }
+            }
+            4..8 => {
+                let head = src.cast::<u32>().read_unaligned();
+                let tail = src.add(n - 4).cast::<u32>().read_unaligned();
+                dst.cast::<u32>().write_unaligned(head);
+                dst.add(n - 4).cast::<u32>().write_unaligned(tail);
+            }
+            _ => {
+                let head = src.cast::<u64>().read_unaligned();
+                let tail = src.add(n - 8).cast::<u64>().read_unaligned();
+                if n > 16 {
+                    let middle = src.add(8).cast::<u64>().read_unaligned();
+                    dst.add(8).cast::<u64>().write_unaligned(middle);
+                }
+                dst.cast::<u64>().write_unaligned(head);
+                dst.add(n - 8).cast::<u64>().write_unaligned(tail);
             }
         }
-        4..8 => {
-            let word = |at: usize| -> [u8; 4] { bytes[at..at + 4].try_into().expect("4 bytes") };
-            out.extend_from_slice(&word(0));
-            out.truncate(start + n - 4);
-            out.extend_from_slice(&word(n - 4));
-        }
-        8..=24 => {
-            let word = |at: usize| -> [u8; 8] { bytes[at..at + 8].try_into().expect("8 bytes") };
-            out.extend_from_slice(&word(0));
-            if n > 16 {
-                out.extend_from_slice(&word(8));
-            }
-            // The last eight bytes, overlapping what is there already.
-            out.truncate(start + n - 8);
-            out.extend_from_slice(&word(n - 8));
-        }
-        _ => out.extend_from_slice(bytes),
+        out.set_len(len + n);
     }
 }
 

@@ -5,6 +5,8 @@
 
 use csv::ByteRecord;
 
+use super::number::append_short;
+
 /// Records in one chunk of a [`Records`].
 const CHUNK: usize = 4096;
 
@@ -69,7 +71,7 @@ impl Records {
         };
         let start = c.bytes.len();
         for field in fields {
-            c.bytes.extend_from_slice(field);
+            append_short(&mut c.bytes, field);
             c.ends
                 .push(u32::try_from(c.bytes.len() - start).expect("a record under 4 GiB"));
         }

@@ -33,15 +33,33 @@ enum Cell {
     Raw(u32, u32),
 }
 
-/// The bytes that make a text field need quotes: separator, quote, line breaks.
-static NEEDS_QUOTES: [bool; 256] = {
-    let mut t = [false; 256];
-    t[b',' as usize] = true;
-    t[b'"' as usize] = true;
-    t[b'\n' as usize] = true;
-    t[b'\r' as usize] = true;
-    t
-};
+/// True when `v` holds a byte that makes a text field need quotes: separator, quote,
+/// line break. Eight bytes a step: a passthrough's text fields are most of what a
+/// filter writes, and a byte at a time this test was most of writing them.
+#[inline]
+fn needs_quotes(v: &[u8]) -> bool {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    const HIGHS: u64 = 0x8080_8080_8080_8080;
+    // The high bit of a byte of x set when there is a zero byte in x (exact as a
+    // yes/no; Hacker's Delight 6-1), for each byte sought.
+    let zeros = |x: u64| x.wrapping_sub(ONES) & !x & HIGHS;
+    let special = |w: u64| {
+        (zeros(w ^ (ONES * u64::from(b',')))
+            | zeros(w ^ (ONES * u64::from(b'"')))
+            | zeros(w ^ (ONES * u64::from(b'\n')))
+            | zeros(w ^ (ONES * u64::from(b'\r'))))
+            != 0
+    };
+    let Some(last) = v.last_chunk::<8>() else {
+        return v.iter().any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r'));
+    };
+    let mut chunks = v.chunks_exact(8);
+    if chunks.any(|c| special(u64::from_le_bytes(c.try_into().expect("8 bytes")))) {
+        return true;
+    }
+    // The last eight bytes cover the remainder (overlapping what was seen).
+    !chunks.remainder().is_empty() && special(u64::from_le_bytes(*last))
+}
 
 /// Rows on their way to the formatting thread, and their text on the way back.
 #[derive(Default)]
@@ -49,6 +67,8 @@ struct Block {
     cells: Vec<Cell>,
     /// Cells in each row.
     widths: Vec<u32>,
+    /// Cells in the row being filled.
+    open: u32,
     raw: Vec<u8>,
     text: Vec<u8>,
 }
@@ -57,8 +77,43 @@ impl Block {
     fn clear(&mut self) {
         self.cells.clear();
         self.widths.clear();
+        self.open = 0;
         self.raw.clear();
         self.text.clear();
+    }
+
+    /// Appends a float cell to the open row.
+    #[inline]
+    fn push_float(&mut self, v: f64) {
+        self.cells.push(Cell::Float(v));
+        self.open += 1;
+    }
+
+    /// Appends rendered bytes to the open row. Right after another raw cell of the
+    /// row they join it, comma and all: a run of passed-through text fields is then one
+    /// copy for the formatter instead of one a field.
+    #[inline]
+    fn push_raw(&mut self, bytes: &[u8]) {
+        if self.open > 0
+            && let Some(Cell::Raw(_, len)) = self.cells.last_mut()
+        {
+            // Only raw cells write to `raw`, so the last one ends where `raw` does.
+            self.raw.push(b',');
+            append_short(&mut self.raw, bytes);
+            *len += 1 + bytes.len() as u32;
+            return;
+        }
+        let at = self.raw.len() as u32;
+        append_short(&mut self.raw, bytes);
+        self.cells.push(Cell::Raw(at, bytes.len() as u32));
+        self.open += 1;
+    }
+
+    /// Closes the open row.
+    #[inline]
+    fn end_row(&mut self) {
+        self.widths.push(self.open);
+        self.open = 0;
     }
 
     /// Formats the rows into `text`: the same bytes as the direct path writes.
@@ -293,7 +348,7 @@ impl<W: Write> TableWriter<W> {
             self.non_finite = Some((self.fields - 1, v));
         }
         match &mut self.pipeline {
-            Some(p) => p.filling.cells.push(Cell::Float(v)),
+            Some(p) => p.filling.push_float(v),
             None => write_f64(&mut self.line, &mut self.digits, v, self.precision),
         }
     }
@@ -311,13 +366,10 @@ impl<W: Write> TableWriter<W> {
     /// Appends a text field, quoted if it holds a comma, quote or line break.
     pub fn text(&mut self, v: &[u8]) {
         self.sep();
-        let plain = !v.iter().any(|&b| NEEDS_QUOTES[usize::from(b)]);
+        let plain = !needs_quotes(v);
         if plain && let Some(p) = &mut self.pipeline {
             // Straight to the block: no staging in `line`.
-            let b = &mut p.filling;
-            let at = b.raw.len() as u32;
-            append_short(&mut b.raw, v);
-            b.cells.push(Cell::Raw(at, v.len() as u32));
+            p.filling.push_raw(v);
             return;
         }
         let line = &mut self.line;
@@ -342,11 +394,7 @@ impl<W: Write> TableWriter<W> {
     #[inline]
     fn raw_from(&mut self, start: usize) {
         if let Some(p) = &mut self.pipeline {
-            let b = &mut p.filling;
-            let at = b.raw.len() as u32;
-            b.raw.extend_from_slice(&self.line[start..]);
-            b.cells
-                .push(Cell::Raw(at, (self.line.len() - start) as u32));
+            p.filling.push_raw(&self.line[start..]);
             self.line.truncate(start);
         }
     }
@@ -360,6 +408,7 @@ impl<W: Write> TableWriter<W> {
                 let b = &mut p.filling;
                 let kept: usize = b.widths.iter().map(|&w| w as usize).sum();
                 b.cells.truncate(kept);
+                b.open = 0;
             }
             self.fields = 0;
             let name = self.names.get(column).map_or_else(
@@ -374,7 +423,7 @@ impl<W: Write> TableWriter<W> {
         }
         let r = match &mut self.pipeline {
             Some(p) => {
-                p.filling.widths.push(self.fields as u32);
+                p.filling.end_row();
                 if p.filling.widths.len() >= BLOCK_ROWS {
                     p.dispatch(self.out.as_mut().expect("writer in use"))
                 } else {
@@ -462,6 +511,33 @@ pub fn take_dropped_failure() -> Option<Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{Rng, SeedableRng};
+
+    #[test]
+    fn quotes_are_needed_where_a_byte_loop_says() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
+        let alphabet = b"0123456789.-eabc ,\"\n\r\t";
+        for _ in 0..50_000 {
+            let n = rng.random_range(0..40);
+            // Mostly plain text, a special byte now and then, anywhere.
+            let v: Vec<u8> = (0..n)
+                .map(|_| match rng.random_range(0..30) {
+                    0 => alphabet[rng.random_range(15..alphabet.len())],
+                    _ => alphabet[rng.random_range(0..15)],
+                })
+                .collect();
+            let want = v.iter().any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r'));
+            assert_eq!(needs_quotes(&v), want, "{:?}", String::from_utf8_lossy(&v));
+        }
+        for b in 0..=255u8 {
+            let want = matches!(b, b',' | b'"' | b'\n' | b'\r');
+            for at in [0, 7, 8, 12, 16] {
+                let mut v = vec![b'x'; 17];
+                v[at] = b;
+                assert_eq!(needs_quotes(&v), want, "byte {b} at {at}");
+            }
+        }
+    }
 
     /// Rows of every kind of cell, many blocks' worth, through a writer.
     fn table(pipelined: bool, precision: Option<usize>) -> (Vec<u8>, bool) {
