@@ -6,6 +6,7 @@ use std::collections::VecDeque;
 use std::io::Write;
 use std::sync::mpsc::{Receiver, SyncSender, TryRecvError, sync_channel};
 use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 
 use super::number::{append_short, write_f64};
 use crate::error::{Error, Result};
@@ -19,6 +20,15 @@ const BLOCK_ROWS: usize = 1024;
 
 /// Blocks with the formatting thread at once.
 const IN_FLIGHT: usize = 2;
+
+/// The longest a row waits in the writer before it is written and flushed, checked
+/// every [`FLUSH_POLL_ROWS`] rows: downstream of a live capture the rows arrive as they
+/// come instead of a block (1024 rows, 5 s at 200 Hz) at a time. A file being
+/// processed at millions of rows a second gets a few flushes a second.
+const FLUSH_AFTER: Duration = Duration::from_millis(100);
+
+/// Rows between two looks at the clock (each look is ~20 ns).
+const FLUSH_POLL_ROWS: u64 = 16;
 
 /// Blocks formatted or being formatted and not yet written: with the block being
 /// filled, the memory held is five blocks whatever the table's length.
@@ -277,8 +287,10 @@ fn lost() -> Error {
 /// come back as text in order, the same bytes as formatting them here, which happens
 /// on one core or with `IMUKIT_THREADS=1` (and for a block now and then when the
 /// thread is busy). [`flush`](Self::flush) writes everything
-/// out (live capture flushes every row); dropping the writer writes what is pending,
-/// so that the rows before an error are kept.
+/// out (live capture flushes every row), and a row never waits much longer than
+/// 100 ms for it, so that the rows of a live recording flow through a pipeline of
+/// tools as they come; dropping the writer writes what is pending, so that the rows
+/// before an error are kept.
 ///
 /// A row holding NaN or ±inf is not written: [`end_row`](Self::end_row) fails naming
 /// the row and column (every imukit table is finite data; a tool that can say why a
@@ -294,6 +306,7 @@ pub struct TableWriter<W: Write> {
     rows: u64,
     non_finite: Option<(usize, f64)>,
     pipeline: Option<Pipeline>,
+    flushed: Instant,
 }
 
 impl<W: Write> TableWriter<W> {
@@ -315,6 +328,7 @@ impl<W: Write> TableWriter<W> {
             names: Vec::new(),
             rows: 0,
             non_finite: None,
+            flushed: Instant::now(),
             pipeline: if pipelined {
                 Pipeline::start(precision)
             } else {
@@ -444,6 +458,9 @@ impl<W: Write> TableWriter<W> {
         self.fields = 0;
         self.rows += 1;
         r?;
+        if self.rows.is_multiple_of(FLUSH_POLL_ROWS) && self.flushed.elapsed() >= FLUSH_AFTER {
+            self.flush()?;
+        }
         if self.rows.is_multiple_of(crate::interrupt::POLL_ROWS) {
             crate::interrupt::check()?;
         }
@@ -466,6 +483,7 @@ impl<W: Write> TableWriter<W> {
 
     /// Writes every row so far and flushes the underlying writer.
     pub fn flush(&mut self) -> Result<()> {
+        self.flushed = Instant::now();
         self.drain()?;
         let out = self.out.as_mut().expect("writer in use");
         out.flush().map_err(|e| Error::io("writing output", e))

@@ -78,3 +78,75 @@ fn every_writer_thread_count_writes_the_same_bytes() {
         assert!(piped == direct, "{bin} {args:?}: the outputs differ");
     }
 }
+
+/// Data rows that `bin args` wrote while its input, the first 400 rows of `input` fed
+/// at 1000 rows a second on a pipe, stayed open (up to 1 s after the last).
+fn rows_out_while_open(bin: &str, args: &[&str], input: &[u8]) -> usize {
+    use std::io::{BufRead, BufReader, Write};
+    use std::process::Stdio;
+    use std::time::{Duration, Instant};
+    let mut child = Command::new(bin)
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("the tool starts");
+    let stdout = child.stdout.take().expect("piped");
+    let (tx, rx) = std::sync::mpsc::channel();
+    let reader = std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines() {
+            if line.is_err() || tx.send(()).is_err() {
+                break;
+            }
+        }
+    });
+    let mut stdin = child.stdin.take().expect("piped");
+    let lines: Vec<&[u8]> = input.split_inclusive(|&b| b == b'\n').collect();
+    for chunk in lines[..401].chunks(10) {
+        stdin.write_all(&chunk.concat()).unwrap();
+        stdin.flush().unwrap();
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    let start = Instant::now();
+    let mut seen = 0usize;
+    while let Some(left) = Duration::from_secs(1).checked_sub(start.elapsed()) {
+        match rx.recv_timeout(left) {
+            Ok(()) => seen += 1,
+            Err(_) => break,
+        }
+        if seen == 401 {
+            break;
+        }
+    }
+    drop(stdin);
+    child.wait().unwrap();
+    reader.join().unwrap();
+    // Less the header.
+    seen.saturating_sub(1)
+}
+
+#[test]
+fn a_live_stream_flows_through_without_waiting_for_a_block() {
+    // A writer that held rows for a block of 1024 (or a 64 KiB buffer) would show none
+    // of the 400 before the pipe closes; this one lets a row wait ~100 ms at most while
+    // rows keep coming (the last ~100 ms of them wait for the next rows or the end).
+    let data = run(
+        env!("CARGO_BIN_EXE_imu-sim"),
+        &["static", "--duration", "3", "--seed", "5"],
+        None,
+    );
+    for (bin, args) in [
+        (
+            env!("CARGO_BIN_EXE_imu-capture"),
+            &["-q", "--format", "csv"][..],
+        ),
+        (env!("CARGO_BIN_EXE_imu-est"), &["--model", "point"][..]),
+    ] {
+        let seen = rows_out_while_open(bin, args, &data);
+        assert!(
+            seen >= 200,
+            "{bin} {args:?}: {seen} of 400 rows out while its input was open"
+        );
+    }
+}
