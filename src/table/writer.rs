@@ -534,14 +534,15 @@ mod tests {
     #[test]
     fn quotes_are_needed_where_a_byte_loop_says() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(31);
-        let alphabet = b"0123456789.-eabc ,\"\n\r\t";
+        let plain = b"0123456789.-eabc \t";
+        let special = b",\"\n\r";
         for _ in 0..50_000 {
             let n = rng.random_range(0..40);
             // Mostly plain text, a special byte now and then, anywhere.
             let v: Vec<u8> = (0..n)
                 .map(|_| match rng.random_range(0..30) {
-                    0 => alphabet[rng.random_range(15..alphabet.len())],
-                    _ => alphabet[rng.random_range(0..15)],
+                    0 => special[rng.random_range(0..special.len())],
+                    _ => plain[rng.random_range(0..plain.len())],
                 })
                 .collect();
             let want = v.iter().any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r'));

@@ -1,6 +1,7 @@
 //! The second threads (the table reader reading ahead, the pipelined table writer,
 //! imu-integrate's filter and smoother threads): the same bytes as on one thread, for
-//! the tools that write most, on inputs many blocks long.
+//! the tools that write most, on inputs many blocks long; and rows that come slowly
+//! (a live capture's) leave the writer without waiting for a block to fill.
 
 use std::process::Command;
 
