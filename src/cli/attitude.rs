@@ -258,7 +258,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     };
     let start = plan
         .q0
-        .unwrap_or_else(|| initial_attitude(&head.found, &head.samples));
+        .unwrap_or_else(|| initial_attitude(&head.found, &head.samples, plan.filter));
     if args.offline {
         return write_offline(args, &layout, &mut w, &head, ts, plan.params, start);
     }
@@ -352,17 +352,28 @@ fn accepted_rest(found: &Found) -> Option<&Rest> {
 }
 
 /// The attitude levelled on the initial rest, said on stderr; on the first sample when
-/// the record starts moving.
-fn initial_attitude(found: &Found, samples: &[Sample]) -> UnitQuaternion<f64> {
+/// the record starts moving, and then the gyro bias is unknown too, which `filter`
+/// learns in motion or not at all.
+fn initial_attitude(found: &Found, samples: &[Sample], filter: FilterKind) -> UnitQuaternion<f64> {
     match accepted_rest(found) {
         Some(rest) => {
             super::rest::report(NAME, found);
             rest.level()
         }
         None => {
+            let bias = match filter {
+                // At the pace bias_sigma_motion sets: about a minute to within a tenth
+                // of the error it starts with (Laidig & Seel 2023, 3.3).
+                FilterKind::Vqf => "VQF learns it in motion, over minutes",
+                FilterKind::Mahony => "Mahony's integral term takes it up in motion",
+                FilterKind::Madgwick => "Madgwick does not estimate it",
+            };
             super::note(
                 NAME,
-                "no initial rest: the first sample's specific force is taken as gravity",
+                &format!(
+                    "no initial rest: the first sample's specific force is taken as gravity, \
+                     and the gyro bias starts at 0 ({bias})"
+                ),
             );
             crate::attitude::from_gravity(&samples[0].f)
         }

@@ -161,6 +161,28 @@ fn vqf_finds_the_gyro_bias_while_walking() {
 }
 
 #[test]
+fn a_record_with_no_initial_rest_says_what_is_unknown() {
+    // Moving from the first sample: neither the attitude nor the gyro bias can come
+    // from a rest, and the one line says which filter learns the bias.
+    let data = run(SIM, &["figure8", "--rest", "0", "--laps", "1"], None);
+    for (filter, learns) in [
+        ("vqf", "VQF learns it in motion"),
+        ("madgwick", "Madgwick does not estimate it"),
+    ] {
+        let out = crate::common::output(ATTITUDE, &["--filter", filter], &data);
+        assert!(out.status.success());
+        let err = String::from_utf8_lossy(&out.stderr);
+        let lines: Vec<&str> = err
+            .lines()
+            .filter(|l| l.contains("no initial rest"))
+            .collect();
+        assert_eq!(lines.len(), 1, "{err}");
+        assert!(lines[0].contains("gyro bias starts at 0"), "{err}");
+        assert!(lines[0].contains(learns), "{err}");
+    }
+}
+
+#[test]
 fn vqf_uncertainty_covers_its_errors() {
     // A hand-held tumble (±50° roll, ±40° pitch, ±120° yaw, a few cm of sway) after a
     // 3 s rest, by a biased sensor: the inclination error stays within 3 tilt_sd and
