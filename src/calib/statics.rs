@@ -155,6 +155,7 @@ impl Windows {
                 gyro.map_or(0.0, quantisation_variance).max(1e-300),
             ],
             rate_slack: 0.0,
+            max_bias: f64::INFINITY,
         };
         let reference = if reference.is_empty() {
             &all

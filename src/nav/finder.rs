@@ -376,6 +376,7 @@ fn floor(windows: &[Window]) -> Option<Floor> {
         percentile: 0.1,
         least: [1e-10, 1e-14],
         rate_slack: 0.005,
+        max_bias: MAX_BIAS,
     };
     Floor::of(&stats, &stats, &rule)
 }

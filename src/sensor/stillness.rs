@@ -5,8 +5,11 @@
 //! The floor of each sensor is a percentile of the windows' variances (the 10th over a
 //! whole record: any record that is mostly holds reaches it in its quiet windows; the
 //! median over a known rest). The bias is the median mean rate of the quiet windows
-//! (both variances within twice the floors) whose rate is near the least rate of any of
-//! them: a turn at a constant rate is quiet too, and must not be taken for the bias.
+//! (both variances within twice the floors) whose rate is near the least rate of a
+//! *hold*: a turn at a constant rate is quiet too, and must not be taken for the bias;
+//! nor must the few quiet windows a slow turn passes through on its way from rest (a
+//! rate near zero, when the bias is not). A hold is a cluster of quiet windows at one
+//! rate holding at least half as many windows as the largest cluster of plausible rates.
 
 use nalgebra::Vector3;
 
@@ -43,6 +46,9 @@ pub struct FloorRule {
     /// A rate this far (input units) beyond five per-sample σ from the least quiet rate
     /// still counts as near it when the bias is taken.
     pub rate_slack: f64,
+    /// The largest rate a gyro bias can have (input units; infinite when unknown):
+    /// quiet windows turning faster are a turn, never the bias.
+    pub max_bias: f64,
 }
 
 impl Floor {
@@ -59,12 +65,24 @@ impl Floor {
             .iter()
             .filter(|w| w.var_a <= 2.0 * var_a && w.var_g <= 2.0 * var_g)
             .collect();
-        let least = quiet
+        let near = 5.0 * (var_g / 3.0).sqrt() + rule.rate_slack;
+        let mut plausible: Vec<Vector3<f64>> = quiet
             .iter()
             .map(|w| w.mean_w)
+            .filter(|w| w.norm() <= rule.max_bias)
+            .collect();
+        if plausible.is_empty() {
+            plausible = quiet.iter().map(|w| w.mean_w).collect();
+        }
+        let company = company(&plausible, near);
+        let most = company.iter().copied().max().unwrap_or(0);
+        let least = plausible
+            .iter()
+            .zip(&company)
+            .filter(|&(_, &c)| 2 * c >= most)
+            .map(|(w, _)| *w)
             .min_by(|a, b| a.norm().total_cmp(&b.norm()))
             .unwrap_or_else(Vector3::zeros);
-        let near = 5.0 * (var_g / 3.0).sqrt() + rule.rate_slack;
         let mut close: Vec<&WindowStats> = quiet
             .into_iter()
             .filter(|w| (w.mean_w - least).norm() <= near)
@@ -86,6 +104,46 @@ impl Floor {
     pub fn sd_g(&self) -> f64 {
         (self.var_g / 3.0).sqrt()
     }
+}
+
+/// How many of `rates` lie within `near` of each of them (itself included). A grid of
+/// side `near` keeps it linear in the windows (the rest finder takes a floor after every
+/// window): only the 27 cells around a rate can hold its neighbours.
+fn company(rates: &[Vector3<f64>], near: f64) -> Vec<usize> {
+    if near <= 0.0 || !near.is_finite() {
+        return rates
+            .iter()
+            .map(|w| rates.iter().filter(|v| *v == w).count())
+            .collect();
+    }
+    let key =
+        |w: &Vector3<f64>| -> [i64; 3] { std::array::from_fn(|i| (w[i] / near).floor() as i64) };
+    let mut cells: std::collections::HashMap<[i64; 3], Vec<usize>> =
+        std::collections::HashMap::new();
+    for (i, w) in rates.iter().enumerate() {
+        cells.entry(key(w)).or_default().push(i);
+    }
+    rates
+        .iter()
+        .map(|w| {
+            let k = key(w);
+            let mut n = 0;
+            for dx in -1..=1 {
+                for dy in -1..=1 {
+                    for dz in -1..=1 {
+                        let c = [k[0] + dx, k[1] + dy, k[2] + dz];
+                        if let Some(members) = cells.get(&c) {
+                            n += members
+                                .iter()
+                                .filter(|&&j| (rates[j] - w).norm() <= near)
+                                .count();
+                        }
+                    }
+                }
+            }
+            n
+        })
+        .collect()
 }
 
 /// The `p` quantile (0–1) of `v` by the nearest rank; `v` must not be empty.
@@ -116,6 +174,7 @@ mod tests {
             percentile: 0.1,
             least: [0.0, 0.0],
             rate_slack: 0.0,
+            max_bias: f64::INFINITY,
         };
         let f = Floor::of(&all, &all, &rule).unwrap();
         assert_eq!((f.var_a, f.var_g), (1e-6, 1e-6));
@@ -128,5 +187,33 @@ mod tests {
         assert_eq!((f.var_a, f.var_g), (1e-3, 1e-4));
         assert!(Floor::of(&[], &all, &rule).is_none());
         assert_eq!(percentile(vec![3.0, 1.0, 2.0], 0.5), 2.0);
+    }
+
+    #[test]
+    fn a_slow_turn_out_of_rest_is_not_the_bias() {
+        // 40 windows at rest with bias (0, 0, 0.026) rad/s, then a turn about z ramping
+        // down through zero slowly enough for six of its windows to be quiet: their rates
+        // are smaller than the bias, but they are a passage, not a hold.
+        let bias = [0.0, 0.0, 0.026];
+        let mut all: Vec<WindowStats> = (0..40).map(|_| window(1e-6, bias)).collect();
+        all.extend((0..6).map(|k| window(1e-6, [0.0, 0.0, 0.012 - 0.004 * k as f64])));
+        all.extend((0..40).map(|k| window(1.0, [0.0, 0.0, -0.1 * k as f64])));
+        let rule = FloorRule {
+            percentile: 0.1,
+            least: [0.0, 0.0],
+            rate_slack: 0.0,
+            max_bias: 0.15,
+        };
+        let f = Floor::of(&all, &all, &rule).unwrap();
+        assert_eq!(f.bias, Vector3::from(bias));
+        // A hold turning faster than any bias is not a candidate however long it is.
+        let mut turntable: Vec<WindowStats> = (0..10).map(|_| window(1e-6, bias)).collect();
+        turntable.extend((0..90).map(|_| window(1e-6, [0.0, 0.0, 1.0])));
+        let f = Floor::of(&turntable, &turntable, &rule).unwrap();
+        assert_eq!(f.bias, Vector3::from(bias));
+        assert_eq!(
+            company(&[Vector3::zeros(), Vector3::zeros()], 0.0),
+            vec![2, 2]
+        );
     }
 }

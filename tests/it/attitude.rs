@@ -161,6 +161,34 @@ fn vqf_finds_the_gyro_bias_while_walking() {
 }
 
 #[test]
+fn a_slow_start_out_of_rest_is_not_taken_for_the_rest() {
+    // At half speed the figure-eight's yaw rate ramps up so slowly that some of its
+    // first windows are as quiet as the rest, at a rate nearer zero than the bias
+    // (1.5 °/s about z). The rest is still the first 4 s, and the bias seeded from it
+    // is the truth; with the ramp's windows taken for the bias, the rest found was
+    // 0.5 s inside the ramp and the seed 0.4 °/s off on z.
+    let dir = std::env::temp_dir().join(format!("imukit-att-slow-{}", std::process::id()));
+    let bias = [-1.2f64, 0.8, 1.5];
+    let sensor = biased_sensor(&dir, bias, 0.0);
+    let (data, _) = simulate(
+        sensor.to_str().unwrap(),
+        &["figure8", "--speed", "0.5", "--laps", "1"],
+        "slow",
+    );
+    let out = crate::common::output(ATTITUDE, &["--bias"], &data);
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("initial rest 0.000–4."), "{err}");
+    let rows = columns(&out.stdout, &["t", "bgx", "bgy", "bgz"]);
+    let first_motion = rows.iter().find(|r| r[0] >= 4.0).unwrap();
+    for k in 0..3 {
+        let off = (first_motion[k + 1].to_degrees() - bias[k]).abs();
+        assert!(off < 0.02, "axis {k}: seed off by {off:.3} °/s; {err}");
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
 fn a_record_with_no_initial_rest_says_what_is_unknown() {
     // Moving from the first sample: neither the attitude nor the gyro bias can come
     // from a rest, and the one line says which filter learns the bias.
