@@ -4,7 +4,7 @@
 use csv::ByteRecord;
 
 use crate::error::{Error, Result};
-use crate::nav::finder::{FinderConfig, Found, RestFinder};
+use crate::nav::finder::{FinderConfig, Found, RestFinder, RestWarning};
 use crate::nav::rest::Rest;
 use crate::sensor::Sample;
 use crate::table::TableReader;
@@ -61,11 +61,21 @@ pub fn read_head<T>(
         )));
     }
     let found = finder.finish();
+    check_units(finder.samples())?;
     Ok(Head {
         samples: finder.samples().to_vec(),
         rows,
         found,
     })
+}
+
+/// An input error when the first seconds `samples` are not in the canonical units (t
+/// in ms, specific force in g, rates in °/s: `sensor::units`).
+pub fn check_units(samples: &[Sample]) -> Result<()> {
+    match crate::sensor::units::problem(samples) {
+        Some(p) => Err(Error::input(p.to_string())),
+        None => Ok(()),
+    }
 }
 
 /// Says on stderr which rest `tool` uses, and what is wrong with it.
@@ -89,5 +99,21 @@ pub fn report(tool: &str, found: &Found) {
     );
     if let Some(w) = &found.warning {
         super::warn(tool, &w.to_string());
+    }
+    // Only a rest found still says what the gyro's noise is.
+    let still = matches!(found.warning, None | Some(RestWarning::StartsLate { .. }));
+    if let Some(d) = r
+        .rate()
+        .filter(|_| still)
+        .and_then(|rate| crate::sensor::units::suspect_gyro_density(r.sd_g(), rate))
+    {
+        super::warn(
+            tool,
+            &format!(
+                "the gyro's noise at rest, {d:.2} °/s/√Hz, is 30× or more a MEMS gyro's \
+                 (~0.01): are the rates in °/s, not rad/s? \
+                 (imu-capture --scale gx=deg/s,gy=deg/s,gz=deg/s converts)"
+            ),
+        );
     }
 }

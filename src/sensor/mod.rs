@@ -12,6 +12,7 @@ pub mod params;
 pub mod ranges;
 pub mod sample;
 pub mod stillness;
+pub mod units;
 
 pub use geometry::{Geometry, Mount};
 pub use params::{

@@ -353,6 +353,7 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
         }
     }
     let found = finder.finish();
+    super::rest::check_units(finder.samples())?;
     let rest = *found_rest(&found)?;
     super::rest::report(NAME, &found);
     let label = cols.still.is_none() && plan.nav.aided.is_some();
