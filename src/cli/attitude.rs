@@ -260,6 +260,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         .q0
         .unwrap_or_else(|| initial_attitude(&head.found, &head.samples, plan.filter));
     if args.offline {
+        super::warn_gaps(NAME, &r);
         return write_offline(args, &layout, &mut w, &head, ts, plan.params, start);
     }
     let mut filter = match plan.filter {
@@ -336,6 +337,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         let (s, mag) = cols.read(&r)?;
         step(&s, mag.as_ref(), r.record(), &mut w)?;
     }
+    super::warn_gaps(NAME, &r);
     Ok(())
 }
 

@@ -269,6 +269,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     }
     labeller.finish();
     sink.drain(&mut labeller)?;
+    super::warn_gaps(NAME, &r);
     sink.finish()
 }
 

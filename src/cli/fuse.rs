@@ -146,6 +146,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         let values = read_triads(&r, &cols)?;
         fuse_row(&mut w, r.record(), &values)?;
     }
+    super::warn_gaps(NAME, &r);
     if dropped > 0 {
         warn(
             NAME,

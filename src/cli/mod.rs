@@ -369,6 +369,25 @@ pub fn warn(tool: &str, msg: &str) {
     let _ = writeln!(io::stderr(), "{tool}: warning: {msg}");
 }
 
+/// Warns once, at the end of a tool's input, of the gaps in its time stamps
+/// (`table::gaps`): the tool carried its state across each.
+pub fn warn_gaps(tool: &str, r: &crate::table::TableReader) {
+    let g = r.gaps();
+    let (Some((longest, at)), Some(interval)) = (g.longest, g.interval) else {
+        return;
+    };
+    let (n, s) = (g.count, if g.count == 1 { "" } else { "s" });
+    warn(
+        tool,
+        &format!(
+            "{n} gap{s} in t (steps over {} of its {interval} s intervals), the longest \
+             {longest:.3} s ending at t = {at:.3} s: the samples either side are joined as \
+             if nothing happened between",
+            crate::table::gaps::GAP_FACTOR
+        ),
+    );
+}
+
 /// Prints a line of information on stderr, prefixed with the tool's name.
 pub fn note(tool: &str, msg: &str) {
     let _ = writeln!(io::stderr(), "{tool}: {msg}");

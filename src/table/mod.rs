@@ -8,6 +8,7 @@ mod ahead;
 pub mod columns;
 pub mod fastload;
 pub mod filter;
+pub mod gaps;
 pub mod header;
 pub mod imu;
 pub mod layout;

@@ -79,6 +79,7 @@ pub struct TableReader<'a> {
     skipped_lines: u64,
     rows: u64,
     last_time: std::cell::Cell<Option<f64>>,
+    gaps: std::cell::RefCell<super::gaps::Gaps>,
 }
 
 impl<'a> TableReader<'a> {
@@ -130,6 +131,7 @@ impl<'a> TableReader<'a> {
             skipped_lines,
             rows: 0,
             last_time: std::cell::Cell::new(None),
+            gaps: Default::default(),
         })
     }
 
@@ -311,18 +313,24 @@ impl<'a> TableReader<'a> {
     /// row's stamp (the one rule every tool applies to `t`), or the error names the line.
     pub fn time(&self, idx: usize) -> Result<f64> {
         let t = self.f64(idx)?;
-        if let Some(previous) = self.last_time.get()
-            && t <= previous
-        {
-            return Err(Error::NotIncreasing {
-                line: self.line(),
-                column: self.headers.get(idx).cloned().unwrap_or_else(|| "t".into()),
-                value: String::from_utf8_lossy(self.field(idx)).into_owned(),
-                previous,
-            });
+        if let Some(previous) = self.last_time.get() {
+            if t <= previous {
+                return Err(Error::NotIncreasing {
+                    line: self.line(),
+                    column: self.headers.get(idx).cloned().unwrap_or_else(|| "t".into()),
+                    value: String::from_utf8_lossy(self.field(idx)).into_owned(),
+                    previous,
+                });
+            }
+            self.gaps.borrow_mut().step(t - previous, t);
         }
         self.last_time.set(Some(t));
         Ok(t)
+    }
+
+    /// The gaps among the time stamps read by [`time`](Self::time) so far.
+    pub fn gaps(&self) -> super::gaps::Gaps {
+        *self.gaps.borrow()
     }
 
     /// An error about field `idx` of the current record.

@@ -189,6 +189,35 @@ fn a_slow_start_out_of_rest_is_not_taken_for_the_rest() {
 }
 
 #[test]
+fn a_gap_in_the_time_stamps_is_counted_once() {
+    // 100 rows (0.5 s at 200 Hz) cut out of a still record: the filter joins the two
+    // sides, and says so once at the end, with the gap's length and where it ends.
+    let data = run(SIM, &["static", "--duration", "3"], None);
+    let text = String::from_utf8(data).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    let cut: String = lines
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| !(300..400).contains(k))
+        .map(|(_, l)| format!("{l}\n"))
+        .collect();
+    for tool in [ATTITUDE, env!("CARGO_BIN_EXE_imu-integrate")] {
+        let out = crate::common::output(tool, &[], cut.as_bytes());
+        assert!(out.status.success());
+        let err = String::from_utf8_lossy(&out.stderr);
+        let gaps: Vec<&str> = err.lines().filter(|l| l.contains("gap")).collect();
+        assert_eq!(gaps.len(), 1, "{err}");
+        assert!(gaps[0].contains("1 gap in t"), "{err}");
+        assert!(
+            gaps[0].contains("the longest 0.505 s ending at t = 1.995 s"),
+            "{err}"
+        );
+    }
+    let whole = crate::common::output(ATTITUDE, &[], text.as_bytes());
+    assert!(!String::from_utf8_lossy(&whole.stderr).contains("gap"));
+}
+
+#[test]
 fn a_record_with_no_initial_rest_says_what_is_unknown() {
     // Moving from the first sample: neither the attitude nor the gyro bias can come
     // from a rest, and the one line says which filter learns the bias.

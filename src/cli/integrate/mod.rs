@@ -331,6 +331,7 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
         let (state, sd) = nav.step(&cols.read(&r)?);
         out.write(&mut w, r.fields(), None, &state, sd)?;
     }
+    super::warn_gaps(NAME, &r);
     w.flush()
 }
 
@@ -402,6 +403,7 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
                 }
             }
         };
+    super::warn_gaps(NAME, &r);
     let mut writer = Output::new(plan, r.headers(), label);
     let mut w = TableWriter::new(output, plan.precision);
     w.header(writer.header())?;
