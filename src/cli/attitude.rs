@@ -238,6 +238,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     w.header(layout.header())?;
     let config = super::rest::config(plan.init_rest, schema::STANDARD_GRAVITY);
     let mut head = super::rest::read_head(&mut r, config, 1, |r| cols.read(r))?;
+    say_what_reads_nothing(&head);
     if args.offline {
         while r.read()? {
             let (s, mag) = cols.read(&r)?;
@@ -339,6 +340,26 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     }
     super::warn_gaps(NAME, &r);
     Ok(())
+}
+
+/// Warns when the accelerometer, or the magnetometer given with `--mag`, reads only
+/// zeros over the first seconds (empty columns): the filters then skip its correction.
+fn say_what_reads_nothing(head: &super::rest::Head<Option<Vector3<f64>>>) {
+    if head.samples.iter().all(|s| s.f == Vector3::zeros()) {
+        super::warn(
+            NAME,
+            "the accelerometer reads 0 over the first seconds (empty columns?): \
+             the inclination is not corrected while it does, only the gyro turns the attitude",
+        );
+    }
+    let mags = head.rows.iter().filter_map(|(_, m)| m.as_ref());
+    if head.rows.iter().any(|(_, m)| m.is_some()) && mags.clone().all(|m| *m == Vector3::zeros()) {
+        super::warn(
+            NAME,
+            "the magnetometer reads 0 over the first seconds (empty columns?): \
+             the heading is not corrected while it does",
+        );
+    }
 }
 
 /// The initial rest when the finder accepted one (possibly late or not quite still:
