@@ -123,16 +123,28 @@ fn company(rates: &[Vector3<f64>], near: f64) -> Vec<usize> {
     for (i, w) in rates.iter().enumerate() {
         cells.entry(key(w)).or_default().push(i);
     }
+    // The cells beside `v` on one axis: saturated keys (rates huge against `near`)
+    // have fewer, and each is counted once.
+    let beside = |v: i64| {
+        let mut a = [v.saturating_sub(1), v, v.saturating_add(1)];
+        a.sort_unstable();
+        let mut out = Vec::with_capacity(3);
+        for x in a {
+            if out.last() != Some(&x) {
+                out.push(x);
+            }
+        }
+        out
+    };
     rates
         .iter()
         .map(|w| {
             let k = key(w);
             let mut n = 0;
-            for dx in -1..=1 {
-                for dy in -1..=1 {
-                    for dz in -1..=1 {
-                        let c = [k[0] + dx, k[1] + dy, k[2] + dz];
-                        if let Some(members) = cells.get(&c) {
+            for &x in &beside(k[0]) {
+                for &y in &beside(k[1]) {
+                    for &z in &beside(k[2]) {
+                        if let Some(members) = cells.get(&[x, y, z]) {
                             n += members
                                 .iter()
                                 .filter(|&&j| (rates[j] - w).norm() <= near)
@@ -215,5 +227,12 @@ mod tests {
             company(&[Vector3::zeros(), Vector3::zeros()], 0.0),
             vec![2, 2]
         );
+        // An ideal sensor's floor makes `near` tiny: the cells saturate, the counts hold.
+        let huge = [
+            Vector3::new(1.0, -1.0, 0.5),
+            Vector3::new(1.0, -1.0, 0.5),
+            Vector3::zeros(),
+        ];
+        assert_eq!(company(&huge, 1e-300), vec![2, 2, 1]);
     }
 }
