@@ -222,6 +222,21 @@ fn load_series(common: &Common, input: &mut dyn Read) -> Result<(Series, Timing)
         return Err(Error::input("need at least 2 samples"));
     }
     let timing = Timing::of(&series.t, common.rate);
+    let gap = crate::table::gaps::GAP_FACTOR * timing.dt_median;
+    let gaps = series.t.windows(2).filter(|w| w[1] - w[0] > gap).count();
+    if gaps > 0 {
+        let s = if gaps == 1 { "" } else { "s" };
+        super::warn(
+            NAME,
+            &format!(
+                "{gaps} gap{s} in t (steps over {} median intervals), the longest {:.3} s: \
+                 the statistics take the samples as evenly spaced at {:.6} Hz",
+                crate::table::gaps::GAP_FACTOR,
+                timing.dt_max,
+                timing.rate
+            ),
+        );
+    }
     Ok((series, timing))
 }
 

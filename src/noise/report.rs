@@ -167,9 +167,16 @@ impl Timing {
         Timing {
             n,
             duration,
-            // (n − 1)/duration rather than 1/median: exact for evenly spaced stamps.
+            // (n − 1)/duration rather than 1/median: exact for evenly spaced stamps. With
+            // gaps (samples lost) that mean is below the rate the samples were taken at.
             rate: rate
-                .or(crate::sensor::sample_rate(t))
+                .or_else(|| {
+                    if max > crate::table::gaps::GAP_FACTOR * median {
+                        Some(1.0 / median)
+                    } else {
+                        crate::sensor::sample_rate(t)
+                    }
+                })
                 .unwrap_or(1.0 / median),
             dt_median: median,
             dt_min: min,
@@ -312,4 +319,25 @@ pub fn adev_at(curve: &[AllanPoint], tau: f64) -> Option<f64> {
     let (a, b) = (curve[i - 1], curve[i]);
     let w = (tau / a.tau).ln() / (b.tau / a.tau).ln();
     Some((a.adev.ln() * (1.0 - w) + b.adev.ln() * w).exp())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_rate_is_the_mean_without_gaps_and_the_median_with_them() {
+        let even: Vec<f64> = (0..1000).map(|k| k as f64 * 0.005).collect();
+        let t = Timing::of(&even, None);
+        assert!((t.rate - 200.0).abs() < 1e-9 && !t.non_uniform);
+        // 2 s lost after the 500th sample: the mean rate would read 133 Hz.
+        let gappy: Vec<f64> = even
+            .iter()
+            .map(|&s| if s >= 2.5 { s + 2.0 } else { s })
+            .collect();
+        let t = Timing::of(&gappy, None);
+        assert!((t.rate - 200.0).abs() < 1e-6, "{}", t.rate);
+        assert!(t.non_uniform && (t.dt_max - 2.005).abs() < 1e-9);
+        assert_eq!(Timing::of(&gappy, Some(100.0)).rate, 100.0);
+    }
 }
