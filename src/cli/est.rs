@@ -339,7 +339,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     };
     // A smoother holds every row to the end: their text waits compactly in one
     // store. The other estimators hold a few rows, in records they give back.
-    match linear {
+    let result = match linear {
         Some(model) => {
             let columns: Vec<Column> = targets
                 .iter()
@@ -367,7 +367,12 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             let est = KalmanEstimator::new(setup, &sigmas);
             estimate(est, Pooled::default(), &mut input, &mut out)
         }
+    };
+    // The block models and filters take the samples as evenly spaced.
+    if result.is_ok() {
+        super::warn_gaps(NAME, input.r);
     }
+    result
 }
 
 /// Where the rows' text waits while an estimator holds them.
