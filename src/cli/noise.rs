@@ -222,8 +222,7 @@ fn load_series(common: &Common, input: &mut dyn Read) -> Result<(Series, Timing)
         return Err(Error::input("need at least 2 samples"));
     }
     let timing = Timing::of(&series.t, common.rate);
-    let gap = crate::table::gaps::GAP_FACTOR * timing.dt_median;
-    let gaps = series.t.windows(2).filter(|w| w[1] - w[0] > gap).count();
+    let gaps = crate::noise::report::gaps(&series.t, timing.dt_median);
     if gaps > 0 {
         let s = if gaps == 1 { "" } else { "s" };
         super::warn(

@@ -5,6 +5,8 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use crate::table::gaps::GAP_FACTOR;
+
 use super::acf::{autocorrelation, ljung_box, share_outside_band};
 use super::allan::{self, AllanFit, AllanPoint};
 use super::moments::Moments;
@@ -171,7 +173,7 @@ impl Timing {
             // gaps (samples lost) that mean is below the rate the samples were taken at.
             rate: rate
                 .or_else(|| {
-                    if max > crate::table::gaps::GAP_FACTOR * median {
+                    if max > GAP_FACTOR * median {
                         Some(1.0 / median)
                     } else {
                         crate::sensor::sample_rate(t)
@@ -185,6 +187,14 @@ impl Timing {
             non_uniform: (max - min) > 0.1 * median,
         }
     }
+}
+
+/// Steps of `t` longer than [`GAP_FACTOR`] median intervals `dt_median` (s): samples
+/// lost, which the statistics bridge as if the record were evenly spaced.
+pub fn gaps(t: &[f64], dt_median: f64) -> usize {
+    t.windows(2)
+        .filter(|w| w[1] - w[0] > GAP_FACTOR * dt_median)
+        .count()
 }
 
 /// Ljung–Box at a stated number of lags.
@@ -339,5 +349,6 @@ mod tests {
         assert!((t.rate - 200.0).abs() < 1e-6, "{}", t.rate);
         assert!(t.non_uniform && (t.dt_max - 2.005).abs() < 1e-9);
         assert_eq!(Timing::of(&gappy, Some(100.0)).rate, 100.0);
+        assert_eq!((gaps(&gappy, t.dt_median), gaps(&even, 0.005)), (1, 0));
     }
 }

@@ -126,24 +126,23 @@ fn company(rates: &[Vector3<f64>], near: f64) -> Vec<usize> {
     // The cells beside `v` on one axis: saturated keys (rates huge against `near`)
     // have fewer, and each is counted once.
     let beside = |v: i64| {
-        let mut a = [v.saturating_sub(1), v, v.saturating_add(1)];
-        a.sort_unstable();
-        let mut out = Vec::with_capacity(3);
-        for x in a {
-            if out.last() != Some(&x) {
-                out.push(x);
-            }
+        let (lo, hi) = (v.saturating_sub(1), v.saturating_add(1));
+        let mut keys = [lo, v, hi];
+        let len = if lo == v || v == hi { 2 } else { 3 };
+        if lo == v {
+            keys[1] = hi;
         }
-        out
+        (keys, len)
     };
     rates
         .iter()
         .map(|w| {
             let k = key(w);
             let mut n = 0;
-            for &x in &beside(k[0]) {
-                for &y in &beside(k[1]) {
-                    for &z in &beside(k[2]) {
+            let ((bx, nx), (by, ny), (bz, nz)) = (beside(k[0]), beside(k[1]), beside(k[2]));
+            for &x in &bx[..nx] {
+                for &y in &by[..ny] {
+                    for &z in &bz[..nz] {
                         if let Some(members) = cells.get(&[x, y, z]) {
                             n += members
                                 .iter()

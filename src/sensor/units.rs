@@ -7,10 +7,12 @@
 use std::fmt;
 
 use super::Sample;
+use super::stillness::percentile;
 
-/// The largest rate any gyroscope's range reaches, rad/s (4000 °/s; MEMS parts stop at
-/// 2000 or 4000 °/s).
-pub const MAX_RATE: f64 = 4000.0 * std::f64::consts::PI / 180.0;
+/// The widest range of any gyroscope, rad/s (4000 °/s; MEMS parts stop at 2000 or
+/// 4000 °/s). Rows beyond `table::imu::GYRO_RANGE` are refused one by one as corrupt;
+/// this tells a whole record's unit from its first seconds.
+pub const GYRO_RANGE: f64 = 4000.0 * std::f64::consts::PI / 180.0;
 
 /// A median sample interval above this, in the table's time unit, is not seconds.
 pub const MAX_INTERVAL: f64 = 1.0;
@@ -40,7 +42,7 @@ pub enum UnitProblem {
         /// Median of |f| in the table's unit.
         median: f64,
     },
-    /// A rate beyond [`MAX_RATE`]: °/s or counts, not rad/s.
+    /// A rate beyond [`GYRO_RANGE`]: °/s or counts, not rad/s.
     GyroTooFast {
         /// The largest |rate| of any axis, in the table's unit.
         peak: f64,
@@ -81,7 +83,7 @@ impl fmt::Display for UnitProblem {
             UnitProblem::GyroTooFast { peak, t } => write!(
                 f,
                 "the rate reaches {peak:.1} rad/s at t = {t}, beyond any gyroscope's range \
-                 (4000 °/s = {MAX_RATE:.1} rad/s): °/s or counts, not rad/s? \
+                 (4000 °/s = {GYRO_RANGE:.1} rad/s): °/s or counts, not rad/s? \
                  (imu-capture --scale gx=deg/s,gy=deg/s,gz=deg/s converts)"
             ),
         }
@@ -92,15 +94,15 @@ impl fmt::Display for UnitProblem {
 /// An accelerometer that reads nothing (all zeros, a gyro-only table) is not one.
 pub fn problem(samples: &[Sample]) -> Option<UnitProblem> {
     if samples.len() >= 2 {
-        let mut steps: Vec<f64> = samples.windows(2).map(|p| p[1].t - p[0].t).collect();
-        let interval = median(&mut steps);
+        let steps: Vec<f64> = samples.windows(2).map(|p| p[1].t - p[0].t).collect();
+        let interval = percentile(steps, 0.5);
         if interval > MAX_INTERVAL {
             return Some(UnitProblem::SlowClock { interval });
         }
     }
-    let mut norms: Vec<f64> = samples.iter().map(|s| s.f.norm()).collect();
+    let norms: Vec<f64> = samples.iter().map(|s| s.f.norm()).collect();
     if !norms.is_empty() {
-        let m = median(&mut norms);
+        let m = percentile(norms, 0.5);
         if (0.5..=2.0).contains(&m) {
             return Some(UnitProblem::AccelInG { median: m });
         }
@@ -112,7 +114,7 @@ pub fn problem(samples: &[Sample]) -> Option<UnitProblem> {
         .iter()
         .map(|s| (s.w.amax(), s.t))
         .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
-    (peak > MAX_RATE).then_some(UnitProblem::GyroTooFast { peak, t })
+    (peak > GYRO_RANGE).then_some(UnitProblem::GyroTooFast { peak, t })
 }
 
 /// The gyro's white-noise density, °/s/√Hz, of a rest with per-sample σ `sd` (rad/s)
@@ -121,11 +123,6 @@ pub fn problem(samples: &[Sample]) -> Option<UnitProblem> {
 pub fn suspect_gyro_density(sd: f64, rate: f64) -> Option<f64> {
     let density = sd.to_degrees() / rate.sqrt();
     (density > SUSPECT_GYRO_DENSITY).then_some(density)
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_unstable_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 #[cfg(test)]
