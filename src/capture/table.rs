@@ -266,6 +266,10 @@ pub struct Converter {
     clock: RelativeTime,
     timing: Timing,
     values: Vec<f64>,
+    /// When every column is a number of the main input taken as it is written
+    /// (no join, no relative time): their input columns and scales, so that a
+    /// row converts in one pass.
+    plain: Option<(Vec<usize>, Vec<f64>)>,
     dedup: bool,
     dropped: u64,
 }
@@ -273,8 +277,21 @@ pub struct Converter {
 impl Converter {
     /// A converter for `mapping` that keeps duplicated stamps.
     pub fn new(mapping: Mapping) -> Converter {
+        let sources: Option<Vec<usize>> = mapping
+            .columns
+            .iter()
+            .enumerate()
+            .map(|(k, c)| match c.source {
+                Source::Main(i) if c.numeric && !(mapping.foreign && Some(k) == mapping.t) => {
+                    Some(i)
+                }
+                _ => None,
+            })
+            .collect();
+        let plain = sources.map(|idx| (idx, mapping.columns.iter().map(|c| c.scale).collect()));
         Converter {
             values: vec![0.0; mapping.columns.len()],
+            plain,
             mapping,
             clock: RelativeTime::default(),
             timing: Timing::default(),
@@ -337,6 +354,13 @@ impl Converter {
                 .into());
             }
         }
+        if let Some((idx, scales)) = &self.plain {
+            main.f64s(idx, &mut self.values)?;
+            for (v, s) in self.values.iter_mut().zip(scales) {
+                *v *= s;
+            }
+            return self.timed();
+        }
         let join = join.as_deref();
         for (k, c) in self.mapping.columns.iter().enumerate() {
             let (reader, idx) = match c.source {
@@ -352,6 +376,12 @@ impl Converter {
                 self.values[k] = reader.f64(idx)? * c.scale;
             }
         }
+        self.timed()
+    }
+
+    /// The row's outcome once its values are in: its time step, or dropped as a
+    /// duplicate.
+    fn timed(&mut self) -> Result<RowOutcome> {
         let Some(tc) = self.mapping.t else {
             return Ok(RowOutcome::Row(Step::Regular));
         };

@@ -1,5 +1,7 @@
 //! Reading ahead: a table's records cut and their numbers parsed on a second thread,
-//! a block at a time, while the tool works on the block before.
+//! a block at a time, while the tool works on the block before. When the tool has
+//! little to do a row (a passthrough), the thread hands blocks over partly parsed and
+//! the tool's thread parses the rest, so that the parsing is shared.
 //!
 //! The calling thread keeps the source: it reads chunks that end at a line end and
 //! hands them over. A chunk holding a quote is not handed over; from there on the
@@ -7,7 +9,9 @@
 //! lines. Records, lines, errors and their order are those of the [`Splitter`].
 
 use std::io::Read;
-use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, RecvError, SyncSender, TryRecvError, sync_channel};
 use std::thread::JoinHandle;
 
 use super::number::parse_f64;
@@ -20,6 +24,10 @@ const CHUNK: usize = 1 << 17;
 /// recording's pipe); from a file or a busy pipe a read brings a whole chunk or a
 /// pipe's 64 KiB.
 const SHORT: usize = CHUNK / 8;
+
+/// How far the share of a block's numbers parsed on the reading thread moves from
+/// one block to the next: from all to none in twenty blocks.
+const SHARE_STEP: f64 = 0.05;
 
 /// Chunks with the cutting thread at once: one being cut, one waiting.
 const IN_FLIGHT: usize = 2;
@@ -88,6 +96,13 @@ impl Block {
         self.numbers[self.records[r].1 + i]
     }
 
+    /// Every field of record `r` as [`parse_f64`] read it, in order.
+    #[inline]
+    pub fn numbers_of(&self, r: usize) -> &[Option<f64>] {
+        let first = self.records[r].1;
+        &self.numbers[first..first + self.width]
+    }
+
     /// The error cutting stopped at, after the last record.
     pub fn take_error(&mut self) -> Option<SplitError> {
         self.error.take()
@@ -134,10 +149,28 @@ impl Block {
             cut.end_record(text.len(), line, at);
         }
         self.error = cut.error;
-        self.numbers
-            .extend(self.bounds.iter().map(|&(a, b)| parse_f64(&text[a..b])));
         self.width = at.width.unwrap_or(0);
         self.at = *at;
+    }
+
+    /// Whether every field cut is parsed.
+    fn parsed(&self) -> bool {
+        self.numbers.len() == self.bounds.len()
+    }
+
+    /// Parses the fields cut and not yet parsed, up to `share` of all of them
+    /// counted from the first.
+    fn parse(&mut self, share: f64) {
+        let text = &self.chunk[..self.valid];
+        let upto = ((self.bounds.len() as f64 * share) as usize).min(self.bounds.len());
+        let from = self.numbers.len();
+        if upto > from {
+            self.numbers.extend(
+                self.bounds[from..upto]
+                    .iter()
+                    .map(|&(a, b)| parse_f64(&text[a..b])),
+            );
+        }
     }
 }
 
@@ -180,6 +213,8 @@ pub struct ReadAhead<'a> {
     delimiter: u8,
     to_cut: Option<SyncSender<Block>>,
     cut: Receiver<Block>,
+    /// Set when this end had to wait for a block (the thread clears it).
+    waited: Arc<AtomicBool>,
     worker: Option<JoinHandle<()>>,
     in_flight: usize,
     /// Bytes after the last chunk's last line end.
@@ -206,16 +241,39 @@ impl<'a> ReadAhead<'a> {
         delimiter: u8,
     ) -> Result<Self, (Vec<u8>, Box<dyn Read + 'a>, bool, Position)> {
         let (to_cut, inbox) = sync_channel::<Block>(IN_FLIGHT);
+        let waited = Arc::new(AtomicBool::new(false));
+        let calling_thread_waited = Arc::clone(&waited);
         let (outbox, cut) = sync_channel::<Block>(IN_FLIGHT);
         let mut at = parts.3;
         let worker = std::thread::Builder::new()
             .name("imukit-read".into())
             .spawn(move || {
                 let mut failed = false;
-                for mut block in inbox {
+                // The share of each block's numbers parsed here; the calling thread
+                // parses the rest. It falls while the calling thread waits for
+                // blocks and rises while this one waits for chunks, so that a tool
+                // with little to do a row takes half the parsing, and one with much
+                // to do (a filter) leaves all of it here.
+                let mut share = 1.0f64;
+                loop {
+                    let (mut block, starved) = match inbox.try_recv() {
+                        Ok(block) => (block, false),
+                        Err(TryRecvError::Disconnected) => break,
+                        Err(TryRecvError::Empty) => match inbox.recv() {
+                            Ok(block) => (block, true),
+                            Err(_) => break,
+                        },
+                    };
+                    let behind = calling_thread_waited.swap(false, Ordering::Relaxed);
+                    if behind && !starved {
+                        share = (share - SHARE_STEP).max(0.0);
+                    } else if starved && !behind {
+                        share = (share + SHARE_STEP).min(1.0);
+                    }
                     if !failed {
                         block.cut(delimiter, &mut at);
                         failed = block.error.is_some();
+                        block.parse(share);
                     }
                     if outbox.send(block).is_err() {
                         break;
@@ -231,6 +289,7 @@ impl<'a> ReadAhead<'a> {
             delimiter,
             to_cut: Some(to_cut),
             cut,
+            waited,
             worker: Some(worker),
             in_flight: 0,
             tail: leftover,
@@ -252,7 +311,15 @@ impl<'a> ReadAhead<'a> {
         if self.in_flight == 0 {
             return None;
         }
-        let Ok(block) = self.cut.recv() else {
+        let got = match self.cut.try_recv() {
+            Ok(block) => Ok(block),
+            Err(TryRecvError::Disconnected) => Err(RecvError),
+            Err(TryRecvError::Empty) => {
+                self.waited.store(true, Ordering::Relaxed);
+                self.cut.recv()
+            }
+        };
+        let Ok(mut block) = got else {
             // Only a panic ends the thread early: its chunks are lost, so the rest
             // must not read as if they had been cut.
             self.failed = Some(std::io::Error::other("the reading thread stopped"));
@@ -261,6 +328,11 @@ impl<'a> ReadAhead<'a> {
         };
         self.in_flight -= 1;
         self.at = block.at;
+        if !block.parsed() {
+            // The thread's next chunk first, so that it cuts while this one parses.
+            while self.in_flight < IN_FLIGHT && !self.short && self.hand_over() {}
+            block.parse(1.0);
+        }
         Some(block)
     }
 
@@ -391,5 +463,39 @@ fn read_more(
             }
             Err(e) => return Err(e),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_parsed_in_shares_are_the_numbers_parsed_at_once() {
+        let text: String = (0..500)
+            .map(|i| format!("{},{},x,{}\n", i as f64 * 0.005, (i as f64).cos(), -i))
+            .collect();
+        let block = |shares: &[f64]| {
+            let mut b = Block {
+                chunk: text.clone().into_bytes(),
+                valid: text.len(),
+                ..Block::default()
+            };
+            b.cut(b',', &mut Position::start());
+            for &share in shares {
+                b.parse(share);
+            }
+            b
+        };
+        let whole = block(&[1.0]);
+        assert_eq!((whole.len(), whole.width()), (500, 4));
+        assert_eq!(whole.number(3, 1), Some(3f64.cos()));
+        assert_eq!(whole.number(3, 2), None);
+        for shares in [&[0.0, 1.0][..], &[0.3, 0.2, 0.7, 1.0], &[0.999, 1.0]] {
+            let parts = block(shares);
+            assert!(parts.parsed(), "{shares:?}");
+            assert_eq!(parts.numbers, whole.numbers, "{shares:?}");
+        }
+        assert!(!block(&[0.5]).parsed());
     }
 }

@@ -46,8 +46,8 @@ impl ImuColumns {
     /// ```
     pub fn sample(&self, r: &TableReader) -> Result<Sample> {
         let mut v = [0.0; 6];
+        r.f64s(&self.imu, &mut v)?;
         for (k, &i) in self.imu.iter().enumerate() {
-            v[k] = r.f64(i)?;
             let (max, unit) = if k < 3 {
                 (MAX_ACCEL, "m/s²")
             } else {

@@ -298,6 +298,27 @@ impl<'a> TableReader<'a> {
         }
     }
 
+    /// Fields `idx` as finite f64s into `out`, one for each index in order; the
+    /// error as [`f64`](Self::f64) gives it for the first that is not one. A row at a
+    /// time instead of a field at a time: one look at where the record is.
+    pub fn f64s(&self, idx: &[usize], out: &mut [f64]) -> Result<()> {
+        debug_assert_eq!(idx.len(), out.len());
+        if let Some((block, r)) = self.ahead() {
+            let row = block.numbers_of(r);
+            for (o, &i) in out.iter_mut().zip(idx) {
+                match row.get(i).copied().flatten() {
+                    Some(v) if v.is_finite() => *o = v,
+                    parsed => return Err(self.number_error(i, parsed)),
+                }
+            }
+            return Ok(());
+        }
+        for (o, &i) in out.iter_mut().zip(idx) {
+            *o = self.f64(i)?;
+        }
+        Ok(())
+    }
+
     /// Why field `idx`, read as `parsed`, is not a finite number.
     #[cold]
     fn number_error(&self, idx: usize, parsed: Option<f64>) -> Error {
@@ -412,6 +433,15 @@ mod tests {
                     Err(e) => e.to_string(),
                 })
                 .collect();
+            // A row at a time: the same values, or the first field's error.
+            let columns: Vec<usize> = (0..r.headers().len()).collect();
+            let mut row = vec![0.0; columns.len()];
+            let one_by_one: Result<Vec<f64>, String> = columns
+                .iter()
+                .map(|&i| r.f64(i).map_err(|e| e.to_string()))
+                .collect();
+            let at_once = r.f64s(&columns, &mut row).map_err(|e| e.to_string());
+            assert_eq!(at_once.map(|()| row), one_by_one, "line {}", r.line());
             let fields: Vec<String> = r
                 .record()
                 .iter()

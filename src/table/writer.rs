@@ -99,6 +99,13 @@ impl Block {
         self.open += 1;
     }
 
+    /// Appends float cells to the open row.
+    #[inline]
+    fn push_floats(&mut self, vs: &[f64]) {
+        self.cells.extend(vs.iter().map(|&v| Cell::Float(v)));
+        self.open += vs.len() as u32;
+    }
+
     /// Appends rendered bytes to the open row. Right after another raw cell of the
     /// row they join it, comma and all: a run of passed-through text fields is then one
     /// copy for the formatter instead of one a field.
@@ -367,6 +374,24 @@ impl<W: Write> TableWriter<W> {
         }
     }
 
+    /// Appends float fields, the same as [`f64`](Self::f64) for each in turn.
+    #[inline]
+    pub fn f64s(&mut self, vs: &[f64]) {
+        let Some(p) = &mut self.pipeline else {
+            for &v in vs {
+                self.f64(v);
+            }
+            return;
+        };
+        if self.non_finite.is_none()
+            && let Some(k) = vs.iter().position(|v| !v.is_finite())
+        {
+            self.non_finite = Some((self.fields + k, vs[k]));
+        }
+        self.fields += vs.len();
+        p.filling.push_floats(vs);
+    }
+
     /// Appends an integer field.
     #[inline]
     pub fn int(&mut self, v: i64) {
@@ -585,6 +610,40 @@ mod tests {
                 direct.iter().filter(|&&b| b == b'\n').count(),
                 3 * BLOCK_ROWS + 18
             );
+        }
+    }
+
+    #[test]
+    fn a_row_of_floats_at_once_is_the_row_a_float_at_a_time() {
+        let rows: Vec<[f64; 3]> = (0..3 * BLOCK_ROWS + 5)
+            .map(|i| {
+                let x = i as f64;
+                [x * 0.005, x.sin() * 1e-7, 1e16 + x]
+            })
+            .chain([[1.0, f64::NAN, 2.0]])
+            .collect();
+        for pipelined in [false, true] {
+            let write = |at_once: bool| {
+                let mut w = TableWriter::with_pipeline(Vec::new(), None, pipelined);
+                w.header(&["t", "a", "b"]).unwrap();
+                let mut refused = None;
+                for row in &rows {
+                    if at_once {
+                        w.f64s(row);
+                    } else {
+                        row.iter().for_each(|&v| w.f64(v));
+                    }
+                    if let Err(e) = w.end_row() {
+                        refused = Some(e.to_string());
+                    }
+                }
+                (w.into_inner().unwrap(), refused)
+            };
+            let (one, one_refused) = write(false);
+            let (all, all_refused) = write(true);
+            assert!(one == all, "pipelined {pipelined}: the bytes differ");
+            assert_eq!(all_refused, one_refused);
+            assert!(all_refused.unwrap().contains("column a: the result is NaN"));
         }
     }
 

@@ -342,6 +342,7 @@ fn capture_table(
     let mapping = Mapping::new(&spec, &main, join.as_ref())?;
     let mut writer = TableWriter::new(output, args.precision);
     writer.header(&mapping.names())?;
+    let all_numeric = mapping.columns.iter().all(|c| c.numeric);
     let mut conv = Converter::new(mapping).dedup(args.dedup);
     let mut stopped = false;
     while main.read()? {
@@ -372,11 +373,15 @@ fn capture_table(
                 _ => {}
             }
         }
-        for (k, c) in conv.mapping().columns.iter().enumerate() {
-            if c.numeric {
-                writer.f64(conv.values()[k]);
-            } else {
-                writer.text(conv.field(k, &main, join.as_ref()));
+        if all_numeric {
+            writer.f64s(conv.values());
+        } else {
+            for (k, c) in conv.mapping().columns.iter().enumerate() {
+                if c.numeric {
+                    writer.f64(conv.values()[k]);
+                } else {
+                    writer.text(conv.field(k, &main, join.as_ref()));
+                }
             }
         }
         writer.end_row()?;
