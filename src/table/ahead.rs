@@ -45,8 +45,10 @@ pub struct Block {
     records: Vec<(u64, usize)>,
     /// Fields in every record.
     width: usize,
-    /// Each field as [`parse_f64`] reads it.
-    numbers: Vec<Option<f64>>,
+    /// Each field as [`parse_f64`] reads it, NaN for a field that is not a number
+    /// (8 bytes a field, not an `Option`'s 16: [`number`](Self::number) tells the two
+    /// NaNs apart).
+    numbers: Vec<f64>,
     /// Why cutting stopped after the last record, if it did.
     error: Option<SplitError>,
     /// Where the input is after this block.
@@ -93,12 +95,17 @@ impl Block {
         if i >= self.width {
             return None;
         }
-        self.numbers[self.records[r].1 + i]
+        match self.numbers[self.records[r].1 + i] {
+            // A field that is not a number, or one that reads NaN: the text says which.
+            v if v.is_nan() => parse_f64(self.field(r, i)),
+            v => Some(v),
+        }
     }
 
-    /// Every field of record `r` as [`parse_f64`] read it, in order.
+    /// Every field of record `r` parsed, in order: NaN where a field is not a
+    /// number or reads NaN ([`number`](Self::number) tells which).
     #[inline]
-    pub fn numbers_of(&self, r: usize) -> &[Option<f64>] {
+    pub fn numbers_of(&self, r: usize) -> &[f64] {
         let first = self.records[r].1;
         &self.numbers[first..first + self.width]
     }
@@ -168,7 +175,7 @@ impl Block {
             self.numbers.extend(
                 self.bounds[from..upto]
                     .iter()
-                    .map(|&(a, b)| parse_f64(&text[a..b])),
+                    .map(|&(a, b)| parse_f64(&text[a..b]).unwrap_or(f64::NAN)),
             );
         }
     }
@@ -473,7 +480,7 @@ mod tests {
     #[test]
     fn numbers_parsed_in_shares_are_the_numbers_parsed_at_once() {
         let text: String = (0..500)
-            .map(|i| format!("{},{},x,{}\n", i as f64 * 0.005, (i as f64).cos(), -i))
+            .map(|i| format!("{},{},x,{},NaN\n", i as f64 * 0.005, (i as f64).cos(), -i))
             .collect();
         let block = |shares: &[f64]| {
             let mut b = Block {
@@ -488,13 +495,16 @@ mod tests {
             b
         };
         let whole = block(&[1.0]);
-        assert_eq!((whole.len(), whole.width()), (500, 4));
+        assert_eq!((whole.len(), whole.width()), (500, 5));
         assert_eq!(whole.number(3, 1), Some(3f64.cos()));
         assert_eq!(whole.number(3, 2), None);
+        assert!(whole.number(3, 4).unwrap().is_nan());
+        assert_eq!(whole.number(3, 5), None);
         for shares in [&[0.0, 1.0][..], &[0.3, 0.2, 0.7, 1.0], &[0.999, 1.0]] {
             let parts = block(shares);
             assert!(parts.parsed(), "{shares:?}");
-            assert_eq!(parts.numbers, whole.numbers, "{shares:?}");
+            let bits = |b: &Block| b.numbers.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&parts), bits(&whole), "{shares:?}");
         }
         assert!(!block(&[0.5]).parsed());
     }

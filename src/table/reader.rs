@@ -306,9 +306,9 @@ impl<'a> TableReader<'a> {
         if let Some((block, r)) = self.ahead() {
             let row = block.numbers_of(r);
             for (o, &i) in out.iter_mut().zip(idx) {
-                match row.get(i).copied().flatten() {
-                    Some(v) if v.is_finite() => *o = v,
-                    parsed => return Err(self.number_error(i, parsed)),
+                match row.get(i) {
+                    Some(&v) if v.is_finite() => *o = v,
+                    _ => return Err(self.number_error(i, block.number(r, i))),
                 }
             }
             return Ok(());
