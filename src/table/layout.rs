@@ -32,6 +32,9 @@ pub struct Layout {
     appended: Vec<usize>,
     /// Output values written as integers (flags such as `still`).
     integer: Vec<bool>,
+    /// The appended values when they are floats in output order (a filter's usual
+    /// case): written as one run.
+    appended_run: Option<std::ops::Range<usize>>,
     header: Vec<String>,
 }
 
@@ -48,10 +51,20 @@ impl Layout {
             .collect();
         let mut header = headers.to_vec();
         header.extend(appended.iter().map(|&k| outputs[k].to_string()));
+        let integer: Vec<bool> = outputs.iter().map(|o| integers.contains(o)).collect();
+        let appended_run = match (appended.first(), appended.last()) {
+            (Some(&a), Some(&b))
+                if b + 1 - a == appended.len() && !integer[a..=b].contains(&true) =>
+            {
+                Some(a..b + 1)
+            }
+            _ => None,
+        };
         Layout {
             replace,
             appended,
-            integer: outputs.iter().map(|o| integers.contains(o)).collect(),
+            integer,
+            appended_run,
             header,
         }
     }
@@ -84,8 +97,13 @@ impl Layout {
                 None => w.text(field),
             }
         }
-        for &k in &self.appended {
-            self.value(w, k, values[k]);
+        match &self.appended_run {
+            Some(run) => w.f64s(&values[run.clone()]),
+            None => {
+                for &k in &self.appended {
+                    self.value(w, k, values[k]);
+                }
+            }
         }
         w.end_row()
     }
@@ -96,5 +114,50 @@ impl Layout {
         } else {
             w.f64(v);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The row written a field at a time, as the layout places it.
+    fn reference(layout: &Layout, record: &ByteRecord, values: &[f64]) -> Vec<u8> {
+        let mut w = TableWriter::new(Vec::new(), None);
+        for (i, field) in record.iter().enumerate() {
+            match layout.replace[i] {
+                Some(k) => layout.value(&mut w, k, values[k]),
+                None => w.text(field),
+            }
+        }
+        for &k in &layout.appended {
+            layout.value(&mut w, k, values[k]);
+        }
+        w.end_row().unwrap();
+        w.into_inner().unwrap()
+    }
+
+    #[test]
+    fn appended_floats_in_one_run_are_the_floats_one_at_a_time() {
+        let headers: Vec<String> = ["t", "px", "note"].map(String::from).to_vec();
+        let record = ByteRecord::from(vec!["0.5", "9", "hi"]);
+        let values = [1.5, 2.25, 1.0, -3.0];
+        let cases: [(&[&str], &[&str]); 4] = [
+            (&["qw", "qx", "qy", "qz"], &[]),
+            (&["px", "py", "still", "pz"], &["still"]),
+            (&["py", "px", "pz", "vx"], &[]),
+            (&["py", "pz", "vx", "still"], &["still"]),
+        ];
+        for (outputs, integers) in cases {
+            let layout = Layout::new(&headers, outputs, integers);
+            let mut w = TableWriter::new(Vec::new(), None);
+            layout.write(&mut w, &record, &values).unwrap();
+            let ours = w.into_inner().unwrap();
+            assert_eq!(ours, reference(&layout, &record, &values), "{outputs:?}");
+        }
+        let run = |o: &[&str], i: &[&str]| Layout::new(&headers, o, i).appended_run;
+        assert_eq!(run(&["qw", "qx", "qy", "qz"], &[]), Some(0..4));
+        assert_eq!(run(&["py", "px", "pz"], &[]), None);
+        assert_eq!(run(&["px", "py", "still"], &["still"]), None);
     }
 }
