@@ -297,7 +297,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     w.header(&header)?;
     let out_names: Vec<&str> = targets.iter().map(|t| t.output_name.as_str()).collect();
     let rows = Rows {
-        targets: &targets,
+        inputs: targets.iter().map(|t| t.input).collect(),
         calib: calib.as_ref().map(|c| (c, c.triads_in(&out_names))),
         t_col,
         values: vec![0.0; targets.len()],
@@ -327,9 +327,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         ma_order: args.ma_order,
         fit_window: args.fit_window,
     };
+    let plan = Slot::plan(&slots);
     let mut out = Out {
         w: &mut w,
-        slots: &slots,
+        kept: plan.iter().map(|&s| s == Slot::Text).collect(),
+        plan: &plan,
         sd: args.sd,
     };
     let mut input = Input {
@@ -375,14 +377,20 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     result
 }
 
-/// Where the rows' text waits while an estimator holds them.
+/// Where the rows' text waits while an estimator holds them: only the fields written
+/// as they came (the estimated columns' text is never written).
 trait RowStore {
     /// What the estimator carries for a row.
     type Row;
-    /// Keeps the reader's current record.
-    fn keep(&mut self, r: &TableReader) -> Self::Row;
-    /// Writes the fields of `row` with `write`, then forgets it.
-    fn write(&mut self, row: Self::Row, write: &mut dyn FnMut(usize, &[u8]));
+    /// Keeps the fields of the reader's current record whose column is `kept`.
+    fn keep(&mut self, r: &TableReader, kept: &[bool]) -> Self::Row;
+    /// Writes the kept fields of `row` in order with `write`, then forgets it.
+    fn write(&mut self, row: Self::Row, write: impl FnMut(&[u8]));
+}
+
+/// The fields of the current record whose column is `kept`.
+fn kept_fields<'r>(r: &'r TableReader, kept: &'r [bool]) -> impl Iterator<Item = &'r [u8]> {
+    r.fields().zip(kept).filter(|(_, k)| **k).map(|(f, _)| f)
 }
 
 /// Records given back once written and reused: no allocation per row.
@@ -392,14 +400,12 @@ struct Pooled(RecordPool);
 impl RowStore for Pooled {
     type Row = ByteRecord;
 
-    fn keep(&mut self, r: &TableReader) -> ByteRecord {
-        self.0.record_of(r.fields())
+    fn keep(&mut self, r: &TableReader, kept: &[bool]) -> ByteRecord {
+        self.0.record_of(kept_fields(r, kept))
     }
 
-    fn write(&mut self, row: ByteRecord, write: &mut dyn FnMut(usize, &[u8])) {
-        for (i, field) in row.iter().enumerate() {
-            write(i, field);
-        }
+    fn write(&mut self, row: ByteRecord, write: impl FnMut(&[u8])) {
+        row.iter().for_each(write);
         self.0.give_back(row);
     }
 }
@@ -411,15 +417,49 @@ struct Held(Records);
 impl RowStore for Held {
     type Row = usize;
 
-    fn keep(&mut self, r: &TableReader) -> usize {
-        self.0.push_fields(r.fields());
+    fn keep(&mut self, r: &TableReader, kept: &[bool]) -> usize {
+        self.0.push_fields(kept_fields(r, kept));
         self.0.len() - 1
     }
 
-    fn write(&mut self, row: usize, write: &mut dyn FnMut(usize, &[u8])) {
-        for (i, field) in self.0.fields(row).enumerate() {
-            write(i, field);
+    fn write(&mut self, row: usize, write: impl FnMut(&[u8])) {
+        self.0.fields(row).for_each(write);
+    }
+}
+
+/// What an input column becomes in the output.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Slot {
+    /// Its field, as it came.
+    Text,
+    /// The first of a run of columns holding targets `k0..k1` in order: their
+    /// estimates, written as one run.
+    Run(usize, usize),
+    /// Inside a run, written with its first column.
+    InRun,
+}
+
+impl Slot {
+    /// The plan for input columns holding the targets `slots` (per column, the
+    /// target it holds, if any).
+    fn plan(slots: &[Option<usize>]) -> Vec<Slot> {
+        let mut plan = Vec::with_capacity(slots.len());
+        let mut i = 0;
+        while i < slots.len() {
+            let Some(k0) = slots[i] else {
+                plan.push(Slot::Text);
+                i += 1;
+                continue;
+            };
+            let mut len = 1;
+            while slots.get(i + len).copied().flatten() == Some(k0 + len) {
+                len += 1;
+            }
+            plan.push(Slot::Run(k0, k0 + len));
+            plan.extend(std::iter::repeat_n(Slot::InRun, len - 1));
+            i += len;
         }
+        plan
     }
 }
 
@@ -427,8 +467,10 @@ impl RowStore for Held {
 /// they came, then the σ if asked.
 struct Out<'w, 'o> {
     w: &'w mut TableWriter<&'o mut dyn Write>,
-    /// For each input column, the target it holds, if any.
-    slots: &'w [Option<usize>],
+    /// For each input column, what it becomes ([`Slot::plan`]).
+    plan: &'w [Slot],
+    /// For each input column, whether its text is written ([`Slot::Text`]).
+    kept: Vec<bool>,
     sd: bool,
 }
 
@@ -440,15 +482,27 @@ impl Out<'_, '_> {
         est: &[f64],
         sd: &[f64],
     ) -> Result<()> {
-        let (w, slots) = (&mut *self.w, self.slots);
-        store.write(row, &mut |i, field| match slots.get(i).copied().flatten() {
-            Some(k) => w.f64(est[k]),
-            None => w.text(field),
-        });
-        if self.sd {
-            for v in sd {
-                self.w.f64(*v);
+        let (w, plan) = (&mut *self.w, self.plan);
+        // The kept fields are the Text slots' in order; the runs go between them.
+        let mut at = 0;
+        let runs_until_text = |w: &mut TableWriter<_>, at: &mut usize| {
+            while let Some(&slot) = plan.get(*at) {
+                match slot {
+                    Slot::Text => return,
+                    Slot::Run(k0, k1) => w.f64s(&est[k0..k1]),
+                    Slot::InRun => {}
+                }
+                *at += 1;
             }
+        };
+        store.write(row, |field| {
+            runs_until_text(w, &mut at);
+            w.text(field);
+            at += 1;
+        });
+        runs_until_text(w, &mut at);
+        if self.sd {
+            self.w.f64s(sd);
         }
         self.w.end_row()
     }
@@ -469,6 +523,7 @@ fn estimate<S: RowStore>(
     out: &mut Out,
 ) -> Result<()> {
     let Input { r, rows, targets } = input;
+    let kept = out.kept.clone();
     let mut warned = false;
     let mut drain = |est: &mut dyn Estimator<S::Row>, store: &mut S| -> Result<()> {
         let mut result = Ok(());
@@ -480,7 +535,7 @@ fn estimate<S: RowStore>(
         result
     };
     while let Some(t) = rows.next(r)? {
-        let row = store.keep(r);
+        let row = store.keep(r, &kept);
         est.push(t, &rows.values, row);
         warn_unfitted(&est, targets, &mut warned);
         drain(&mut est, &mut store)?;
@@ -514,7 +569,8 @@ fn warn_unfitted<R>(est: &dyn Estimator<R>, targets: &[Target], warned: &mut boo
 
 /// Reads the rows: time checked to increase, the targets' values, calibrated.
 struct Rows<'a> {
-    targets: &'a [Target],
+    /// The targets' input columns, in target order.
+    inputs: Vec<usize>,
     calib: Option<(&'a CalibFile, [Option<[usize; 3]>; 2])>,
     t_col: usize,
     values: Vec<f64>,
@@ -527,9 +583,7 @@ impl Rows<'_> {
             return Ok(None);
         }
         let t = r.time(self.t_col)?;
-        for (k, tg) in self.targets.iter().enumerate() {
-            self.values[k] = r.f64(tg.input)?;
-        }
+        r.f64s(&self.inputs, &mut self.values)?;
         if let Some((c, at)) = &self.calib {
             c.correct_values(at, &mut self.values);
         }
@@ -649,4 +703,27 @@ fn read_ar_models(
             }))
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Slot;
+
+    #[test]
+    fn targets_in_order_in_neighbouring_columns_are_written_as_one_run() {
+        // t, ax..gz estimated in order, then a text column.
+        let slots = [None, Some(0), Some(1), Some(2), Some(3), None];
+        use Slot::{InRun, Run, Text};
+        assert_eq!(
+            Slot::plan(&slots),
+            [Text, Run(0, 4), InRun, InRun, InRun, Text]
+        );
+        // Out of order, or apart: runs of their own.
+        let slots = [Some(1), Some(0), None, Some(2), Some(3)];
+        assert_eq!(
+            Slot::plan(&slots),
+            [Run(1, 2), Run(0, 1), Text, Run(2, 4), InRun]
+        );
+        assert_eq!(Slot::plan(&[]), []);
+    }
 }
