@@ -330,7 +330,6 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     let plan = Slot::plan(&slots);
     let mut out = Out {
         w: &mut w,
-        kept: plan.iter().map(|&s| s == Slot::Text).collect(),
         plan: &plan,
         sd: args.sd,
     };
@@ -469,8 +468,6 @@ struct Out<'w, 'o> {
     w: &'w mut TableWriter<&'o mut dyn Write>,
     /// For each input column, what it becomes ([`Slot::plan`]).
     plan: &'w [Slot],
-    /// For each input column, whether its text is written ([`Slot::Text`]).
-    kept: Vec<bool>,
     sd: bool,
 }
 
@@ -523,7 +520,8 @@ fn estimate<S: RowStore>(
     out: &mut Out,
 ) -> Result<()> {
     let Input { r, rows, targets } = input;
-    let kept = out.kept.clone();
+    // The columns whose text is written: all a waiting row needs to keep.
+    let kept: Vec<bool> = out.plan.iter().map(|&s| s == Slot::Text).collect();
     let mut warned = false;
     let mut drain = |est: &mut dyn Estimator<S::Row>, store: &mut S| -> Result<()> {
         let mut result = Ok(());

@@ -10,7 +10,7 @@ use super::Sample;
 use super::stillness::percentile;
 
 /// The widest range of any gyroscope, rad/s (4000 °/s; MEMS parts stop at 2000 or
-/// 4000 °/s). Rows beyond `table::imu::GYRO_RANGE` are refused one by one as corrupt;
+/// 4000 °/s). Rows beyond `table::imu::MAX_RATE` (10⁴ rad/s) are refused one by one as corrupt;
 /// this tells a whole record's unit from its first seconds.
 pub const GYRO_RANGE: f64 = 4000.0 * std::f64::consts::PI / 180.0;
 
