@@ -17,7 +17,7 @@ use crate::nav::rest::Rest;
 use crate::schema;
 use crate::sensor::Sample;
 use crate::table::imu::ImuColumns;
-use crate::table::layout::Layout;
+use crate::table::layout::{Layout, Row};
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-attitude";
@@ -309,7 +309,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     let mut values = Vec::with_capacity(plan.outputs.len());
     let mut step = |s: &Sample,
                     mag: Option<&Vector3<f64>>,
-                    record: &csv::ByteRecord,
+                    row: Row<'_>,
                     w: &mut TableWriter<_>|
      -> Result<()> {
         // The classic filters start at the initial attitude, as `ahrs` does at its first sample.
@@ -329,14 +329,14 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             sd.update(v, dt, &s.f, mag);
             values.extend([sd.tilt(v).to_degrees(), sd.heading(args.mag).to_degrees()]);
         }
-        layout.write(w, record, &values)
+        layout.write_row(w, row, &values)
     };
     for ((record, mag), s) in head.rows.iter().zip(&head.samples) {
-        step(s, mag.as_ref(), record, &mut w)?;
+        step(s, mag.as_ref(), Row::Record(record), &mut w)?;
     }
     while r.read()? {
         let (s, mag) = cols.read(&r)?;
-        step(&s, mag.as_ref(), r.record(), &mut w)?;
+        step(&s, mag.as_ref(), r.row(), &mut w)?;
     }
     super::warn_gaps(NAME, &r);
     Ok(())

@@ -18,7 +18,7 @@ use super::number::parse_f64;
 use super::splitter::{Position, SplitError, Splitter};
 
 /// Bytes read into a chunk before it is cut at its last line end.
-const CHUNK: usize = 1 << 17;
+pub(super) const CHUNK: usize = 1 << 17;
 
 /// A chunk smaller than this came from a source with little in it (a live
 /// recording's pipe); from a file or a busy pipe a read brings a whole chunk or a
@@ -87,6 +87,17 @@ impl Block {
         self.bounds[first..first + self.width]
             .iter()
             .map(|&(a, b)| &self.chunk[a..b])
+    }
+
+    /// Record `r`'s text from its first field's first byte to its last field's last:
+    /// its fields with the delimiter between them. A chunk holding a quote is never
+    /// cut here, and line ends end records, so no field holds a quote or line end.
+    pub fn text(&self, r: usize) -> &[u8] {
+        let first = self.records[r].1;
+        match self.width {
+            0 => b"",
+            w => &self.chunk[self.bounds[first].0..self.bounds[first + w - 1].1],
+        }
     }
 
     /// Field `i` of record `r` as [`parse_f64`] read it.

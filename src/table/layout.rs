@@ -23,6 +23,16 @@ use csv::ByteRecord;
 use super::TableWriter;
 use crate::error::Result;
 
+/// An input row as a filter passes it through: its text when the reader has it
+/// ([`TableReader::row_text`](super::TableReader::row_text)), else its record.
+#[derive(Debug, Clone, Copy)]
+pub enum Row<'a> {
+    /// The fields with a comma between, none needing quotes.
+    Text(&'a [u8]),
+    /// The fields as a record.
+    Record(&'a ByteRecord),
+}
+
 /// The placement of a filter's output columns over an input header.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Layout {
@@ -35,6 +45,8 @@ pub struct Layout {
     /// The appended values when they are floats in output order (a filter's usual
     /// case): written as one run.
     appended_run: Option<std::ops::Range<usize>>,
+    /// No output replaces an input column.
+    passes_every_column: bool,
     header: Vec<String>,
 }
 
@@ -42,7 +54,7 @@ impl Layout {
     /// The layout of `outputs` over `headers`; the outputs named in `integers` are
     /// written as whole numbers.
     pub fn new(headers: &[String], outputs: &[&str], integers: &[&str]) -> Layout {
-        let replace = headers
+        let replace: Vec<Option<usize>> = headers
             .iter()
             .map(|h| outputs.iter().position(|e| e == h))
             .collect();
@@ -61,6 +73,7 @@ impl Layout {
             _ => None,
         };
         Layout {
+            passes_every_column: replace.iter().all(Option::is_none),
             replace,
             appended,
             integer,
@@ -84,6 +97,19 @@ impl Layout {
         self.write_fields(w, record.iter(), values)
     }
 
+    /// [`Layout::write`] from the input row, as text or as a record.
+    pub fn write_row<W: Write>(
+        &self,
+        w: &mut TableWriter<W>,
+        row: Row<'_>,
+        values: &[f64],
+    ) -> Result<()> {
+        match row {
+            Row::Text(text) => self.write_text(w, text, values),
+            Row::Record(record) => self.write(w, record, values),
+        }
+    }
+
     /// [`Layout::write`] from the input row's fields, however they are kept.
     pub fn write_fields<'f, W: Write>(
         &self,
@@ -97,6 +123,30 @@ impl Layout {
                 None => w.text(field),
             }
         }
+        self.write_appended(w, values);
+        w.end_row()
+    }
+
+    /// [`Layout::write`] from the input row's text: its fields with a comma between,
+    /// none needing quotes (a [`TableReader::row_text`](super::TableReader::row_text)).
+    /// Where no output replaces an input column the text goes out in one copy.
+    pub fn write_text<W: Write>(
+        &self,
+        w: &mut TableWriter<W>,
+        text: &[u8],
+        values: &[f64],
+    ) -> Result<()> {
+        if !self.passes_every_column {
+            return self.write_fields(w, text.split(|&b| b == b','), values);
+        }
+        w.joined(text, self.replace.len());
+        self.write_appended(w, values);
+        w.end_row()
+    }
+
+    /// The outputs appended after the input's columns.
+    #[inline]
+    fn write_appended<W: Write>(&self, w: &mut TableWriter<W>, values: &[f64]) {
         match &self.appended_run {
             Some(run) => w.f64s(&values[run.clone()]),
             None => {
@@ -105,7 +155,6 @@ impl Layout {
                 }
             }
         }
-        w.end_row()
     }
 
     fn value<W: Write>(&self, w: &mut TableWriter<W>, k: usize, v: f64) {
@@ -159,5 +208,33 @@ mod tests {
         assert_eq!(run(&["qw", "qx", "qy", "qz"], &[]), Some(0..4));
         assert_eq!(run(&["py", "px", "pz"], &[]), None);
         assert_eq!(run(&["px", "py", "still"], &["still"]), None);
+    }
+    #[test]
+    fn a_row_written_from_its_text_is_the_row_written_from_its_fields() {
+        let headers: Vec<String> = ["t", "px", "note"].map(String::from).to_vec();
+        let text = b"0.5,9,hi there";
+        let record = ByteRecord::from(vec!["0.5", "9", "hi there"]);
+        let values = [1.5, 2.25, 1.0];
+        for pipelined in [false, true] {
+            // Appended only (one copy), a column replaced, an integer flag appended.
+            for (outputs, integers) in [
+                (&["qw", "qx", "qy"][..], &[][..]),
+                (&["py", "px", "pz"][..], &[][..]),
+                (&["still", "py", "pz"][..], &["still"][..]),
+            ] {
+                let layout = Layout::new(&headers, outputs, integers);
+                let mut a = TableWriter::with_pipeline(Vec::new(), None, pipelined);
+                let mut b = TableWriter::with_pipeline(Vec::new(), None, pipelined);
+                for _ in 0..3 {
+                    layout.write_text(&mut a, text, &values).unwrap();
+                    layout.write(&mut b, &record, &values).unwrap();
+                }
+                assert_eq!(
+                    a.into_inner().unwrap(),
+                    b.into_inner().unwrap(),
+                    "{outputs:?}"
+                );
+            }
+        }
     }
 }

@@ -278,6 +278,27 @@ impl<'a> TableReader<'a> {
         (0..width).map(|i| self.field(i))
     }
 
+    /// The current record as the writer writes its fields (each with
+    /// [`TableWriter::text`](super::TableWriter::text)): their bytes with a comma
+    /// between, none needing quotes, when the record was read ahead from
+    /// comma-separated text; `None` otherwise (then take [`fields`](Self::fields)).
+    /// A whole row in one slice, for tools that keep or pass rows through unchanged.
+    pub fn row_text(&self) -> Option<&[u8]> {
+        match self.ahead() {
+            Some((block, r)) if self.delimiter == b',' => Some(block.text(r)),
+            _ => None,
+        }
+    }
+
+    /// The current record as a filter passes it through: its
+    /// [`row_text`](Self::row_text) when it has one, else its [`record`](Self::record).
+    pub fn row(&self) -> super::layout::Row<'_> {
+        match self.row_text() {
+            Some(text) => super::layout::Row::Text(text),
+            None => super::layout::Row::Record(self.record()),
+        }
+    }
+
     /// Raw bytes of field `idx` of the current record.
     pub fn field(&self, idx: usize) -> &[u8] {
         match self.ahead() {
@@ -400,10 +421,13 @@ fn split_error(e: SplitError, skipped_lines: u64) -> Error {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::table::TableWriter;
 
     /// Every record's line, fields and numbers, and the error that ended the
     /// reading, read ahead after `ahead_after` rows (`None`: never).
-    fn everything(text: &[u8], ahead_after: Option<u64>) -> (Vec<String>, Option<String>) {
+    /// Every record of `text` as the reader gives it, the error it stopped at, and how
+    /// many records came with their text ([`TableReader::row_text`]).
+    fn everything(text: &[u8], ahead_after: Option<u64>) -> (Vec<String>, Option<String>, usize) {
         // A pipe's way: a few hundred bytes at a time.
         struct Trickle<'t>(&'t [u8]);
         impl Read for Trickle<'_> {
@@ -421,11 +445,12 @@ mod tests {
         let mut r = TableReader::new(source, &ReadOptions::default()).unwrap();
         r.ahead_after = ahead_after;
         let mut seen = Vec::new();
+        let with_text = std::cell::Cell::new(0usize);
         loop {
             match r.read() {
                 Ok(true) => {}
-                Ok(false) => return (seen, None),
-                Err(e) => return (seen, Some(e.to_string())),
+                Ok(false) => return (seen, None, with_text.get()),
+                Err(e) => return (seen, Some(e.to_string()), with_text.get()),
             }
             let numbers: Vec<String> = (0..r.headers().len() + 1)
                 .map(|i| match r.f64(i) {
@@ -448,6 +473,18 @@ mod tests {
                 .map(|f| String::from_utf8_lossy(f).into_owned())
                 .collect();
             assert!(r.fields().eq(r.record().iter()));
+            if let Some(text) = r.row_text() {
+                // The writer's bytes for the fields, a field at a time.
+                let mut w = TableWriter::with_pipeline(Vec::new(), None, false);
+                for f in r.fields() {
+                    w.text(f);
+                }
+                w.end_row().unwrap();
+                let mut expected = w.into_inner().unwrap();
+                expected.pop();
+                assert_eq!(text, &expected[..], "line {}", r.line());
+                with_text.set(with_text.get() + 1);
+            }
             assert_eq!(fields.len(), r.headers().len());
             for (i, f) in fields.iter().enumerate() {
                 assert_eq!(r.field(i), f.as_bytes());
@@ -543,6 +580,16 @@ mod tests {
             for after in [0, 1, 4096] {
                 let ahead = everything(text.as_bytes(), Some(after));
                 assert_eq!(ahead.1, here.1, "read ahead after {after}");
+                // Read here, no record has its text; read ahead, all but the first
+                // `after` and those in the chunk with a quote (read here) do.
+                assert_eq!(here.2, 0);
+                let missing = 30_000 - after as usize - ahead.2;
+                if i == 1 {
+                    // The chunk holding the quote (rows of 20 bytes or more).
+                    assert!(missing < super::super::ahead::CHUNK / 20, "{missing}");
+                } else {
+                    assert_eq!(missing, 0);
+                }
                 assert!(
                     ahead.0 == here.0,
                     "read ahead after {after}: the records differ"

@@ -1,7 +1,10 @@
 //! A table's records kept in memory compactly, for tools that must read a whole record
-//! before they write it (imu-integrate's smoother): every field's bytes back to back
-//! and where each field ends, about the size of the CSV text itself, instead of the
-//! text kept and parsed twice or a `ByteRecord` (three allocations) per row.
+//! before they write it (imu-integrate's smoother): every record's bytes back to back,
+//! about the size of the CSV text itself, instead of the text kept and parsed twice or
+//! a `ByteRecord` (three allocations) per row. A record whose fields need no quotes
+//! is kept as the writer writes it (its fields with a comma between), so that it goes
+//! back out in one copy ([`Records::text`]); any other as its fields and where each
+//! ends.
 
 use csv::ByteRecord;
 
@@ -21,10 +24,14 @@ pub struct Records {
 #[derive(Debug, Clone, Default)]
 struct Chunk {
     bytes: Vec<u8>,
-    /// Per field, its end relative to its record's first byte.
+    /// Per field of a record kept as fields, its end relative to its record's first
+    /// byte.
     ends: Vec<u32>,
     /// Per record, its first byte and its first entry in `ends`; one more at the end.
     starts: Vec<(usize, usize)>,
+    /// Per record, true when its bytes are its text (fields with commas between, none
+    /// needing quotes) and it has no entries in `ends`.
+    joined: Vec<bool>,
 }
 
 impl Chunk {
@@ -37,11 +44,17 @@ impl Chunk {
             bytes: Vec::with_capacity(bytes + bytes / 8),
             ends: Vec::with_capacity(ends + ends / 8),
             starts,
+            joined: Vec::with_capacity(CHUNK),
         }
     }
 
     fn len(&self) -> usize {
-        self.starts.len() - 1
+        self.joined.len()
+    }
+
+    /// The bytes of record `i`.
+    fn bytes_of(&self, i: usize) -> &[u8] {
+        &self.bytes[self.starts[i].0..self.starts[i + 1].0]
     }
 }
 
@@ -49,6 +62,18 @@ impl Records {
     /// No records.
     pub fn new() -> Records {
         Records::default()
+    }
+
+    /// The chunk to append to.
+    fn open_chunk(&mut self) -> &mut Chunk {
+        if self.chunks.last().is_none_or(|c| c.len() == CHUNK) {
+            let next = Chunk::sized_like(self.chunks.last());
+            self.chunks.push(next);
+        }
+        let Some(c) = self.chunks.last_mut() else {
+            unreachable!("a chunk was just made")
+        };
+        c
     }
 
     /// Appends a copy of `record`.
@@ -62,13 +87,7 @@ impl Records {
     ///
     /// Panics if one record's fields hold 4 GiB or more.
     pub fn push_fields<'f>(&mut self, fields: impl Iterator<Item = &'f [u8]>) {
-        if self.chunks.last().is_none_or(|c| c.len() == CHUNK) {
-            let next = Chunk::sized_like(self.chunks.last());
-            self.chunks.push(next);
-        }
-        let Some(c) = self.chunks.last_mut() else {
-            unreachable!("a chunk was just made")
-        };
+        let c = self.open_chunk();
         let start = c.bytes.len();
         for field in fields {
             append_short(&mut c.bytes, field);
@@ -76,6 +95,17 @@ impl Records {
                 .push(u32::try_from(c.bytes.len() - start).expect("a record under 4 GiB"));
         }
         c.starts.push((c.bytes.len(), c.ends.len()));
+        c.joined.push(false);
+    }
+
+    /// Appends a record given as its text: its fields with a comma between, none
+    /// holding a comma, quote or line end (a
+    /// [`TableReader::row_text`](super::TableReader::row_text)).
+    pub fn push_text(&mut self, text: &[u8]) {
+        let c = self.open_chunk();
+        c.bytes.extend_from_slice(text);
+        c.starts.push((c.bytes.len(), c.ends.len()));
+        c.joined.push(true);
     }
 
     /// Number of records.
@@ -88,19 +118,28 @@ impl Records {
         self.len() == 0
     }
 
-    /// The fields of record `i` (0-based), in order.
+    /// Record `i` as its text (fields with a comma between, none needing quotes),
+    /// when it was kept so; `None` for one kept as fields.
+    pub fn text(&self, i: usize) -> Option<&[u8]> {
+        let c = &self.chunks[i / CHUNK];
+        let i = i % CHUNK;
+        c.joined[i].then(|| c.bytes_of(i))
+    }
+
+    /// The fields of record `i`.
     pub fn fields(&self, i: usize) -> impl Iterator<Item = &[u8]> {
         let c = &self.chunks[i / CHUNK];
         let i = i % CHUNK;
-        let (start, first) = c.starts[i];
-        let (_, last) = c.starts[i + 1];
-        let row = &c.bytes[start..];
+        let row = c.bytes_of(i);
+        let joined = c.joined[i].then(|| row.split(|&b| b == b','));
+        let (first, last) = (c.starts[i].1, c.starts[i + 1].1);
         let mut from = 0;
-        c.ends[first..last].iter().map(move |&end| {
+        let kept = c.ends[first..last].iter().map(move |&end| {
             let field = &row[from..end as usize];
             from = end as usize;
             field
-        })
+        });
+        joined.into_iter().flatten().chain(kept)
     }
 }
 
@@ -172,6 +211,32 @@ mod tests {
         for (i, row) in many.enumerate() {
             let back = ByteRecord::from(store.fields(i).collect::<Vec<_>>());
             assert_eq!(back, ByteRecord::from(row.clone()), "record {i}");
+            assert_eq!(store.text(i), None);
+        }
+    }
+
+    #[test]
+    fn records_kept_as_text_come_back_as_text_and_as_fields() {
+        let texts: [&[u8]; 4] = [b"0.0,1.5,", b"x", b"", b"-2,a b,3e5"];
+        let mut store = Records::new();
+        // Text and fields mixed, over more than one chunk.
+        for i in 0..CHUNK + 9 {
+            let text = texts[i % texts.len()];
+            if i % 3 == 0 {
+                store.push_fields(text.split(|&b| b == b','));
+            } else {
+                store.push_text(text);
+            }
+        }
+        for i in 0..CHUNK + 9 {
+            let text = texts[i % texts.len()];
+            let fields: Vec<&[u8]> = store.fields(i).collect();
+            assert_eq!(
+                fields,
+                text.split(|&b| b == b',').collect::<Vec<_>>(),
+                "{i}"
+            );
+            assert_eq!(store.text(i), (i % 3 != 0).then_some(text), "{i}");
         }
     }
 }

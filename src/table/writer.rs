@@ -428,6 +428,29 @@ impl<W: Write> TableWriter<W> {
         self.raw_from(start);
     }
 
+    /// Appends `fields` text fields given as `joined`, their bytes with a comma
+    /// between each: the same bytes as [`text`](Self::text) for each in turn, when
+    /// none needs quotes (the caller's word: a record's
+    /// [`TableReader::row_text`](super::TableReader::row_text) is such a run). One
+    /// copy for a row's passed-through fields instead of one a field.
+    pub fn joined(&mut self, joined: &[u8], fields: usize) {
+        if fields == 0 {
+            return;
+        }
+        debug_assert_eq!(
+            memchr::memchr_iter(b',', joined).count(),
+            fields - 1,
+            "{fields} fields in {joined:?}"
+        );
+        debug_assert!(memchr::memchr3(b'"', b'\n', b'\r', joined).is_none());
+        self.sep();
+        self.fields += fields - 1;
+        match &mut self.pipeline {
+            Some(p) => p.filling.push_raw(joined),
+            None => self.line.extend_from_slice(joined),
+        }
+    }
+
     /// With the pipeline, moves the bytes just rendered into `line` from `start` on to
     /// the block as one raw cell.
     #[inline]

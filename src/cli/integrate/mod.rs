@@ -325,11 +325,11 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
     w.header(out.header())?;
     for (record, s) in &held {
         let (state, sd) = nav.step(s);
-        out.write(&mut w, record.iter(), None, &state, sd)?;
+        out.write(&mut w, None, record.iter(), None, &state, sd)?;
     }
     while r.read()? {
         let (state, sd) = nav.step(&cols.read(&r)?);
-        out.write(&mut w, r.fields(), None, &state, sd)?;
+        out.write(&mut w, r.row_text(), r.fields(), None, &state, sd)?;
     }
     super::warn_gaps(NAME, &r);
     w.flush()
@@ -347,7 +347,7 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
     let mut head: Vec<Sample> = Vec::new();
     while r.read()? {
         let s = cols.read(&r)?;
-        records.push_fields(r.fields());
+        keep(&mut records, &r);
         head.push(s);
         if finder.push(reading(&s)) {
             break;
@@ -408,7 +408,8 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
     let mut w = TableWriter::new(output, plan.precision);
     w.header(writer.header())?;
     for (k, (state, sd)) in states.enumerate() {
-        writer.write(&mut w, records.fields(k), labels.get(k).copied(), state, sd)?;
+        let label = labels.get(k).copied();
+        writer.write(&mut w, records.text(k), records.fields(k), label, state, sd)?;
     }
     w.flush()
 }
@@ -476,7 +477,7 @@ fn read_blocks(
     let mut block = Vec::with_capacity(FORWARD_BLOCK);
     while r.read()? {
         block.push(cols.read(r)?);
-        records.push_fields(r.fields());
+        keep(records, r);
         if block.len() == FORWARD_BLOCK {
             let full = std::mem::replace(&mut block, Vec::with_capacity(FORWARD_BLOCK));
             if !take(full) {
@@ -486,6 +487,14 @@ fn read_blocks(
     }
     take(block);
     Ok(())
+}
+
+/// Keeps the current row of `r` in `records`: as its text when it has one.
+fn keep(records: &mut Records, r: &TableReader) {
+    match r.row_text() {
+        Some(text) => records.push_text(text),
+        None => records.push_fields(r.fields()),
+    }
 }
 
 fn check(args: &Args) -> Result<()> {

@@ -49,10 +49,13 @@ impl Output {
         self.layout.header()
     }
 
-    /// One output row: the input row's `fields`, the labels and the state.
+    /// One output row: the input row (its `text` when it has one, as
+    /// [`TableReader::row_text`](crate::table::TableReader::row_text) gives it, else its
+    /// `fields`), the labels and the state.
     pub(super) fn write<'f, W: Write>(
         &mut self,
         w: &mut TableWriter<W>,
+        text: Option<&[u8]>,
         fields: impl Iterator<Item = &'f [u8]>,
         label: Option<(bool, f64)>,
         s: &State,
@@ -78,6 +81,9 @@ impl Output {
             let (roll, pitch, yaw) = s.q.euler_angles();
             v[k..k + 3].copy_from_slice(&[roll.to_degrees(), pitch.to_degrees(), yaw.to_degrees()]);
         }
-        self.layout.write_fields(w, fields, &self.values)
+        match text {
+            Some(text) => self.layout.write_text(w, text, &self.values),
+            None => self.layout.write_fields(w, fields, &self.values),
+        }
     }
 }
