@@ -75,7 +75,7 @@ fn main() {
     let states = smooth(filter, &input, false);
     let estimate = Trajectory {
         t: samples.iter().map(|s| s.t).collect(),
-        p: states.iter().map(|s| s.x.nav.p).collect(),
+        p: states.iter().map(|s| s.nav.p).collect(),
         q: None,
     };
 

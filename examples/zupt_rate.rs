@@ -63,7 +63,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let smoother = |covariance: bool| {
         let out = smooth(start.clone(), &samples, covariance);
-        out[out.len() / 2].x.nav.p.norm() + out[0].sd.map_or(0.0, |sd| sd[0])
+        out[out.len() / 2].nav.p.norm() + out[0].sd.map_or(0.0, |sd| sd[0])
     };
     for (name, (ns, check)) in [
         ("filter", time(&filter)),

@@ -323,7 +323,7 @@ pub fn column_of(m: &Mat15, i: usize) -> Vec15 {
 #[inline(always)]
 pub fn times_vector(m: &Mat15, x: &Vec15) -> Vec15 {
     let mut out = [0.0; N];
-    for (col, &w) in m.as_slice().chunks_exact(N).zip(x.iter()) {
+    for (col, &w) in m.as_slice().chunks_exact(N).zip(x.as_slice()) {
         for (o, c) in out.iter_mut().zip(col) {
             *o += w * c;
         }
@@ -459,7 +459,7 @@ impl Filter {
             let g = col * inv_s.sqrt();
             for (c, p) in self.cov.as_mut_slice().chunks_exact_mut(N).enumerate() {
                 let gc = g[c];
-                for (p, gr) in p.iter_mut().zip(g.iter()) {
+                for (p, gr) in p.iter_mut().zip(g.as_slice()) {
                     *p -= gr * gc;
                 }
             }

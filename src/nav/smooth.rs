@@ -25,14 +25,16 @@ use std::ops::Range;
 use std::sync::mpsc::{Receiver, Sender, channel};
 
 use super::eskf::{Mat15, N, Nominal, ScalarUpdate, Transition, Vec15, column_of, times_vector};
+use super::strapdown::State;
 use super::zupt::{Sample, Tracker};
 
-/// A smoothed sample: nominal state and, when asked for, the standard deviations of
-/// its position (m) and velocity (m/s) errors.
-#[derive(Debug, Clone, Copy)]
+/// A smoothed sample: attitude, velocity and position and, when asked for, the
+/// standard deviations of its position (m) and velocity (m/s) errors. (The smoothed
+/// biases are not kept: they would double the memory a record takes.)
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Smoothed {
-    /// The smoothed nominal state.
-    pub x: Nominal,
+    /// The smoothed navigation state.
+    pub nav: State,
     /// σ of px, py, pz, vx, vy, vz from the smoothed covariance (only when requested).
     pub sd: Option<[f64; 6]>,
 }
@@ -225,10 +227,6 @@ impl Smoother {
     /// next block while the other sweeps, then sweeps it itself (its records still in
     /// its cache) once the adjoint comes back from the block after it.
     pub fn finish(self, covariance: bool) -> SmoothedRecord {
-        let blank = Smoothed {
-            x: *self.tracker.state(),
-            sd: None,
-        };
         let adjoint = Adjoint {
             lambda: Vec15::zeros(),
             big: covariance.then(Mat15::zeros),
@@ -254,9 +252,9 @@ impl Smoother {
                 // channel ends, and everything runs on this thread below.
                 let started = std::thread::Builder::new()
                     .name("imukit-smooth".into())
-                    .spawn_scoped(scope, move || lane(second, &second_inbox, &back, &blank));
+                    .spawn_scoped(scope, move || lane(second, &second_inbox, &back));
                 let Ok(worker) = started else { return false };
-                results = lane(&mut first, &first_inbox, &to_second, &blank);
+                results = lane(&mut first, &first_inbox, &to_second);
                 // A panic there is a bug: pass it on.
                 results.extend(
                     worker
@@ -269,7 +267,7 @@ impl Smoother {
             // One lane, handing the adjoint to itself.
             let mut all: Vec<(usize, Block)> = first.into_iter().chain(second).collect();
             all.sort_by_key(|(i, _)| *i);
-            results = lane(&mut all, &first_inbox, &to_first, &blank);
+            results = lane(&mut all, &first_inbox, &to_first);
         }
         results.sort_by_key(|(i, _)| *i);
         SmoothedRecord {
@@ -285,8 +283,7 @@ fn lane(
     blocks: &mut Vec<(usize, Block)>,
     inbox: &Receiver<Adjoint>,
     outbox: &Sender<Adjoint>,
-    blank: &Smoothed,
-) -> Vec<(usize, Vec<Smoothed>)> {
+) -> Vec<(usize, SmoothedBlock)> {
     let mut run = Rerun::default();
     let mut done = Vec::new();
     while let Some((i, b)) = blocks.pop() {
@@ -294,7 +291,7 @@ fn lane(
         drop(b);
         // The sender keeps its end until it has passed the adjoint on.
         let Ok(mut adjoint) = inbox.recv() else { break };
-        done.push((i, sweep(&run, &mut adjoint, blank)));
+        done.push((i, sweep(&run, &mut adjoint)));
         // The other lane may be done: then nobody needs the adjoint.
         let _ = outbox.send(adjoint);
     }
@@ -303,13 +300,20 @@ fn lane(
 
 /// Smooths one re-run block backwards from `adjoint` (the state after the block),
 /// leaving in it the state before the block.
-fn sweep(run: &Rerun, adjoint: &mut Adjoint, blank: &Smoothed) -> Vec<Smoothed> {
-    let mut out = vec![*blank; run.records.len()];
-    for (r, o) in run.records.iter().zip(out.iter_mut()).rev() {
+fn sweep(run: &Rerun, adjoint: &mut Adjoint) -> SmoothedBlock {
+    let n = run.records.len();
+    let mut out = SmoothedBlock {
+        states: vec![State::at_rest(nalgebra::UnitQuaternion::identity()); n],
+        sd: vec![[0.0; 6]; if adjoint.big.is_some() { n } else { 0 }],
+    };
+    for (k, r) in run.records.iter().enumerate().rev() {
         let (error, sd) = adjoint.smoothed(&r.cov);
         let mut x = r.x;
         x.inject(&error);
-        *o = Smoothed { x, sd };
+        out.states[k] = x.nav;
+        if let Some(sd) = sd {
+            out.sd[k] = sd;
+        }
         for u in run.log[r.updates.clone()].iter().rev() {
             adjoint.undo_update(u);
         }
@@ -320,16 +324,36 @@ fn sweep(run: &Rerun, adjoint: &mut Adjoint, blank: &Smoothed) -> Vec<Smoothed> 
     out
 }
 
-/// The smoothed record, as the blocks it was smoothed in.
+/// One block's smoothed states, and their σ when the covariance was smoothed.
+#[derive(Debug, Clone, Default)]
+struct SmoothedBlock {
+    states: Vec<State>,
+    /// Empty without the covariance.
+    sd: Vec<[f64; 6]>,
+}
+
+impl SmoothedBlock {
+    fn iter(&self) -> impl Iterator<Item = Smoothed> + '_ {
+        let sd = self.sd.iter().copied().map(Some);
+        let none = std::iter::repeat_n(None, self.states.len() - self.sd.len());
+        self.states
+            .iter()
+            .zip(sd.chain(none))
+            .map(|(&nav, sd)| Smoothed { nav, sd })
+    }
+}
+
+/// The smoothed record, as the blocks it was smoothed in: 80 bytes a sample, 128 with
+/// the σ.
 #[derive(Debug, Clone, Default)]
 pub struct SmoothedRecord {
-    blocks: Vec<Vec<Smoothed>>,
+    blocks: Vec<SmoothedBlock>,
 }
 
 impl SmoothedRecord {
     /// Number of samples.
     pub fn len(&self) -> usize {
-        self.blocks.iter().map(Vec::len).sum()
+        self.blocks.iter().map(|b| b.states.len()).sum()
     }
 
     /// True without samples.
@@ -338,13 +362,13 @@ impl SmoothedRecord {
     }
 
     /// The samples in order.
-    pub fn iter(&self) -> impl Iterator<Item = &Smoothed> {
-        self.blocks.iter().flatten()
+    pub fn iter(&self) -> impl Iterator<Item = Smoothed> + '_ {
+        self.blocks.iter().flat_map(SmoothedBlock::iter)
     }
 
     /// The samples as one vector.
     pub fn into_vec(self) -> Vec<Smoothed> {
-        self.blocks.concat()
+        self.iter().collect()
     }
 }
 
@@ -434,8 +458,8 @@ mod tests {
         let full = stored(tracker(), &s);
         let ours = smooth(tracker(), &s, true);
         for (a, b) in full.iter().zip(&ours) {
-            assert!((a.0.nav.p - b.x.nav.p).norm() < 1e-9);
-            assert!((a.0.nav.v - b.x.nav.v).norm() < 1e-9);
+            assert!((a.0.nav.p - b.nav.p).norm() < 1e-9);
+            assert!((a.0.nav.v - b.nav.v).norm() < 1e-9);
             let sd = position_velocity_sd(&a.1);
             for (x, y) in sd.iter().zip(&b.sd.unwrap()) {
                 assert!((x - y).abs() <= 1e-6 * x + 1e-9, "σ {x} against {y}");
@@ -449,8 +473,19 @@ mod tests {
         let whole = smooth_in_blocks(tracker(), &s, true, s.len());
         let blocks = smooth_in_blocks(tracker(), &s, true, 23);
         for (a, b) in whole.iter().zip(&blocks) {
-            assert_eq!(a.x, b.x);
-            assert_eq!(a.sd, b.sd);
+            assert_eq!(a, b);
+        }
+    }
+
+    #[test]
+    fn the_states_do_not_depend_on_smoothing_the_covariance() {
+        let s = samples(700);
+        let with = smooth_in_blocks(tracker(), &s, true, 97);
+        let without = smooth_in_blocks(tracker(), &s, false, 97);
+        assert_eq!(with.len(), s.len());
+        for (a, b) in with.iter().zip(&without) {
+            assert_eq!(a.nav, b.nav);
+            assert!(a.sd.is_some() && b.sd.is_none());
         }
     }
 
@@ -465,7 +500,7 @@ mod tests {
         }
         let ours = smooth(tracker(), &s, true);
         let last = ours.last().unwrap();
-        assert_eq!(last.x, *t.state());
+        assert_eq!(last.nav, t.state().nav);
         assert_eq!(last.sd.unwrap(), position_velocity_sd(t.covariance()));
         // Smoothing never increases a σ, and does decrease the position's between rests.
         let mut decreased = 0;

@@ -362,14 +362,14 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
     let mut labels = Vec::new();
     let out: Vec<(State, Option<[f64; 6]>)>;
     let smoothed: SmoothedRecord;
-    let states: &mut dyn Iterator<Item = (&State, Option<[f64; 6]>)> =
+    let states: &mut dyn Iterator<Item = (State, Option<[f64; 6]>)> =
         match (&plan.nav.aided, plan.smooth) {
             (Some(aided), true) if !label => {
                 // Labelled: the filter runs forward while the rest is read.
                 let tracker = navigator::tracker(aided, plan.nav.g, &rest, q0);
                 let smoother = forward_while_reading(tracker, head, &mut r, &cols, &mut records)?;
                 smoothed = smoother.finish(plan.sd);
-                &mut smoothed.iter().map(|s| (&s.x.nav, s.sd))
+                &mut smoothed.iter().map(|s| (s.nav, s.sd))
             }
             _ => {
                 // Read in the smoother's blocks, so they go to it without a copy.
@@ -393,12 +393,12 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
                             smoother.push(block);
                         }
                         smoothed = smoother.finish(plan.sd);
-                        &mut smoothed.iter().map(|s| (&s.x.nav, s.sd))
+                        &mut smoothed.iter().map(|s| (s.nav, s.sd))
                     }
                     _ => {
                         let mut nav = Navigator::new(&plan.nav, &rest, q0);
                         out = blocks.iter().flatten().map(|s| nav.step(s)).collect();
-                        &mut out.iter().map(|(s, sd)| (s, *sd))
+                        &mut out.iter().copied()
                     }
                 }
             }
@@ -409,7 +409,14 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
     w.header(writer.header())?;
     for (k, (state, sd)) in states.enumerate() {
         let label = labels.get(k).copied();
-        writer.write(&mut w, records.text(k), records.fields(k), label, state, sd)?;
+        writer.write(
+            &mut w,
+            records.text(k),
+            records.fields(k),
+            label,
+            &state,
+            sd,
+        )?;
     }
     w.flush()
 }
