@@ -381,15 +381,16 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
 trait RowStore {
     /// What the estimator carries for a row.
     type Row;
-    /// Keeps the fields of the reader's current record whose column is `kept`.
-    fn keep(&mut self, r: &TableReader, kept: &[bool]) -> Self::Row;
+    /// Keeps the fields of the reader's current record in the columns `kept` (in
+    /// order).
+    fn keep(&mut self, r: &TableReader, kept: &[usize]) -> Self::Row;
     /// Writes the kept fields of `row` in order with `write`, then forgets it.
     fn write(&mut self, row: Self::Row, write: impl FnMut(&[u8]));
 }
 
-/// The fields of the current record whose column is `kept`.
-fn kept_fields<'r>(r: &'r TableReader, kept: &'r [bool]) -> impl Iterator<Item = &'r [u8]> {
-    r.fields().zip(kept).filter(|(_, k)| **k).map(|(f, _)| f)
+/// The fields of the current record in the columns `kept`.
+fn kept_fields<'r>(r: &'r TableReader, kept: &'r [usize]) -> impl Iterator<Item = &'r [u8]> {
+    kept.iter().map(|&i| r.field(i))
 }
 
 /// Records given back once written and reused: no allocation per row.
@@ -399,7 +400,7 @@ struct Pooled(RecordPool);
 impl RowStore for Pooled {
     type Row = ByteRecord;
 
-    fn keep(&mut self, r: &TableReader, kept: &[bool]) -> ByteRecord {
+    fn keep(&mut self, r: &TableReader, kept: &[usize]) -> ByteRecord {
         self.0.record_of(kept_fields(r, kept))
     }
 
@@ -416,7 +417,7 @@ struct Held(Records);
 impl RowStore for Held {
     type Row = usize;
 
-    fn keep(&mut self, r: &TableReader, kept: &[bool]) -> usize {
+    fn keep(&mut self, r: &TableReader, kept: &[usize]) -> usize {
         self.0.push_fields(kept_fields(r, kept));
         self.0.len() - 1
     }
@@ -521,7 +522,9 @@ fn estimate<S: RowStore>(
 ) -> Result<()> {
     let Input { r, rows, targets } = input;
     // The columns whose text is written: all a waiting row needs to keep.
-    let kept: Vec<bool> = out.plan.iter().map(|&s| s == Slot::Text).collect();
+    let kept: Vec<usize> = (0..out.plan.len())
+        .filter(|&i| out.plan[i] == Slot::Text)
+        .collect();
     let mut warned = false;
     let mut drain = |est: &mut dyn Estimator<S::Row>, store: &mut S| -> Result<()> {
         let mut result = Ok(());

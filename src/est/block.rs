@@ -102,7 +102,7 @@ pub struct BlockEstimator<P> {
     /// Per column, the first row of its open block.
     block_start: Vec<usize>,
     /// Designs of recent windows, shared by the columns that use the same rows.
-    designs: Vec<(usize, usize, Design)>,
+    designs: std::collections::VecDeque<(usize, usize, Design)>,
     /// Designs by the pattern of their times.
     cache: DesignCache,
     /// The times of the block being fitted.
@@ -149,7 +149,7 @@ impl<P> BlockEstimator<P> {
             base: 0,
             read: 0,
             next: 0,
-            designs: Vec::new(),
+            designs: std::collections::VecDeque::new(),
             cache: DesignCache::default(),
             times: Vec::new(),
             spare: Vec::new(),
@@ -280,10 +280,10 @@ impl<P> BlockEstimator<P> {
                 self.times
                     .extend((a..b).map(|i| self.rows[i - self.base].t));
                 if self.designs.len() >= 8 {
-                    self.designs.remove(0);
+                    self.designs.pop_front();
                 }
                 let design = self.cache.design(&self.times, self.model.degree());
-                self.designs.push((a, b, design));
+                self.designs.push_back((a, b, design));
                 self.designs.len() - 1
             }
         }

@@ -140,6 +140,19 @@ pub struct DesignCache {
 /// near 10⁴ s).
 pub const PATTERN_TOLERANCE: f64 = 1e-9;
 
+/// `v` rounded to the nearest integer (ties to even), for |v| < 2⁵¹ by adding and
+/// taking away 1.5·2⁵² (the addition rounds in hardware; `f64::round` is a software
+/// routine on baseline x86-64, a fifth of a block's key); beyond, truncated.
+#[inline]
+fn nearest_integer(v: f64) -> i64 {
+    const SHIFT: f64 = 6_755_399_441_055_744.0;
+    if v.abs() < 2_251_799_813_685_248.0 {
+        ((v + SHIFT) - SHIFT) as i64
+    } else {
+        v as i64
+    }
+}
+
 /// Patterns a [`DesignCache`] keeps.
 const CACHED_PATTERNS: usize = 16;
 
@@ -150,10 +163,9 @@ impl DesignCache {
         let (t0, scale, degree) = frame(t, degree);
         self.key.clear();
         self.key.push(degree as i64);
-        self.key.extend(
-            t.iter()
-                .map(|x| ((x - t0) / scale / PATTERN_TOLERANCE).round() as i64),
-        );
+        let per_unit = 1.0 / (scale * PATTERN_TOLERANCE);
+        self.key
+            .extend(t.iter().map(|x| nearest_integer((x - t0) * per_unit)));
         if let Some((_, shape)) = self.entries.iter().find(|(k, _)| *k == self.key) {
             return Design {
                 t0,
@@ -273,6 +285,27 @@ impl Design {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_nearest_integer_is_round_but_at_ties() {
+        for v in [
+            0.0,
+            0.3,
+            0.7,
+            -0.7,
+            2.4999,
+            1e9 + 0.2,
+            -3.6e12,
+            4e15 + 1.0,
+            -1e18,
+        ] {
+            assert_eq!(nearest_integer(v), v.round() as i64, "{v}");
+        }
+        // Ties go to the even neighbour.
+        assert_eq!(nearest_integer(2.5), 2);
+        assert_eq!(nearest_integer(3.5), 4);
+        assert_eq!(nearest_integer(-0.5), 0);
+    }
 
     #[test]
     fn fits_a_quadratic_exactly_and_reduces_the_degree() {
