@@ -209,6 +209,7 @@ mod tests {
         assert_eq!(run(&["py", "px", "pz"], &[]), None);
         assert_eq!(run(&["px", "py", "still"], &["still"]), None);
     }
+
     #[test]
     fn a_row_written_from_its_text_is_the_row_written_from_its_fields() {
         let headers: Vec<String> = ["t", "px", "note"].map(String::from).to_vec();
