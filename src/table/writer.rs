@@ -722,4 +722,28 @@ mod tests {
             "t,px\n0.000000000000000000000000000000,1.000000000000000000000000000000\n"
         );
     }
+    #[test]
+    fn joined_fields_are_the_fields_one_at_a_time_and_count_as_fields() {
+        for pipelined in [false, true] {
+            let mut a = TableWriter::with_pipeline(Vec::new(), None, pipelined);
+            let mut b = TableWriter::with_pipeline(Vec::new(), None, pipelined);
+            a.header(&["t", "note", "px", "py"]).unwrap();
+            b.header(&["t", "note", "px", "py"]).unwrap();
+            a.joined(b"0.5,x", 2);
+            a.joined(b"", 0);
+            a.f64s(&[1.0, 2.5]);
+            a.end_row().unwrap();
+            for f in [&b"0.5"[..], b"x"] {
+                b.text(f);
+            }
+            b.f64s(&[1.0, 2.5]);
+            b.end_row().unwrap();
+            // After a joined run the fields are counted: the error names column py.
+            a.joined(b"0.6,y,3", 3);
+            a.f64(f64::INFINITY);
+            let e = a.end_row().unwrap_err().to_string();
+            assert!(e.contains("output row 2, column py"), "{e}");
+            assert_eq!(a.into_inner().unwrap(), b.into_inner().unwrap());
+        }
+    }
 }
