@@ -4,7 +4,6 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 use clap::{Parser, ValueEnum};
-use csv::ByteRecord;
 use nalgebra::Vector3;
 
 use super::rest::Head;
@@ -18,7 +17,7 @@ use crate::schema;
 use crate::sensor::Sample;
 use crate::table::imu::ImuColumns;
 use crate::table::layout::Layout;
-use crate::table::records::RecordPool;
+use crate::table::records::{HeldRow, RecordPool};
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-detect";
@@ -260,11 +259,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     let (head, mut labeller) = start(&plan, &mut r, &cols)?;
     let mut sink = Sink::new(args, &r, output)?;
     for (s, (record, ())) in head.samples.into_iter().zip(head.rows) {
-        labeller.push(s, record);
+        labeller.push(s, HeldRow::Record(record));
         sink.drain(&mut labeller)?;
     }
     while let Some(s) = read_sample(&mut r, &cols)? {
-        labeller.push(s, sink.pool.record_of(r.fields()));
+        labeller.push(s, sink.pool.hold(&r));
         sink.drain(&mut labeller)?;
     }
     labeller.finish();
@@ -335,22 +334,23 @@ impl<W: Write> Sink<W> {
         })
     }
 
-    fn drain(&mut self, labeller: &mut Labeller<ByteRecord>) -> Result<()> {
+    fn drain(&mut self, labeller: &mut Labeller<HeldRow>) -> Result<()> {
         while let Some(l) = labeller.pop() {
             self.emit(&l)?;
-            self.pool.give_back(l.payload);
+            self.pool.give_back_row(l.payload);
         }
         Ok(())
     }
 
-    fn emit(&mut self, l: &Labelled<ByteRecord>) -> Result<()> {
+    fn emit(&mut self, l: &Labelled<HeldRow>) -> Result<()> {
         if let Some((samples, still)) = self.events.as_mut() {
             samples.push(l.sample);
             still.push(l.still);
             return Ok(());
         }
         let values = [f64::from(u8::from(l.still)), l.stat];
-        self.layout.write(&mut self.w, &l.payload, &values)
+        self.layout
+            .write_row(&mut self.w, l.payload.as_row(), &values)
     }
 
     fn finish(&mut self) -> Result<()> {

@@ -8,6 +8,8 @@
 
 use csv::ByteRecord;
 
+use super::TableReader;
+use super::layout::Row;
 use super::number::append_short;
 
 /// Records in one chunk of a [`Records`].
@@ -143,12 +145,33 @@ impl Records {
     }
 }
 
+/// A row held while a filter decides it: its text when the reader had it
+/// ([`TableReader::row_text`](super::TableReader::row_text)), else its fields.
+#[derive(Debug, Clone, PartialEq)]
+pub enum HeldRow {
+    /// The fields with a comma between, none needing quotes.
+    Text(Vec<u8>),
+    /// The fields as a record.
+    Record(ByteRecord),
+}
+
+impl HeldRow {
+    /// The row as a [`Layout`](super::layout::Layout) writes it.
+    pub fn as_row(&self) -> Row<'_> {
+        match self {
+            HeldRow::Text(text) => Row::Text(text),
+            HeldRow::Record(record) => Row::Record(record),
+        }
+    }
+}
+
 /// Spent records kept for reuse, for tools that hold rows while a filter decides
 /// them (imu-detect's labeller, imu-est's estimators): a copy into a spent record
 /// reuses its buffers, where `ByteRecord::clone` allocates three times a row.
 #[derive(Debug, Default)]
 pub struct RecordPool {
     spent: Vec<ByteRecord>,
+    spent_text: Vec<Vec<u8>>,
 }
 
 impl RecordPool {
@@ -175,6 +198,28 @@ impl RecordPool {
     /// Takes back a record that is no longer needed.
     pub fn give_back(&mut self, record: ByteRecord) {
         self.spent.push(record);
+    }
+
+    /// The reader's current row to hold: a copy of its text when it has one (one copy
+    /// in, one out), else of its fields; in spent buffers when there are some.
+    pub fn hold(&mut self, r: &TableReader) -> HeldRow {
+        match r.row_text() {
+            Some(text) => {
+                let mut held = self.spent_text.pop().unwrap_or_default();
+                held.clear();
+                held.extend_from_slice(text);
+                HeldRow::Text(held)
+            }
+            None => HeldRow::Record(self.record_of(r.fields())),
+        }
+    }
+
+    /// Takes back a held row that is no longer needed.
+    pub fn give_back_row(&mut self, row: HeldRow) {
+        match row {
+            HeldRow::Text(text) => self.spent_text.push(text),
+            HeldRow::Record(record) => self.spent.push(record),
+        }
     }
 }
 
@@ -213,6 +258,36 @@ mod tests {
             assert_eq!(back, ByteRecord::from(row.clone()), "record {i}");
             assert_eq!(store.text(i), None);
         }
+    }
+
+    #[test]
+    fn a_held_row_is_its_text_read_ahead_and_its_record_before() {
+        use crate::table::ReadOptions;
+        let mut body = String::from("t,note\n");
+        for i in 0..6000 {
+            body.push_str(&format!("{i},n{}\n", i % 7));
+        }
+        let mut r = TableReader::new(body.as_bytes(), &ReadOptions::default()).unwrap();
+        let mut pool = RecordPool::new();
+        let (mut texts, mut records) = (0, 0);
+        while r.read().unwrap() {
+            let held = pool.hold(&r);
+            let fields: Vec<Vec<u8>> = r.fields().map(<[u8]>::to_vec).collect();
+            match &held {
+                HeldRow::Text(text) => {
+                    texts += 1;
+                    assert_eq!(text, &fields.join(&b','));
+                }
+                HeldRow::Record(record) => {
+                    records += 1;
+                    assert!(record.iter().eq(fields.iter().map(Vec::as_slice)));
+                }
+            }
+            pool.give_back_row(held);
+        }
+        // The first 4096 rows are read here, the rest ahead.
+        assert!(records > 0 && texts > 0, "{records} records, {texts} texts");
+        assert_eq!(records + texts, 6000);
     }
 
     #[test]
