@@ -126,16 +126,20 @@ impl Rest {
         self.mean_w
     }
 
-    /// The gyro bias at the rest's end, rad/s: the mean carried along the rate's trend
-    /// when the trend is significant (more than 3σ on an axis, a sensor still warming
-    /// up), else the mean. What follows the rest is closer to its end than to its middle.
+    /// The gyro bias at the rest's end, rad/s: on each axis the mean carried along the
+    /// rate's trend when that axis's trend is significant (more than 3σ: a sensor still
+    /// warming up), else the mean. What follows the rest is closer to its end than to
+    /// its middle. Axis by axis, since carrying a trend along doubles the estimate's σ
+    /// (√(1 + 3) for evenly spaced samples): one axis's chance 3σ slope must not cost
+    /// the other two.
     pub fn gyro_bias_at_end(&self) -> Vector3<f64> {
-        let significant = (0..3).any(|i| self.drift_w[i].abs() > 3.0 * self.drift_w_sd[i]);
-        if significant {
-            self.mean_w + self.drift_w * (self.end - self.t_mean)
-        } else {
-            self.mean_w
-        }
+        Vector3::from_fn(|i, _| {
+            if self.drift_w[i].abs() > 3.0 * self.drift_w_sd[i] {
+                self.mean_w[i] + self.drift_w[i] * (self.end - self.t_mean)
+            } else {
+                self.mean_w[i]
+            }
+        })
     }
 
     /// The accelerometer's offset along gravity, m/s²: f̄ − g·f̄/‖f̄‖ (the part of the
@@ -153,5 +157,77 @@ impl Rest {
     pub fn level(&self) -> UnitQuaternion<f64> {
         let (roll, pitch) = level(&self.mean_f);
         UnitQuaternion::from_euler_angles(roll, pitch, 0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, StandardNormal};
+
+    /// A 2 s rest at 200 Hz: rate `w0 + drift·t` plus white noise of σ `sd` (rad/s).
+    fn rest(rng: &mut impl rand::Rng, w0: Vector3<f64>, drift: Vector3<f64>, sd: f64) -> Rest {
+        let samples: Vec<Sample> = (0..400)
+            .map(|k| {
+                let t = k as f64 * 0.005;
+                let noise = Vector3::from_fn(|_, _| {
+                    let z: f64 = StandardNormal.sample(rng);
+                    sd * z
+                });
+                Sample {
+                    t,
+                    f: Vector3::new(0.0, 0.0, 9.81),
+                    w: w0 + drift * t + noise,
+                }
+            })
+            .collect();
+        Rest::of(&samples).unwrap()
+    }
+
+    #[test]
+    fn a_warming_axis_is_carried_to_the_end_alone() {
+        // x warms by 0.01 rad/s² (about 50σ of its slope); y and z are noise only.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let w0 = Vector3::new(0.02, -0.01, 0.005);
+        let r = rest(&mut rng, w0, Vector3::new(0.01, 0.0, 0.0), 1e-3);
+        let b = r.gyro_bias_at_end();
+        // The x slope's σ is 1.1e-4 rad/s², so the end's estimate is good to ~1e-4.
+        assert!((b.x - (w0.x + 0.01 * r.end)).abs() < 5e-4, "{b}");
+        for i in 1..3 {
+            if r.drift_w[i].abs() <= 3.0 * r.drift_w_sd[i] {
+                assert_eq!(b[i], r.mean_w[i], "axis {i}");
+            }
+        }
+    }
+
+    #[test]
+    fn on_noise_alone_the_rest_end_bias_is_the_mean_but_for_chance_axes() {
+        // 3000 still rests: an axis is carried along when its slope is beyond 3σ, by
+        // chance on 0.27 % of axes (binomial: 24 ± 5 of 9000), and alone: some rests
+        // have one axis carried and not the others. Over all axes the RMS error stays
+        // within 10 % of the mean's σ/√n.
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let (sd, n) = (1e-3, 400.0f64);
+        let (mut carried, mut sum_sq, mut mixed) = (0, 0.0, 0);
+        for _ in 0..3000 {
+            let r = rest(&mut rng, Vector3::zeros(), Vector3::zeros(), sd);
+            let b = r.gyro_bias_at_end();
+            let moved: Vec<bool> = (0..3).map(|i| b[i] != r.mean_w[i]).collect();
+            carried += moved.iter().filter(|&&m| m).count();
+            mixed += usize::from(moved.iter().any(|&m| m) && !moved.iter().all(|&m| m));
+            sum_sq += b.norm_squared();
+        }
+        assert!((9..=45).contains(&carried), "{carried} axes carried along");
+        assert!(
+            mixed > 0,
+            "no rest had one axis carried along and not the others"
+        );
+        let rms = (sum_sq / 9000.0).sqrt();
+        let expected = sd / n.sqrt();
+        assert!(
+            (rms / expected - 1.0).abs() < 0.1,
+            "{rms:e} against {expected:e}"
+        );
     }
 }
