@@ -7,9 +7,13 @@
 
 use std::time::Instant;
 
+use imukit::attitude::vqf::{Vqf, VqfParams};
 use imukit::attitude::{AttitudeFilter, FilterKind};
 use imukit::table::columns::load_selected;
 use nalgebra::{UnitQuaternion, Vector3};
+
+/// Builds a filter at its start.
+type Make<'a> = dyn Fn() -> AttitudeFilter + 'a;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::args()
@@ -27,15 +31,36 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|i| Vector3::new(c[4][i], c[5][i], c[6][i]))
         .collect();
     let ts = (c[0][n - 1] - c[0][0]) / (n - 1) as f64;
-    for (name, kind) in [
-        ("vqf", FilterKind::Vqf),
-        ("madgwick", FilterKind::Madgwick),
-        ("mahony", FilterKind::Mahony),
-    ] {
+    // `vqf-paper`: the bias measured through the attitude's own low-pass, as the paper
+    // does (`--tau-bias 3`), to show what the second inclination costs.
+    let paper = VqfParams {
+        tau_bias: 0.0,
+        ..VqfParams::default()
+    };
+    let q0 = UnitQuaternion::identity();
+    let filters: [(&str, Box<Make<'_>>); 4] = [
+        (
+            "vqf",
+            Box::new(|| AttitudeFilter::new(FilterKind::Vqf, ts, q0)),
+        ),
+        (
+            "vqf-paper",
+            Box::new(|| AttitudeFilter::Vqf(Box::new(Vqf::new(ts, paper, q0)))),
+        ),
+        (
+            "madgwick",
+            Box::new(|| AttitudeFilter::new(FilterKind::Madgwick, ts, q0)),
+        ),
+        (
+            "mahony",
+            Box::new(|| AttitudeFilter::new(FilterKind::Mahony, ts, q0)),
+        ),
+    ];
+    for (name, make) in filters {
         let mut best = f64::INFINITY;
         let mut check = 0.0;
         for _ in 0..3 {
-            let mut f = AttitudeFilter::new(kind, ts, UnitQuaternion::identity());
+            let mut f = make();
             let start = Instant::now();
             for i in 0..n {
                 f.update(ts, &gyr[i], &acc[i], None);

@@ -52,7 +52,10 @@ pub struct LowPass<const N: usize> {
     warmup: usize,
     count: usize,
     sum: [f64; N],
-    state: [[f64; 2]; N],
+    /// The two delay states of direct form II transposed, each channel's at its index
+    /// (fewer instructions a step than pairs per channel).
+    s0: [f64; N],
+    s1: [f64; N],
     last: [f64; N],
 }
 
@@ -64,13 +67,14 @@ impl<const N: usize> LowPass<N> {
             warmup: (tau / ts - 1e-9).ceil().max(1.0) as usize,
             count: 0,
             sum: [0.0; N],
-            state: [[0.0; 2]; N],
+            s0: [0.0; N],
+            s1: [0.0; N],
             last: [0.0; N],
         }
     }
 
     /// Filters one sample; returns the output.
-    #[inline]
+    #[inline(always)]
     pub fn step(&mut self, x: [f64; N]) -> [f64; N] {
         let Coeffs { b, a } = self.coeffs;
         if self.count < self.warmup {
@@ -86,11 +90,11 @@ impl<const N: usize> LowPass<N> {
             }
             return self.last;
         }
-        for ((s, last), &x) in self.state.iter_mut().zip(&mut self.last).zip(&x) {
-            let y = b[0] * x + s[0];
-            s[0] = b[1] * x - a[0] * y + s[1];
-            s[1] = b[2] * x - a[1] * y;
-            *last = y;
+        for i in 0..N {
+            let (x, y) = (x[i], b[0] * x[i] + self.s0[i]);
+            self.s0[i] = b[1] * x - a[0] * y + self.s1[i];
+            self.s1[i] = b[2] * x - a[1] * y;
+            self.last[i] = y;
         }
         self.last
     }
@@ -100,9 +104,8 @@ impl<const N: usize> LowPass<N> {
     pub fn settle(&mut self, x: [f64; N]) {
         let Coeffs { b, a } = self.coeffs;
         self.count = self.warmup;
-        for (s, &x) in self.state.iter_mut().zip(&x) {
-            *s = [x * (1.0 - b[0]), x * (b[2] - a[1])];
-        }
+        self.s0 = x.map(|x| x * (1.0 - b[0]));
+        self.s1 = x.map(|x| x * (b[2] - a[1]));
         self.last = x;
     }
 

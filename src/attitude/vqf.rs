@@ -14,7 +14,10 @@
 //! measurement is the low-passed rate; in motion it is the inclination correction
 //! rate, which a bias would have caused, with the vertical axis weakly observed (from
 //! the moment the low-passes have settled, and without the paper's clip on that
-//! disagreement: see [`VqfParams::bias_disagreement_clip`]). The
+//! disagreement: see [`VqfParams::bias_disagreement_clip`]). That correction is its
+//! own: a second inclination (I → E_b) corrected toward the specific force low-passed
+//! over `tau_bias`, longer than `tau_acc`, so that a sustained acceleration is not
+//! rectified into a bias (see [`VqfParams::tau_bias`]). The
 //! magnetometer (3.4) corrects δ by a first-order filter (τ_mag) while its norm and dip
 //! agree with the accepted reference; a disturbed field is rejected (for at most
 //! `mag_max_rejection_time`), and a new field held long enough while turning is
@@ -55,6 +58,9 @@ pub struct Vqf {
     last_gyr: Option<Vector3<f64>>,
     delta: f64,
     acc_lp: LowPass<3>,
+    /// The bias measurement's own inclination (I → E_b) and low-pass, when
+    /// `tau_bias` exceeds `tau_acc`.
+    bias_frame: Option<(UnitQuaternion<f64>, LowPass<3>)>,
     rest: bool,
     rest_t: f64,
     rest_gyr_lp: LowPass<3>,
@@ -97,14 +103,16 @@ impl Vqf {
             last_gyr: None,
             delta: 0.0,
             acc_lp: LowPass::new(p.tau_acc, ts),
+            bias_frame: (p.tau_bias > p.tau_acc)
+                .then(|| (UnitQuaternion::identity(), LowPass::new(p.tau_bias, ts))),
             rest: false,
             rest_t: 0.0,
             rest_gyr_lp: LowPass::new(p.rest_filter_tau, ts),
             rest_acc_lp: LowPass::new(p.rest_filter_tau, ts),
             bias: Vector3::zeros(),
             bias_p: Matrix3::identity() * bias_p0,
-            rot_lp: LowPass::new(p.tau_acc, ts),
-            bias_lp: LowPass::new(p.tau_acc, ts),
+            rot_lp: LowPass::new(p.tau_acc.max(p.tau_bias), ts),
+            bias_lp: LowPass::new(p.tau_acc.max(p.tau_bias), ts),
             mag: MagState {
                 k_init: 1.0,
                 disturbed: true,
@@ -202,16 +210,30 @@ impl Vqf {
         if self.steps.is_multiple_of(1024) {
             self.q_acc = renormalized(self.q_acc.into_inner());
             self.q_gyr = renormalized(self.q_gyr.into_inner());
+            if let Some((q, _)) = self.bias_frame.as_mut() {
+                *q = renormalized(q.into_inner());
+            }
         }
         if self.params.motion_bias || self.params.rest_bias {
-            self.update_bias(&up);
+            // The bias measurement's inclination: its own (see `VqfParams::tau_bias`),
+            // corrected the same way toward the longer low-pass, or the attitude's.
+            let (up, q_e) = match self.bias_frame.as_mut() {
+                Some((q, lp)) => {
+                    let lp = Vector3::from(lp.step(inertial.into()));
+                    let (tilt, up) = tilt_of(&(*q * lp));
+                    *q = UnitQuaternion::new_unchecked(tilt * q.into_inner());
+                    (up, *q)
+                }
+                None => (up, self.q_acc),
+            };
+            self.update_bias(&up, (q_e * self.q_gyr).to_rotation_matrix().into_inner());
         }
     }
 
-    /// The bias Kalman filter (3.3), after the inclination correction that used `up`.
-    fn update_bias(&mut self, up: &Vector3<f64>) {
+    /// The bias Kalman filter (3.3), after the inclination correction that used `up`,
+    /// with `r6` the sensor → E (or E_b) rotation after it.
+    fn update_bias(&mut self, up: &Vector3<f64>, r6: Matrix3<f64>) {
         let clip = self.params.bias_clip.to_radians();
-        let r6 = self.attitude_6d().to_rotation_matrix().into_inner();
         let b = self.bias;
         let rb = r6 * b;
         let r_flat: [f64; 9] = std::array::from_fn(|k| r6[(k / 3, k % 3)]);
@@ -225,7 +247,11 @@ impl Vqf {
                 Matrix3::identity(),
                 Vector3::repeat(self.bias_rest_w),
             ))
-        } else if self.params.motion_bias && self.acc_lp.settled() && self.rot_lp.settled() {
+        } else if self.params.motion_bias
+            && self.acc_lp.settled()
+            && self.rot_lp.settled()
+            && self.bias_frame.as_ref().is_none_or(|(_, lp)| lp.settled())
+        {
             // The correction rate a bias b would have caused, against what it did.
             let rb_lp = r_lp * b;
             let rate = self.rate;
@@ -520,6 +546,7 @@ pub(crate) fn tilt_to_vertical(up: &Vector3<f64>) -> Quaternion<f64> {
 /// f = cos(θ/2) and g = sin(θ/2)/tanθ as series in s to s⁴ (truncation under 1e-21):
 /// one division instead of two square roots and two divisions. The direction (for the
 /// bias filter) comes from the same series.
+#[inline(always)]
 fn tilt_of(v: &Vector3<f64>) -> (Quaternion<f64>, Vector3<f64>) {
     if v.z > 0.0 {
         let r = 1.0 / v.z;

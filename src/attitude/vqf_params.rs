@@ -8,6 +8,15 @@ pub struct VqfParams {
     pub tau_acc: f64,
     /// Time constant of the magnetometer heading correction, s.
     pub tau_mag: f64,
+    /// Time constant of the accelerometer low-pass that the motion bias measurement
+    /// uses, s (a departure from the paper, which uses `tau_acc`'s; at most `tau_acc`
+    /// restores that). The inclination error that a slow, sustained acceleration leaves
+    /// in the `tau_acc` low-pass (a figure-eight's centripetal one) turns with the
+    /// sensor, and the bias measurement rectifies it: its mean over a lap is ω × e, not
+    /// zero. On imu-sim's level figure-eight by an ideal sensor the paper's measurement
+    /// invented 0.09 °/s of bias in 90 s (the `vqf` package 0.23 °/s); low-passed twice
+    /// as long, 0.006 °/s. The default is twice the default `tau_acc`.
+    pub tau_bias: f64,
     /// Estimate the gyro bias during motion.
     pub motion_bias: bool,
     /// Detect rests and estimate the gyro bias during them.
@@ -72,6 +81,7 @@ impl Default for VqfParams {
         VqfParams {
             tau_acc: 3.0,
             tau_mag: 9.0,
+            tau_bias: 6.0,
             motion_bias: true,
             rest_bias: true,
             mag_rejection: true,

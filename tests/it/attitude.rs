@@ -107,22 +107,26 @@ fn biased_sensor(dir: &std::path::Path, bias: [f64; 3], drift: f64) -> std::path
     sensor
 }
 
+/// The largest error of `imu-attitude --bias` (with `extra` arguments) on `data` against
+/// the gyro bias `bias` (°/s), over every axis from 60 s on, °/s; the record must last
+/// beyond that.
+fn bias_error_from_60_s(data: &[u8], bias: [f64; 3], extra: &[&str], what: &str) -> f64 {
+    let mut args = vec!["--bias", "--rates", "instant"];
+    args.extend(extra);
+    let out = run(ATTITUDE, &args, Some(data));
+    let rows = columns(&out, &["t", "bgx", "bgy", "bgz"]);
+    assert!(rows.last().unwrap()[0] > 65.0, "{what}: too short");
+    rows.iter()
+        .filter(|r| r[0] >= 60.0)
+        .flat_map(|r| (0..3).map(move |k| (r[k + 1].to_degrees() - bias[k]).abs()))
+        .fold(0.0, f64::max)
+}
+
 /// Asserts that `imu-attitude --bias` on `data` has every axis of the gyro bias within
 /// 0.05 °/s of `bias` (°/s) from 60 s on, and that the record lasts beyond that.
 fn bias_found_by_60_s(data: &[u8], bias: [f64; 3], what: &str) {
-    let out = run(ATTITUDE, &["--bias", "--rates", "instant"], Some(data));
-    let rows = columns(&out, &["t", "bgx", "bgy", "bgz"]);
-    assert!(rows.last().unwrap()[0] > 65.0, "{what}: too short");
-    for r in rows.iter().filter(|r| r[0] >= 60.0) {
-        for k in 0..3 {
-            let err = (r[k + 1].to_degrees() - bias[k]).abs();
-            assert!(
-                err < 0.05,
-                "{what}, t = {}: axis {k} bias off by {err:.3} °/s",
-                r[0]
-            );
-        }
-    }
+    let err = bias_error_from_60_s(data, bias, &[], what);
+    assert!(err < 0.05, "{what}: bias off by {err:.3} °/s after 60 s");
 }
 
 #[test]
@@ -157,6 +161,22 @@ fn vqf_finds_the_gyro_bias_while_walking() {
         );
         bias_found_by_60_s(&data, bias, &format!("walk at speed {speed}"));
     }
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
+fn vqf_finds_the_gyro_bias_on_a_level_figure_eight() {
+    // Ten laps of 8 s: the centripetal acceleration turns with the sensor and is slow
+    // enough to leave a tilt in the 3 s low-pass. Measured through that low-pass, as
+    // the paper does (`--tau-bias 3`), the tilt is rectified into a bias about y that
+    // grows past 0.05 °/s; through the default 6 s one it stays near the seed's error.
+    let dir = std::env::temp_dir().join(format!("imukit-att-f8-{}", std::process::id()));
+    let bias = [-1.2f64, 0.8, 1.5];
+    let sensor = biased_sensor(&dir, bias, 0.0);
+    let (data, _) = simulate(sensor.to_str().unwrap(), &["figure8", "--laps", "10"], "f8");
+    bias_found_by_60_s(&data, bias, "figure-eight");
+    let paper = bias_error_from_60_s(&data, bias, &["--tau-bias", "3"], "figure-eight");
+    assert!(paper > 0.07, "the paper's measurement: {paper:.3} °/s");
     std::fs::remove_dir_all(dir).ok();
 }
 
