@@ -8,7 +8,7 @@ complete -c imu-attitude -l rates -d 'VQF: what a gyro sample is: `mean` over th
 instant\t'The rate at the sample\'s instant'"
 complete -c imu-attitude -l rate -d 'The sample rate of the filters\' coefficients, Hz (default: from the time stamps)' -r
 complete -c imu-attitude -l tau-acc -d 'VQF: time constant of the accelerometer low-pass, s' -r
-complete -c imu-attitude -l tau-bias -d 'VQF: time constant of the accelerometer low-pass behind the gyro-bias estimate in motion, s (default: 2 × --tau-acc; at most --tau-acc: the paper\'s, the same one)' -r
+complete -c imu-attitude -l tau-bias -d 'VQF: time constant of the accelerometer low-pass behind the gyro-bias estimate in motion once the bias is learnt, s (default: 2 × --tau-acc; at most --tau-acc: the paper\'s, the same one)' -r
 complete -c imu-attitude -l tau-mag -d 'VQF: time constant of the magnetometer heading correction, s' -r
 complete -c imu-attitude -l beta -d 'Madgwick: gain β, rad/s (default 0.033 in 6D, 0.041 in 9D)' -r
 complete -c imu-attitude -l kp -d 'Mahony: proportional gain, 1/s' -r

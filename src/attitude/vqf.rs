@@ -14,10 +14,11 @@
 //! measurement is the low-passed rate; in motion it is the inclination correction
 //! rate, which a bias would have caused, with the vertical axis weakly observed (from
 //! the moment the low-passes have settled, and without the paper's clip on that
-//! disagreement: see [`VqfParams::bias_disagreement_clip`]). That correction is its
-//! own: a second inclination (I → E_b) corrected toward the specific force low-passed
-//! over `tau_bias`, longer than `tau_acc`, so that a sustained acceleration is not
-//! rectified into a bias (see [`VqfParams::tau_bias`]). The
+//! disagreement: see [`VqfParams::bias_disagreement_clip`]). Once the bias is learnt
+//! that correction is its own: a second inclination (I → E_b) corrected toward the
+//! specific force low-passed over `tau_bias`, longer than `tau_acc`, so that a
+//! sustained acceleration is not rectified into a bias (see [`VqfParams::tau_bias`]
+//! and [`VqfParams::bias_learnt`]). The
 //! magnetometer (3.4) corrects δ by a first-order filter (τ_mag) while its norm and dip
 //! agree with the accepted reference; a disturbed field is rejected (for at most
 //! `mag_max_rejection_time`), and a new field held long enough while turning is
@@ -58,17 +59,18 @@ pub struct Vqf {
     last_gyr: Option<Vector3<f64>>,
     delta: f64,
     acc_lp: LowPass<3>,
-    /// The bias measurement's own inclination (I → E_b) and low-pass, when
-    /// `tau_bias` exceeds `tau_acc`.
-    bias_frame: Option<(UnitQuaternion<f64>, LowPass<3>)>,
     rest: bool,
     rest_t: f64,
     rest_gyr_lp: LowPass<3>,
     rest_acc_lp: LowPass<3>,
     bias: Vector3<f64>,
     bias_p: Matrix3<f64>,
-    rot_lp: LowPass<9>,
-    bias_lp: LowPass<2>,
+    /// The bias measurement in motion over `tau_bias`.
+    motion: MotionFrame,
+    /// The paper's, over `tau_acc`, used instead while the bias is still being learnt
+    /// (see `VqfParams::bias_learnt`); `None` once it is, or when `tau_bias` is the
+    /// paper's anyway.
+    learning: Option<MotionFrame>,
     mag: MagState,
     mag_seen: bool,
     /// Accelerometer updates so far (for the periodic renormalisation).
@@ -103,16 +105,14 @@ impl Vqf {
             last_gyr: None,
             delta: 0.0,
             acc_lp: LowPass::new(p.tau_acc, ts),
-            bias_frame: (p.tau_bias > p.tau_acc)
-                .then(|| (UnitQuaternion::identity(), LowPass::new(p.tau_bias, ts))),
             rest: false,
             rest_t: 0.0,
             rest_gyr_lp: LowPass::new(p.rest_filter_tau, ts),
             rest_acc_lp: LowPass::new(p.rest_filter_tau, ts),
             bias: Vector3::zeros(),
             bias_p: Matrix3::identity() * bias_p0,
-            rot_lp: LowPass::new(p.tau_acc.max(p.tau_bias), ts),
-            bias_lp: LowPass::new(p.tau_acc.max(p.tau_bias), ts),
+            motion: MotionFrame::new(p.tau_acc, p.tau_bias, ts),
+            learning: (p.tau_bias > p.tau_acc).then(|| MotionFrame::new(p.tau_acc, 0.0, ts)),
             mag: MagState {
                 k_init: 1.0,
                 disturbed: true,
@@ -210,36 +210,37 @@ impl Vqf {
         if self.steps.is_multiple_of(1024) {
             self.q_acc = renormalized(self.q_acc.into_inner());
             self.q_gyr = renormalized(self.q_gyr.into_inner());
-            if let Some((q, _)) = self.bias_frame.as_mut() {
-                *q = renormalized(q.into_inner());
-            }
+            self.motion.renormalize();
         }
         if self.params.motion_bias || self.params.rest_bias {
-            // The bias measurement's inclination: its own (see `VqfParams::tau_bias`),
-            // corrected the same way toward the longer low-pass, or the attitude's.
-            let (up, q_e) = match self.bias_frame.as_mut() {
-                Some((q, lp)) => {
-                    let lp = Vector3::from(lp.step(inertial.into()));
-                    let (tilt, up) = tilt_of(&(*q * lp));
-                    *q = UnitQuaternion::new_unchecked(tilt * q.into_inner());
-                    (up, *q)
-                }
-                None => (up, self.q_acc),
+            let at = Inclination {
+                inertial: &inertial,
+                q_acc: &self.q_acc,
+                up: &up,
+                q_gyr: &self.q_gyr,
             };
-            self.update_bias(&up, (q_e * self.q_gyr).to_rotation_matrix().into_inner());
+            let slow = self.motion.step(&at, &self.bias);
+            let fast = self.learning.as_mut().map(|f| f.step(&at, &self.bias));
+            self.update_bias(&fast.unwrap_or(slow));
+            if self.learning.is_some() && self.horizontal_sd() < self.params.bias_learnt {
+                self.learning = None;
+            }
         }
     }
 
-    /// The bias Kalman filter (3.3), after the inclination correction that used `up`,
-    /// with `r6` the sensor → E (or E_b) rotation after it.
-    fn update_bias(&mut self, up: &Vector3<f64>, r6: Matrix3<f64>) {
+    /// The bias estimate's σ in the worst horizontal direction of the navigation frame
+    /// (the directions the accelerometer corrects), °/s.
+    fn horizontal_sd(&self) -> f64 {
+        let r = self.attitude_6d().to_rotation_matrix().into_inner();
+        // Rows x and y of R P Rᵀ's diagonal: (rᵢ P rᵢᵀ).
+        let along = |i: usize| (r.row(i) * self.bias_p).dot(&r.row(i));
+        along(0).max(along(1)).sqrt() / BIAS_SCALE
+    }
+
+    /// The bias Kalman filter (3.3), with `m` the motion measurement's pieces.
+    fn update_bias(&mut self, m: &MotionSample) {
         let clip = self.params.bias_clip.to_radians();
         let b = self.bias;
-        let rb = r6 * b;
-        let r_flat: [f64; 9] = std::array::from_fn(|k| r6[(k / 3, k % 3)]);
-        let r_lp = self.rot_lp.step(r_flat);
-        let r_lp = Matrix3::from_fn(|i, j| r_lp[3 * i + j]);
-        let b_lp = Vector2::from(self.bias_lp.step([rb.x, rb.y]));
         let measurement = if self.rest && self.params.rest_bias {
             let gyr_lp = Vector3::from(self.rest_gyr_lp.last());
             Some((
@@ -247,22 +248,18 @@ impl Vqf {
                 Matrix3::identity(),
                 Vector3::repeat(self.bias_rest_w),
             ))
-        } else if self.params.motion_bias
-            && self.acc_lp.settled()
-            && self.rot_lp.settled()
-            && self.bias_frame.as_ref().is_none_or(|(_, lp)| lp.settled())
-        {
+        } else if self.params.motion_bias && self.acc_lp.settled() && m.settled {
             // The correction rate a bias b would have caused, against what it did.
-            let rb_lp = r_lp * b;
+            let rb_lp = m.r_lp * b;
             let rate = self.rate;
             let e = Vector3::new(
-                -up.y * rate + b_lp.x - rb_lp.x,
-                up.x * rate + b_lp.y - rb_lp.y,
+                -m.up.y * rate + m.b_lp.x - rb_lp.x,
+                m.up.x * rate + m.b_lp.y - rb_lp.y,
                 -rb_lp.z,
             );
             Some((
                 e,
-                r_lp,
+                m.r_lp,
                 Vector3::new(self.bias_motion_w, self.bias_motion_w, self.bias_vertical_w),
             ))
         } else {
@@ -447,6 +444,87 @@ impl Vqf {
     /// True while the magnetic field is taken as disturbed.
     pub fn mag_disturbed(&self) -> bool {
         self.mag.disturbed
+    }
+}
+
+/// The attitude's inclination after a sample's correction, for the motion frames.
+struct Inclination<'a> {
+    /// The specific force in the almost-inertial frame I, m/s².
+    inertial: &'a Vector3<f64>,
+    /// I → E_i.
+    q_acc: &'a UnitQuaternion<f64>,
+    /// The direction the correction turned onto z.
+    up: &'a Vector3<f64>,
+    /// Sensor → I.
+    q_gyr: &'a UnitQuaternion<f64>,
+}
+
+/// One way of measuring the bias in motion (3.3): an inclination correction, and the
+/// low-passed R and R b that model what a bias would have caused in it.
+#[derive(Debug, Clone)]
+struct MotionFrame {
+    /// Its own inclination (I → E_b) and accelerometer low-pass; `None`: the
+    /// attitude's.
+    own: Option<(UnitQuaternion<f64>, LowPass<3>)>,
+    rot_lp: LowPass<9>,
+    bias_lp: LowPass<2>,
+}
+
+/// What a [`MotionFrame`] gives the bias filter for one sample.
+#[derive(Debug, Clone, Copy)]
+struct MotionSample {
+    /// The direction its correction turned onto z.
+    up: Vector3<f64>,
+    /// The low-passed sensor → E rotation.
+    r_lp: Matrix3<f64>,
+    /// The low-passed horizontal part of R b (rad/s).
+    b_lp: Vector2<f64>,
+    /// Its low-passes are past their warm-up.
+    settled: bool,
+}
+
+impl MotionFrame {
+    /// A frame low-passing over `tau` s (its own inclination when longer than the
+    /// attitude's `tau_acc`), at sample interval `ts` s.
+    fn new(tau_acc: f64, tau: f64, ts: f64) -> MotionFrame {
+        let tau_lp = tau.max(tau_acc);
+        MotionFrame {
+            own: (tau > tau_acc).then(|| (UnitQuaternion::identity(), LowPass::new(tau, ts))),
+            rot_lp: LowPass::new(tau_lp, ts),
+            bias_lp: LowPass::new(tau_lp, ts),
+        }
+    }
+
+    /// Steps the frame by one sample at the attitude's inclination `at`, with the bias
+    /// estimate `b` (rad/s).
+    #[inline(always)]
+    fn step(&mut self, at: &Inclination<'_>, b: &Vector3<f64>) -> MotionSample {
+        let (up, q_e, own_settled) = match self.own.as_mut() {
+            Some((q, lp)) => {
+                let v = Vector3::from(lp.step((*at.inertial).into()));
+                let (tilt, up) = tilt_of(&(*q * v));
+                *q = UnitQuaternion::new_unchecked(tilt * q.into_inner());
+                (up, *q, lp.settled())
+            }
+            None => (*at.up, *at.q_acc, true),
+        };
+        let r6 = (q_e * at.q_gyr).to_rotation_matrix().into_inner();
+        let rb = r6 * b;
+        let r_flat: [f64; 9] = std::array::from_fn(|k| r6[(k / 3, k % 3)]);
+        let r_lp = self.rot_lp.step(r_flat);
+        MotionSample {
+            up,
+            r_lp: Matrix3::from_fn(|i, j| r_lp[3 * i + j]),
+            b_lp: Vector2::from(self.bias_lp.step([rb.x, rb.y])),
+            settled: own_settled && self.rot_lp.settled(),
+        }
+    }
+
+    /// Puts its own inclination back on the unit sphere.
+    fn renormalize(&mut self) {
+        if let Some((q, _)) = self.own.as_mut() {
+            *q = renormalized(q.into_inner());
+        }
     }
 }
 

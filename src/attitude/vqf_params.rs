@@ -9,14 +9,22 @@ pub struct VqfParams {
     /// Time constant of the magnetometer heading correction, s.
     pub tau_mag: f64,
     /// Time constant of the accelerometer low-pass that the motion bias measurement
-    /// uses, s (a departure from the paper, which uses `tau_acc`'s; at most `tau_acc`
-    /// restores that). The inclination error that a slow, sustained acceleration leaves
-    /// in the `tau_acc` low-pass (a figure-eight's centripetal one) turns with the
-    /// sensor, and the bias measurement rectifies it: its mean over a lap is ω × e, not
-    /// zero. On imu-sim's level figure-eight by an ideal sensor the paper's measurement
-    /// invented 0.09 °/s of bias in 90 s (the `vqf` package 0.23 °/s); low-passed twice
-    /// as long, 0.006 °/s. The default is twice the default `tau_acc`.
+    /// uses once the bias is learnt, s (a departure from the paper, which uses
+    /// `tau_acc`'s; at most `tau_acc` restores that). The inclination error that a
+    /// slow, sustained acceleration leaves in the `tau_acc` low-pass (a figure-eight's
+    /// or a turntable's centripetal one) turns with the sensor, and the bias
+    /// measurement rectifies it: its mean over a lap is ω × e, not zero. On imu-sim's
+    /// level figure-eight by an ideal sensor the paper's measurement invented 0.09 °/s
+    /// of bias in 90 s and 1.4 °/s in 8 minutes (the `vqf` package 0.23 °/s in 90 s);
+    /// low-passed twice as long, 0.006 and 0.15 °/s. The default is twice the default
+    /// `tau_acc`.
     pub tau_bias: f64,
+    /// The bias σ in the horizontal directions, °/s, below which the motion
+    /// measurement moves from `tau_acc`'s low-pass to `tau_bias`'s for good. The
+    /// shorter one sees a bias more strongly (the longer averages the rotations
+    /// further), so an unknown bias (a record with no initial rest) is learnt at the
+    /// paper's pace; a rest or a seed makes it known from the start.
+    pub bias_learnt: f64,
     /// Estimate the gyro bias during motion.
     pub motion_bias: bool,
     /// Detect rests and estimate the gyro bias during them.
@@ -82,6 +90,7 @@ impl Default for VqfParams {
             tau_acc: 3.0,
             tau_mag: 9.0,
             tau_bias: 6.0,
+            bias_learnt: 0.15,
             motion_bias: true,
             rest_bias: true,
             mag_rejection: true,

@@ -49,9 +49,10 @@ Examples:
 /// (`--tau-acc`) and the inclination corrected toward it each sample; the gyro bias
 /// estimated by a Kalman filter at rest (rest detected from the gyro and accelerometer)
 /// and in motion (from the inclination corrections, unclipped: a departure from the
-/// paper, whose clip biases the estimate on strides; and toward the accelerometer
-/// low-passed over `--tau-bias`, twice --tau-acc: another, since a sustained
-/// acceleration, a figure-eight's, left in the shorter low-pass turns into a bias),
+/// paper, whose clip biases the estimate on strides; and, once the bias is known to
+/// 0.15 °/s, toward the accelerometer low-passed over `--tau-bias`, twice --tau-acc:
+/// another, since a sustained acceleration, a figure-eight's, left in the shorter
+/// low-pass turns into a bias),
 /// and seeded with the initial
 /// rest's mean rate when that rest is too short for VQF's own rest estimate to settle;
 /// with `--mag` the heading corrected with time constant `--tau-mag`, a field whose
@@ -115,7 +116,8 @@ pub struct Args {
     #[arg(long, value_name = "SECONDS", default_value_t = 3.0, value_parser = crate::cli::parse::seconds)]
     pub tau_acc: f64,
     /// VQF: time constant of the accelerometer low-pass behind the gyro-bias estimate in
-    /// motion, s (default: 2 × --tau-acc; at most --tau-acc: the paper's, the same one).
+    /// motion once the bias is learnt, s (default: 2 × --tau-acc; at most --tau-acc:
+    /// the paper's, the same one).
     #[arg(long, value_name = "SECONDS", value_parser = crate::cli::parse::seconds)]
     pub tau_bias: Option<f64>,
     /// VQF: time constant of the magnetometer heading correction, s.

@@ -169,7 +169,8 @@ fn vqf_finds_the_gyro_bias_on_a_level_figure_eight() {
     // Ten laps of 8 s: the centripetal acceleration turns with the sensor and is slow
     // enough to leave a tilt in the 3 s low-pass. Measured through that low-pass, as
     // the paper does (`--tau-bias 3`), the tilt is rectified into a bias about y that
-    // grows past 0.05 °/s; through the default 6 s one it stays near the seed's error.
+    // grows past 0.05 °/s; through the default 6 s one (the bias is seeded from the rest,
+    // so known from the start) it stays near the seed's error.
     let dir = std::env::temp_dir().join(format!("imukit-att-f8-{}", std::process::id()));
     let bias = [-1.2f64, 0.8, 1.5];
     let sensor = biased_sensor(&dir, bias, 0.0);
@@ -259,6 +260,50 @@ fn a_record_with_no_initial_rest_says_what_is_unknown() {
     }
 }
 
+/// imu-sim waypoints of a 90 s hand-held tumble (±50° roll, ±40° pitch, ±120° yaw, a
+/// few cm of sway) after `rest` s held still.
+fn tumble(rest: f64) -> String {
+    let mut waypoints = String::from("t,px,py,pz,roll,pitch,yaw\n");
+    for k in 0..=180 {
+        let t = k as f64 * 0.5;
+        let a = if t < rest { 0.0 } else { 1.0 };
+        waypoints += &format!(
+            "{t},{},{},0,{},{},{}\n",
+            0.05 * a * (0.7 * t).sin(),
+            0.05 * a * (0.9 * t + 1.0).sin(),
+            a * 50.0 * (0.31 * t).sin(),
+            a * 40.0 * (0.23 * t + 0.5).sin(),
+            a * 120.0 * (0.11 * t + 0.2).sin(),
+        );
+    }
+    waypoints
+}
+
+#[test]
+fn a_bias_unknown_at_the_start_is_learnt_at_the_papers_pace() {
+    // Tumbling from the first sample: no rest, so the bias starts unknown. While it is
+    // (σ above 0.15 °/s) the motion measurement is the paper's, which sees a bias more
+    // strongly than the longer low-pass; through the longer one alone the error after
+    // 60 s was twice the paper's (0.17 against 0.08 °/s from 0.5 °/s).
+    let dir = std::env::temp_dir().join(format!("imukit-att-unknown-{}", std::process::id()));
+    let bias = [0.5f64, -0.3, 0.4];
+    let sensor = biased_sensor(&dir, bias, 0.0);
+    let path = dir.join("tumble.csv");
+    std::fs::write(&path, tumble(0.0)).unwrap();
+    let (data, _) = simulate(
+        sensor.to_str().unwrap(),
+        &["waypoints", path.to_str().unwrap()],
+        "unknown",
+    );
+    let ours = bias_error_from_60_s(&data, bias, &[], "tumble");
+    let paper = bias_error_from_60_s(&data, bias, &["--tau-bias", "3"], "tumble");
+    assert!(
+        ours <= 1.1 * paper && ours < 0.1,
+        "{ours:.3} °/s against the paper's {paper:.3} °/s"
+    );
+    std::fs::remove_dir_all(dir).ok();
+}
+
 #[test]
 fn vqf_uncertainty_covers_its_errors() {
     // A hand-held tumble (±50° roll, ±40° pitch, ±120° yaw, a few cm of sway) after a
@@ -270,21 +315,8 @@ fn vqf_uncertainty_covers_its_errors() {
     // forgetting time: a constant bias, seeded from the initial rest, would leave the
     // heading error far inside a σ that assumes the drift.
     let sensor = biased_sensor(&dir, [0.5, -0.3, 0.4], 0.01);
-    let mut waypoints = String::from("t,px,py,pz,roll,pitch,yaw\n");
-    for k in 0..=180 {
-        let t = k as f64 * 0.5;
-        let a = if t < 3.0 { 0.0 } else { 1.0 };
-        waypoints += &format!(
-            "{t},{},{},0,{},{},{}\n",
-            0.05 * a * (0.7 * t).sin(),
-            0.05 * a * (0.9 * t + 1.0).sin(),
-            a * 50.0 * (0.31 * t).sin(),
-            a * 40.0 * (0.23 * t + 0.5).sin(),
-            a * 120.0 * (0.11 * t + 0.2).sin(),
-        );
-    }
     let path = dir.join("tumble.csv");
-    std::fs::write(&path, waypoints).unwrap();
+    std::fs::write(&path, tumble(3.0)).unwrap();
     let (data, truth) = simulate(
         sensor.to_str().unwrap(),
         &["waypoints", path.to_str().unwrap()],
