@@ -260,9 +260,14 @@ fn a_record_with_no_initial_rest_says_what_is_unknown() {
     }
 }
 
-/// imu-sim waypoints of a 90 s hand-held tumble (±50° roll, ±40° pitch, ±120° yaw, a
-/// few cm of sway) after `rest` s held still.
-fn tumble(rest: f64) -> String {
+/// imu-sim's record and truth of a 90 s hand-held tumble (±50° roll, ±40° pitch, ±120°
+/// yaw, a few cm of sway) after `rest` s held still, by `sensor`; the waypoints go in
+/// `dir`.
+fn tumble(
+    dir: &std::path::Path,
+    sensor: &std::path::Path,
+    rest: f64,
+) -> (Vec<u8>, Vec<UnitQuaternion<f64>>) {
     let mut waypoints = String::from("t,px,py,pz,roll,pitch,yaw\n");
     for k in 0..=180 {
         let t = k as f64 * 0.5;
@@ -276,7 +281,14 @@ fn tumble(rest: f64) -> String {
             a * 120.0 * (0.11 * t + 0.2).sin(),
         );
     }
-    waypoints
+    let path = dir.join("tumble.csv");
+    std::fs::write(&path, waypoints).unwrap();
+    let tag = format!("tumble-{rest}");
+    simulate(
+        sensor.to_str().unwrap(),
+        &["waypoints", path.to_str().unwrap()],
+        &tag,
+    )
 }
 
 #[test]
@@ -288,13 +300,7 @@ fn a_bias_unknown_at_the_start_is_learnt_at_the_papers_pace() {
     let dir = std::env::temp_dir().join(format!("imukit-att-unknown-{}", std::process::id()));
     let bias = [0.5f64, -0.3, 0.4];
     let sensor = biased_sensor(&dir, bias, 0.0);
-    let path = dir.join("tumble.csv");
-    std::fs::write(&path, tumble(0.0)).unwrap();
-    let (data, _) = simulate(
-        sensor.to_str().unwrap(),
-        &["waypoints", path.to_str().unwrap()],
-        "unknown",
-    );
+    let (data, _) = tumble(&dir, &sensor, 0.0);
     let ours = bias_error_from_60_s(&data, bias, &[], "tumble");
     let paper = bias_error_from_60_s(&data, bias, &["--tau-bias", "3"], "tumble");
     assert!(
@@ -315,13 +321,7 @@ fn vqf_uncertainty_covers_its_errors() {
     // forgetting time: a constant bias, seeded from the initial rest, would leave the
     // heading error far inside a σ that assumes the drift.
     let sensor = biased_sensor(&dir, [0.5, -0.3, 0.4], 0.01);
-    let path = dir.join("tumble.csv");
-    std::fs::write(&path, tumble(3.0)).unwrap();
-    let (data, truth) = simulate(
-        sensor.to_str().unwrap(),
-        &["waypoints", path.to_str().unwrap()],
-        "sd",
-    );
+    let (data, truth) = tumble(&dir, &sensor, 3.0);
     let (roll, pitch, yaw) = truth[0].euler_angles();
     let init = format!(
         "{},{},{}",
