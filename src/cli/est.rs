@@ -548,7 +548,7 @@ fn estimate<S: RowStore>(
 
 /// Says once, per column, that its model could not be fitted and it passes through.
 fn warn_unfitted<R>(est: &dyn Estimator<R>, targets: &[Target], warned: &mut bool) {
-    if *warned {
+    if *warned || est.unfitted().is_empty() {
         return;
     }
     let names: Vec<&str> = est

@@ -313,9 +313,13 @@ impl<P> BlockEstimator<P> {
             let Some((start, end)) = self.sg_window(i, n) else {
                 break;
             };
-            let d = self.design_index(start, end);
-            let design = &self.designs[d].2;
+            // Each row's window is new (it moves by one row), so the recent windows'
+            // list would only miss: straight to the pattern cache.
             let base = self.base;
+            self.times.clear();
+            self.times
+                .extend((start..end).map(|j| self.rows[j - base].t));
+            let design = self.cache.design(&self.times, self.model.degree());
             let sums = &mut self.sums;
             // As `.sum()` does: from −0.0, in window order.
             sums.fill(-0.0);

@@ -166,7 +166,9 @@ impl DesignCache {
         let per_unit = 1.0 / (scale * PATTERN_TOLERANCE);
         self.key
             .extend(t.iter().map(|x| nearest_integer((x - t0) * per_unit)));
-        if let Some((_, shape)) = self.entries.iter().find(|(k, _)| *k == self.key) {
+        // Newest first: a clock's pattern comes in runs. The keys are distinct, so the
+        // order changes only how soon the one match is found.
+        if let Some((_, shape)) = self.entries.iter().rev().find(|(k, _)| *k == self.key) {
             return Design {
                 t0,
                 scale,
