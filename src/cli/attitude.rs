@@ -52,9 +52,8 @@ Examples:
 /// paper, whose clip biases the estimate on strides; and, once the bias is known to
 /// 0.15 °/s, toward the accelerometer low-passed over `--tau-bias`, twice --tau-acc:
 /// another, since a sustained acceleration, a figure-eight's, left in the shorter
-/// low-pass turns into a bias),
-/// and seeded with the initial
-/// rest's mean rate when that rest is too short for VQF's own rest estimate to settle;
+/// low-pass turns into a bias), and seeded with the initial rest's mean rate when that
+/// rest is too short for VQF's own rest estimate to settle;
 /// with `--mag` the heading corrected with time constant `--tau-mag`, a field whose
 /// norm or dip departs from the accepted one rejected, and a new field held while
 /// turning accepted. `--offline`: the filter forward and backward over the whole
