@@ -329,11 +329,15 @@ impl<P> BlockEstimator<P> {
                 }
             }
             let row = &mut self.rows[i - base];
+            // σ²·q with q = h(t)ᵀ(HᵀH)⁻¹h(t) shared by the columns: the same product
+            // as `value_variance`, once a row.
+            let mut unit = None;
             for (k, col) in self.columns.iter().enumerate() {
                 row.est[k] = sums[k];
-                row.sd[k] = col
-                    .sigma
-                    .map_or(f64::NAN, |s| design.value_variance(row.t, s).sqrt());
+                row.sd[k] = col.sigma.map_or(f64::NAN, |s| {
+                    let q = *unit.get_or_insert_with(|| design.unit_value_variance(row.t));
+                    (s * s * q).sqrt()
+                });
                 row.done[k] = true;
             }
         }

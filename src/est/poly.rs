@@ -270,8 +270,14 @@ impl Design {
     /// CRLB of the fitted value at time `t` for white noise of standard deviation σ:
     /// σ²·h(t)ᵀ(HᵀH)⁻¹h(t), attained by this (efficient) estimator in the linear model.
     pub fn value_variance(&self, t: f64, sigma: f64) -> f64 {
+        sigma * sigma * self.unit_value_variance(t)
+    }
+
+    /// h(t)ᵀ(HᵀH)⁻¹h(t): [`value_variance`](Design::value_variance) for σ = 1, which
+    /// scales it by σ² (for several columns at one time, computed once).
+    pub fn unit_value_variance(&self, t: f64) -> f64 {
         let h = self.row(t);
-        sigma * sigma * (h.transpose() * &self.shape.inverse * &h)[(0, 0)]
+        (h.transpose() * &self.shape.inverse * &h)[(0, 0)]
     }
 
     /// CRLB of the coefficients in physical units (value, per s, per s², …): σ²(HᵀH)⁻¹
