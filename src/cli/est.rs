@@ -120,7 +120,8 @@ fn order(s: &str) -> std::result::Result<ArOrder, String> {
 /// noise: σ when given, else the file's measurement_sd, else the second differences).
 ///
 /// `--sd` adds `<col>_sd`: the estimate's standard deviation (the CRLB of the fitted
-/// value for the polynomial models, the filter's covariance for kalman/rts).
+/// value for the polynomial models, which need σ from --sigma-a/--sigma-g or --noise;
+/// the filter's covariance for kalman/rts).
 /// `--crlb` prints the bound of each block position instead (JSON).
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES)]
@@ -286,6 +287,20 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         Some(path) => read_ar_models(path, &targets, r.headers())?,
         None => vec![None; targets.len()],
     };
+    if args.sd && linear.is_some() {
+        // A fit's CRLB scales with σ; the filters find their own, these cannot.
+        let unknown: Vec<&str> = targets
+            .iter()
+            .filter(|t| t.sigma.is_none())
+            .map(|t| t.output_name.as_str())
+            .collect();
+        if !unknown.is_empty() {
+            return Err(Error::usage(format!(
+                "--sd needs σ of {}: give --sigma-a/--sigma-g or --noise (imu-noise's report)",
+                unknown.join(", ")
+            )));
+        }
+    }
     let mut header: Vec<String> = r.headers().to_vec();
     for tg in &targets {
         header[tg.input] = tg.output_name.clone();
