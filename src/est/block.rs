@@ -276,17 +276,22 @@ impl<P> BlockEstimator<P> {
         {
             Some(d) => d,
             None => {
-                self.times.clear();
-                self.times
-                    .extend((a..b).map(|i| self.rows[i - self.base].t));
+                let design = self.design_of(a, b);
                 if self.designs.len() >= 8 {
                     self.designs.pop_front();
                 }
-                let design = self.cache.design(&self.times, self.model.degree());
                 self.designs.push_back((a, b, design));
                 self.designs.len() - 1
             }
         }
+    }
+
+    /// The design of rows `[a, b)` from the pattern cache.
+    fn design_of(&mut self, a: usize, b: usize) -> Design {
+        self.times.clear();
+        self.times
+            .extend((a..b).map(|i| self.rows[i - self.base].t));
+        self.cache.design(&self.times, self.model.degree())
     }
 
     /// The rows `[start, end)` of row `i`'s Savitzky–Golay window of `n`: centred on i,
@@ -315,11 +320,8 @@ impl<P> BlockEstimator<P> {
             };
             // Each row's window is new (it moves by one row), so the recent windows'
             // list would only miss: straight to the pattern cache.
+            let design = self.design_of(start, end);
             let base = self.base;
-            self.times.clear();
-            self.times
-                .extend((start..end).map(|j| self.rows[j - base].t));
-            let design = self.cache.design(&self.times, self.model.degree());
             let sums = &mut self.sums;
             // As `.sum()` does: from −0.0, in window order.
             sums.fill(-0.0);

@@ -722,6 +722,7 @@ mod tests {
             "t,px\n0.000000000000000000000000000000,1.000000000000000000000000000000\n"
         );
     }
+
     #[test]
     fn joined_fields_are_the_fields_one_at_a_time_and_count_as_fields() {
         for pipelined in [false, true] {
