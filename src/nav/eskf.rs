@@ -130,21 +130,34 @@ impl Transition {
     /// first, then v from θ and bₐ, then θ from b_g, so each reads values not yet changed).
     #[inline(always)]
     fn apply(&self, c: &mut [f64]) {
-        let (h, a, b) = (self.h, &self.v_th, &self.minus_hr);
-        for r in 0..3 {
-            c[idx::P + r] += h * c[idx::V + r];
-        }
-        let add_v: [f64; 3] = std::array::from_fn(|r| {
-            (0..3).fold(0.0, |acc, l| {
-                acc + a[(r, l)] * c[idx::TH + l] + b[(r, l)] * c[idx::BA + l]
-            })
-        });
+        self.apply_to_p(c);
+        let add_v = self.v_increment(c);
+        let b = &self.minus_hr;
         let add_th: [f64; 3] =
             std::array::from_fn(|r| (0..3).fold(0.0, |acc, l| acc + b[(r, l)] * c[idx::BG + l]));
         for r in 0..3 {
             c[idx::V + r] += add_v[r];
             c[idx::TH + r] += add_th[r];
         }
+    }
+
+    /// The p rows of [`Transition::apply`]: p += h v.
+    #[inline(always)]
+    fn apply_to_p(&self, c: &mut [f64]) {
+        for r in 0..3 {
+            c[idx::P + r] += self.h * c[idx::V + r];
+        }
+    }
+
+    /// What [`Transition::apply`] adds to the v rows: E[v, θ] θ + E[v, bₐ] bₐ.
+    #[inline(always)]
+    fn v_increment(&self, c: &[f64]) -> [f64; 3] {
+        let (a, b) = (&self.v_th, &self.minus_hr);
+        std::array::from_fn(|r| {
+            (0..3).fold(0.0, |acc, l| {
+                acc + a[(r, l)] * c[idx::TH + l] + b[(r, l)] * c[idx::BA + l]
+            })
+        })
     }
 
     /// Φᵀ c for one column `c` of 15, in place (b_g, bₐ and θ from the old v and θ first,
@@ -188,7 +201,23 @@ impl Transition {
 
     #[inline(always)]
     fn propagate_kernel(&self, p: &mut Mat15) {
-        for c in p.as_mut_slice().chunks_exact_mut(N) {
+        // M = ΦP is needed only where the second pass reads it: the upper parts of
+        // the p, v and θ columns and all of rows p, v, θ in the others. So M's p
+        // columns get only their p rows and its v columns their p and v rows; the
+        // rest of those columns lies below the diagonal and is mirrored over.
+        let (pv, rest) = p.as_mut_slice().split_at_mut(idx::TH * N);
+        let (p_columns, v_columns) = pv.split_at_mut(idx::V * N);
+        for c in p_columns.chunks_exact_mut(N) {
+            self.apply_to_p(c);
+        }
+        for c in v_columns.chunks_exact_mut(N) {
+            self.apply_to_p(c);
+            let add_v = self.v_increment(c);
+            for r in 0..3 {
+                c[idx::V + r] += add_v[r];
+            }
+        }
+        for c in rest.chunks_exact_mut(N) {
             self.apply(c);
         }
         let m = p.as_mut_slice();
