@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests (each test crate uses some of them).
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
 /// Runs `bin` with `args` and `input` on its stdin; returns its stdout, failing the
@@ -67,5 +67,37 @@ pub fn shared(rel: &str) -> Option<PathBuf> {
             p.display()
         ));
         None
+    }
+}
+
+/// A path named `name` in a fresh temporary directory that is removed with everything
+/// in it when the value is dropped, so that a test's files do not outlive it (a
+/// failing test's included).
+pub struct TempPath {
+    path: PathBuf,
+    _dir: tempfile::TempDir,
+}
+
+impl TempPath {
+    /// `name` in a new directory whose name starts with `prefix`.
+    pub fn new(prefix: &str, name: &str) -> TempPath {
+        let dir = tempfile::Builder::new().prefix(prefix).tempdir().unwrap();
+        TempPath {
+            path: dir.path().join(name),
+            _dir: dir,
+        }
+    }
+}
+
+impl std::ops::Deref for TempPath {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl AsRef<Path> for TempPath {
+    fn as_ref(&self) -> &Path {
+        &self.path
     }
 }

@@ -32,10 +32,8 @@ fn column(csv: &[u8], name: &str) -> Vec<f64> {
         .collect()
 }
 
-fn temp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("imukit-detect-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+fn temp(name: &str) -> common::TempPath {
+    common::TempPath::new("imukit-detect-", name)
 }
 
 fn agreement(a: &[f64], b: &[f64]) -> f64 {

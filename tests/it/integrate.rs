@@ -3,9 +3,9 @@
 
 use crate::common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use common::run;
+use common::{TempPath, run};
 use serde_json::Value;
 
 const SIM: &str = env!("CARGO_BIN_EXE_imu-sim");
@@ -13,17 +13,12 @@ const DETECT: &str = env!("CARGO_BIN_EXE_imu-detect");
 const INTEGRATE: &str = env!("CARGO_BIN_EXE_imu-integrate");
 const EVAL: &str = env!("CARGO_BIN_EXE_imu-eval");
 
-static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-
-fn temp(name: &str) -> PathBuf {
-    let k = CALLS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-    let dir = std::env::temp_dir().join(format!("imukit-integrate-{}-{k}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+fn temp(name: &str) -> TempPath {
+    TempPath::new("imukit-integrate-", name)
 }
 
 /// Simulates `motion` (imu-sim's arguments); returns the truth file and the data.
-fn simulate(motion: &[&str]) -> (PathBuf, Vec<u8>) {
+fn simulate(motion: &[&str]) -> (TempPath, Vec<u8>) {
     let truth = temp("truth.csv");
     let mut args = motion.to_vec();
     args.extend(["--truth", truth.to_str().unwrap()]);
@@ -204,7 +199,7 @@ fn the_real_closed_walk_ends_near_its_start() {
 
 /// The mpu9250-calibrated sensor without its fixed errors: white noise, Gauss–Markov
 /// and random-walk biases, quantisation — the errors the filter models.
-fn modelled_sensor() -> PathBuf {
+fn modelled_sensor() -> TempPath {
     let params = temp("params.json");
     run(
         SIM,

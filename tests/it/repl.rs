@@ -7,15 +7,18 @@ use std::process::Command;
 
 const IMU: &str = env!("CARGO_BIN_EXE_imu");
 
-fn temp_dir() -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("imukit-repl-test-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
+/// A directory removed when the value is dropped.
+fn temp_dir() -> tempfile::TempDir {
+    tempfile::Builder::new()
+        .prefix("imukit-repl-test-")
+        .tempdir()
+        .unwrap()
 }
 
 #[test]
 fn a_pipeline_in_the_repl_is_the_same_pipeline_of_binaries() {
-    let dir = temp_dir();
+    let root = temp_dir();
+    let dir = root.path();
     // The shell's way.
     let sq = common::run(
         env!("CARGO_BIN_EXE_imu-sim"),
@@ -52,7 +55,8 @@ fn a_pipeline_in_the_repl_is_the_same_pipeline_of_binaries() {
 
 #[test]
 fn a_failing_script_keeps_going_and_exits_1() {
-    let dir = temp_dir();
+    let root = temp_dir();
+    let dir = root.path();
     let script = dir.join("s.imu");
     let result = dir.join("rows.txt");
     std::fs::write(
@@ -73,7 +77,8 @@ fn a_failing_script_keeps_going_and_exits_1() {
 
 #[test]
 fn tab_completes_a_tools_flags_in_a_terminal() {
-    let home = temp_dir().join("home");
+    let root = temp_dir();
+    let home = root.path().join("home");
     std::fs::create_dir_all(&home).unwrap();
     let mut cmd = Command::new(IMU);
     // Keep the user's history out of the test.
@@ -111,7 +116,8 @@ fn tab_completes_a_tools_flags_in_a_terminal() {
 
 #[test]
 fn ctrl_c_stops_a_long_command_and_keeps_the_session() {
-    let home = temp_dir().join("home-ctrl-c");
+    let root = temp_dir();
+    let home = root.path().join("home-ctrl-c");
     std::fs::create_dir_all(&home).unwrap();
     let mut cmd = Command::new(IMU);
     cmd.env("HOME", &home)
