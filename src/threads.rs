@@ -14,17 +14,31 @@ pub fn second_core() -> bool {
 /// [`second_core`] allows and the thread starts, else all here. For independent
 /// pieces of work of similar size (the columns of a table, say).
 pub fn map_halves<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    map_halves_with(items, || (), |_, item| f(item))
+}
+
+/// [`map_halves`] with a scratch value per thread, made by `scratch` and handed to
+/// each call of `f` on that thread: buffers reused from one item to the next.
+pub fn map_halves_with<T: Sync, S, R: Send>(
+    items: &[T],
+    scratch: impl Fn() -> S + Sync,
+    f: impl Fn(&mut S, &T) -> R + Sync,
+) -> Vec<R> {
+    let all_here = |items: &[T]| {
+        let mut s = scratch();
+        items.iter().map(|item| f(&mut s, item)).collect::<Vec<R>>()
+    };
     if items.len() < 2 || !second_core() {
-        return items.iter().map(f).collect();
+        return all_here(items);
     }
     let (first, second) = items.split_at(items.len().div_ceil(2));
-    let f = &f;
+    let all_here = &all_here;
     let done = std::thread::scope(|scope| {
         let worker = std::thread::Builder::new()
             .name("imukit-half".into())
-            .spawn_scoped(scope, move || second.iter().map(f).collect::<Vec<R>>())
+            .spawn_scoped(scope, move || all_here(second))
             .ok()?;
-        let mut out: Vec<R> = first.iter().map(f).collect();
+        let mut out = all_here(first);
         // A panic there is a bug: pass it on.
         out.extend(
             worker
@@ -33,11 +47,41 @@ pub fn map_halves<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> 
         );
         Some(out)
     });
-    done.unwrap_or_else(|| items.iter().map(f).collect())
+    done.unwrap_or_else(|| all_here(items))
 }
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn each_thread_makes_one_scratch_and_keeps_it() {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        let made = AtomicUsize::new(0);
+        let items: Vec<usize> = (0..7).collect();
+        let out = super::map_halves_with(
+            &items,
+            || {
+                made.fetch_add(1, Ordering::SeqCst);
+                Vec::new()
+            },
+            |seen: &mut Vec<usize>, &x| {
+                seen.push(x);
+                (x * x, seen.len())
+            },
+        );
+        let squares: Vec<usize> = out.iter().map(|o| o.0).collect();
+        assert_eq!(squares, items.iter().map(|x| x * x).collect::<Vec<_>>());
+        // Each scratch saw its thread's items one after another: 1, 2, 3, ... per half.
+        let threads = made.load(Ordering::SeqCst);
+        assert!((1..=2).contains(&threads));
+        let counts: Vec<usize> = out.iter().map(|o| o.1).collect();
+        let want: Vec<usize> = if threads == 2 {
+            vec![1, 2, 3, 4, 1, 2, 3]
+        } else {
+            (1..=7).collect()
+        };
+        assert_eq!(counts, want);
+    }
+
     #[test]
     fn the_halves_come_back_in_order() {
         for n in 0..9 {

@@ -111,7 +111,7 @@ impl<P> KalmanEstimator<P> {
             .map(|k| {
                 let z: Vec<f64> = self.held.iter().map(|h| h.values[k]).collect();
                 let (var, q) = fit_column(&self.setup, self.sigmas[k], &t, &z);
-                Filter::new(self.setup.signal, q, var)
+                Filter::new(self.setup.signal, q, var).unscored()
             })
             .collect();
         self.filters = Some(filters);
@@ -191,8 +191,9 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
             .map(|(s, z)| (*s, z.as_slice()))
             .collect();
         let (setup, t) = (&self.setup, &self.t);
-        self.smoothed =
-            crate::threads::map_halves(&columns, |(s, z)| smooth_column(setup, *s, t, z));
+        self.smoothed = crate::threads::map_halves_with(&columns, Vec::new, |steps, (s, z)| {
+            smooth_column_with(steps, setup, *s, t, z)
+        });
     }
 
     fn drain(&mut self, f: &mut super::Sink<P>) {
@@ -204,15 +205,24 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
 /// value and its standard deviation; σ and q fitted on the first
 /// [`FIT_SAMPLES`](super::FIT_SAMPLES).
 pub fn smooth_column(setup: &Setup, sigma: Option<f64>, t: &[f64], z: &[f64]) -> Vec<(f64, f64)> {
+    smooth_column_with(&mut Vec::new(), setup, sigma, t, z)
+}
+
+/// [`smooth_column`] keeping the forward steps in `steps` (cleared first), whose
+/// memory the next column reuses instead of asking the system for fresh pages.
+fn smooth_column_with(
+    steps: &mut Vec<Step>,
+    setup: &Setup,
+    sigma: Option<f64>,
+    t: &[f64],
+    z: &[f64],
+) -> Vec<(f64, f64)> {
     let head = t.len().min(super::FIT_SAMPLES);
     let (var, q) = fit_column(setup, sigma, &t[..head], &z[..head]);
-    let mut filter = Filter::new(setup.signal, q, var);
-    let steps: Vec<Step> = t
-        .iter()
-        .zip(z)
-        .map(|(&ti, &zi)| filter.update(ti, zi).1)
-        .collect();
-    kalman::smooth(setup.signal, q, &steps)
+    let mut filter = Filter::new(setup.signal, q, var).unscored();
+    steps.clear();
+    steps.extend(t.iter().zip(z).map(|(&ti, &zi)| filter.update(ti, zi).1));
+    kalman::smooth(setup.signal, q, steps)
         .into_iter()
         .map(|e| (e.value, e.variance.sqrt()))
         .collect()

@@ -34,16 +34,17 @@ pub struct Filter {
     x: Vector2<f64>,
     p: Matrix2<f64>,
     last_t: Option<f64>,
-    /// Σ (ln S + ν²/S) so far: −2 log-likelihood up to a constant.
+    /// Σ (ln S + ν²/S) so far: −2 log-likelihood up to a constant (0 when unscored).
     pub neg2_log_likelihood: f64,
+    scored: bool,
 }
 
-/// What the smoother needs from each forward step.
+/// What the smoother needs from each forward step: the interval and the filtered
+/// state (the prediction into the next step is formed again from them, by the same
+/// [`predict`], so it is the filter's own to the bit).
 #[derive(Debug, Clone, Copy)]
 pub struct Step {
     dt: f64,
-    x_pred: Vector2<f64>,
-    p_pred: Matrix2<f64>,
     x: Vector2<f64>,
     p: Matrix2<f64>,
 }
@@ -61,6 +62,19 @@ fn transition(model: SignalModel, dt: f64, q: f64) -> (Matrix2<f64>, Matrix2<f64
     }
 }
 
+/// The prediction over `dt` (s) from the filtered `x`, `p`: F x and F P Fᵀ + Q.
+#[inline]
+fn predict(
+    model: SignalModel,
+    dt: f64,
+    q: f64,
+    x: &Vector2<f64>,
+    p: &Matrix2<f64>,
+) -> (Vector2<f64>, Matrix2<f64>) {
+    let (f, q) = transition(model, dt, q);
+    (f * x, f * p * f.transpose() + q)
+}
+
 impl Filter {
     /// A filter with process noise `q` and measurement variance `r` (units²).
     pub fn new(model: SignalModel, q: f64, r: f64) -> Filter {
@@ -72,7 +86,16 @@ impl Filter {
             p: Matrix2::zeros(),
             last_t: None,
             neg2_log_likelihood: 0.0,
+            scored: true,
         }
+    }
+
+    /// The same filter without the likelihood: the same estimates, without a
+    /// logarithm per sample, for a pass that wants only the estimates
+    /// (`neg2_log_likelihood` stays 0).
+    pub fn unscored(mut self) -> Filter {
+        self.scored = false;
+        self
     }
 
     /// Takes measurement `z` at time `t`; returns the filtered estimate and the step.
@@ -95,8 +118,6 @@ impl Filter {
                 est,
                 Step {
                     dt: 0.0,
-                    x_pred: self.x,
-                    p_pred: self.p,
                     x: self.x,
                     p: self.p,
                 },
@@ -104,18 +125,13 @@ impl Filter {
         };
         let dt = (t - last).max(0.0);
         self.last_t = Some(t);
-        let (f, q) = transition(self.model, dt, self.q);
-        let (f, q) = if self.model == SignalModel::Rw {
-            (Matrix2::new(1.0, 0.0, 0.0, 0.0), q)
-        } else {
-            (f, q)
-        };
-        let x_pred = f * self.x;
-        let p_pred = f * self.p * f.transpose() + q;
+        let (x_pred, p_pred) = predict(self.model, dt, self.q, &self.x, &self.p);
         let s = p_pred[(0, 0)] + self.r;
         let k = Vector2::new(p_pred[(0, 0)], p_pred[(1, 0)]) / s;
         let nu = z - x_pred[0];
-        self.neg2_log_likelihood += s.ln() + nu * nu / s;
+        if self.scored {
+            self.neg2_log_likelihood += s.ln() + nu * nu / s;
+        }
         self.x = x_pred + k * nu;
         let i_kh = Matrix2::new(1.0 - k[0], 0.0, -k[1], 1.0);
         // Joseph form keeps P symmetric and positive.
@@ -128,8 +144,6 @@ impl Filter {
             est,
             Step {
                 dt,
-                x_pred,
-                p_pred,
                 x: self.x,
                 p: self.p,
             },
@@ -159,12 +173,7 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
     for k in (0..n - 1).rev() {
         let next = &steps[k + 1];
         let (f, _) = transition(model, next.dt, q);
-        let f = if model == SignalModel::Rw {
-            Matrix2::new(1.0, 0.0, 0.0, 0.0)
-        } else {
-            f
-        };
-        let pp = next.p_pred;
+        let (x_pred, pp) = predict(model, next.dt, q, &steps[k].x, &steps[k].p);
         let g = if model == SignalModel::Rw {
             let d = pp[(0, 0)];
             Matrix2::new(
@@ -176,7 +185,7 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
         } else {
             steps[k].p * f.transpose() * pp.try_inverse().unwrap_or_else(Matrix2::zeros)
         };
-        xs = steps[k].x + g * (xs - next.x_pred);
+        xs = steps[k].x + g * (xs - x_pred);
         ps = steps[k].p + g * (ps - pp) * g.transpose();
         out[k] = Estimate {
             value: xs[0],
@@ -235,4 +244,41 @@ pub fn noise_variance_from_data(z: &[f64]) -> f64 {
     let d: Vec<f64> = z.windows(3).map(|w| w[2] - 2.0 * w[1] + w[0]).collect();
     let m = d.iter().sum::<f64>() / d.len() as f64;
     d.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (d.len() as f64 - 1.0).max(1.0) / 6.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_unscored_filter_gives_the_same_estimates_without_the_likelihood() {
+        for model in [SignalModel::Rw, SignalModel::Cv] {
+            let mut scored = Filter::new(model, 1e-3, 0.01);
+            let mut unscored = Filter::new(model, 1e-3, 0.01).unscored();
+            for k in 0..500 {
+                let t = k as f64 * 0.005 + if k % 7 == 0 { 1e-4 } else { 0.0 };
+                let z = (t * 3.0).sin() + if k % 2 == 0 { 0.1 } else { -0.1 };
+                let (a, _) = scored.update(t, z);
+                let (b, _) = unscored.update(t, z);
+                assert_eq!((a.value, a.variance), (b.value, b.variance));
+            }
+            assert!(scored.neg2_log_likelihood != 0.0);
+            assert_eq!(unscored.neg2_log_likelihood, 0.0);
+        }
+    }
+
+    #[test]
+    fn the_smoother_s_predictions_are_the_filter_s() {
+        // The smoother forms each prediction again from the stored filtered state: on a
+        // record that the filter tracks exactly (a constant), so does the smoother.
+        let mut f = Filter::new(SignalModel::Cv, 1e-6, 1e-4);
+        let steps: Vec<Step> = (0..200).map(|k| f.update(k as f64 * 0.01, 2.5).1).collect();
+        let out = smooth(SignalModel::Cv, 1e-6, &steps);
+        for e in &out {
+            assert!((e.value - 2.5).abs() < 1e-12, "{}", e.value);
+            assert!(e.variance > 0.0 && e.variance <= 1e-4);
+        }
+        // And the last smoothed state is the filtered one.
+        assert_eq!(out[199].value, steps[199].x[0]);
+    }
 }
