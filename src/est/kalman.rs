@@ -40,8 +40,8 @@ pub struct Filter {
 }
 
 /// What the smoother needs from each forward step: the interval and the filtered
-/// state (the prediction into the next step is formed again from them, by the same
-/// [`predict`], so it is the filter's own to the bit).
+/// state. The smoother forms the prediction into the next step again from them, by
+/// the filter's own code, so it is the filter's prediction to the bit.
 #[derive(Debug, Clone, Copy)]
 pub struct Step {
     dt: f64,
@@ -268,7 +268,7 @@ mod tests {
     }
 
     #[test]
-    fn the_smoother_s_predictions_are_the_filter_s() {
+    fn a_constant_is_smoothed_to_itself_and_the_last_state_is_the_filtered_one() {
         // The smoother forms each prediction again from the stored filtered state: on a
         // record that the filter tracks exactly (a constant), so does the smoother.
         let mut f = Filter::new(SignalModel::Cv, 1e-6, 1e-4);
