@@ -27,8 +27,7 @@
 //! }
 //! ```
 
-use std::collections::VecDeque;
-
+use super::held::HeldRows;
 use super::poly::{Design, DesignCache, MAX_COEFFS};
 
 /// The linear models.
@@ -79,21 +78,13 @@ pub struct Column {
     pub sigma: Option<f64>,
 }
 
-struct Slot<P> {
-    t: f64,
-    values: Vec<f64>,
-    est: Vec<f64>,
-    sd: Vec<f64>,
-    done: Vec<bool>,
-    payload: Option<P>,
-}
-
 /// The streaming estimator of several columns under one linear model.
 pub struct BlockEstimator<P> {
     model: LinearModel,
     columns: Vec<Column>,
-    rows: VecDeque<Slot<P>>,
-    /// Absolute index of rows[0].
+    /// The rows not yet handed out, and the window's rows before them.
+    held: HeldRows<P>,
+    /// Absolute index of the first held row.
     base: usize,
     /// Rows pushed so far.
     read: usize,
@@ -109,9 +100,6 @@ pub struct BlockEstimator<P> {
     times: Vec<f64>,
     /// Per column, the fitted value being summed (Savitzky–Golay rows).
     sums: Vec<f64>,
-    /// Slots handed out, kept for the next rows: the per-row path allocates nothing
-    /// once the window is full.
-    spare: Vec<Slot<P>>,
     eof: bool,
 }
 
@@ -144,15 +132,14 @@ impl<P> BlockEstimator<P> {
             model,
             block_start: vec![0; columns.len()],
             sums: vec![0.0; columns.len()],
+            held: HeldRows::new(columns.len()),
             columns,
-            rows: VecDeque::new(),
             base: 0,
             read: 0,
             next: 0,
             designs: std::collections::VecDeque::new(),
             cache: DesignCache::default(),
             times: Vec::new(),
-            spare: Vec::new(),
             eof: false,
         }
     }
@@ -160,27 +147,7 @@ impl<P> BlockEstimator<P> {
     /// Takes the next row: its time (s, increasing), one value per column, and the
     /// caller's payload.
     pub fn push(&mut self, t: f64, values: &[f64], payload: P) {
-        let k = self.columns.len();
-        let slot = match self.spare.pop() {
-            Some(mut s) => {
-                s.t = t;
-                s.values.copy_from_slice(values);
-                s.est.fill(0.0);
-                s.sd.fill(f64::NAN);
-                s.done.fill(false);
-                s.payload = Some(payload);
-                s
-            }
-            None => Slot {
-                t,
-                values: values.to_vec(),
-                est: vec![0.0; k],
-                sd: vec![f64::NAN; k],
-                done: vec![false; k],
-                payload: Some(payload),
-            },
-        };
-        self.rows.push_back(slot);
+        self.held.push(t, values, payload);
         self.read += 1;
         self.process();
     }
@@ -199,24 +166,18 @@ impl<P> BlockEstimator<P> {
             _ => 0,
         };
         while self.next < self.read {
-            let row = &mut self.rows[self.next - self.base];
-            if !row.done.iter().all(|d| *d) {
+            let r = self.next - self.base;
+            if !self.held.done(r).iter().all(|d| *d) {
                 break;
             }
-            let payload = row.payload.take().expect("each row is handed out once");
-            f(payload, &row.est, &row.sd);
+            let (payload, est, sd) = self.held.take(r);
+            f(payload, est, sd);
             self.next += 1;
             while self.base + keep < self.next {
-                if let Some(slot) = self.rows.pop_front() {
-                    self.spare.push(slot);
-                }
+                self.held.pop_front();
                 self.base += 1;
             }
         }
-    }
-
-    fn row_at(&mut self, abs: usize) -> &mut Slot<P> {
-        &mut self.rows[abs - self.base]
     }
 
     /// Computes every estimate that the rows pushed so far (all of them at the end) allow.
@@ -233,11 +194,10 @@ impl<P> BlockEstimator<P> {
             match self.model {
                 LinearModel::Point => {
                     for i in self.next.max(self.base)..self.read {
-                        let row = self.row_at(i);
-                        if !row.done[k] {
-                            row.est[k] = row.values[k];
-                            row.sd[k] = col.sigma.unwrap_or(f64::NAN);
-                            row.done[k] = true;
+                        let r = i - self.base;
+                        if !self.held.done(r)[k] {
+                            let value = self.held.value(r, k);
+                            self.held.set(r, k, value, col.sigma.unwrap_or(f64::NAN));
                         }
                     }
                 }
@@ -253,7 +213,7 @@ impl<P> BlockEstimator<P> {
                 }
                 LinearModel::Sg(_) => {
                     for i in self.next..self.read {
-                        if self.row_at(i).done[k] {
+                        if self.held.done(i - self.base)[k] {
                             continue;
                         }
                         let Some((start, end)) = self.sg_window(i, col.n) else {
@@ -290,7 +250,7 @@ impl<P> BlockEstimator<P> {
     fn design_of(&mut self, a: usize, b: usize) -> Design {
         self.times.clear();
         self.times
-            .extend((a..b).map(|i| self.rows[i - self.base].t));
+            .extend((a..b).map(|i| self.held.t(i - self.base)));
         self.cache.design(&self.times, self.model.degree())
     }
 
@@ -312,7 +272,7 @@ impl<P> BlockEstimator<P> {
     /// same sums in the same order as column by column.
     fn process_sg_rows(&mut self, n: usize) {
         for i in self.next..self.read {
-            if self.row_at(i).done.iter().all(|d| *d) {
+            if self.held.done(i - self.base).iter().all(|d| *d) {
                 continue;
             }
             let Some((start, end)) = self.sg_window(i, n) else {
@@ -322,25 +282,20 @@ impl<P> BlockEstimator<P> {
             // list would only miss: straight to the pattern cache.
             let design = self.design_of(start, end);
             let base = self.base;
-            let sums = &mut self.sums;
-            // As `.sum()` does: from −0.0, in window order.
-            sums.fill(-0.0);
-            for (w, j) in design.smoothing_row(i - start).iter().zip(start..end) {
-                for (s, v) in sums.iter_mut().zip(&self.rows[j - base].values) {
-                    *s += w * v;
-                }
-            }
-            let row = &mut self.rows[i - base];
+            let (held, sums) = (&mut self.held, &mut self.sums);
+            let window = held.values_of(start - base, end - base);
+            weighted_sums(design.smoothing_row(i - start), window, sums);
+            let r = i - base;
+            let t = held.t(r);
             // σ²·q with q = h(t)ᵀ(HᵀH)⁻¹h(t) shared by the columns: the same product
             // as `value_variance`, once a row.
             let mut unit = None;
             for (k, col) in self.columns.iter().enumerate() {
-                row.est[k] = sums[k];
-                row.sd[k] = col.sigma.map_or(f64::NAN, |s| {
-                    let q = *unit.get_or_insert_with(|| design.unit_value_variance(row.t));
+                let sd = col.sigma.map_or(f64::NAN, |s| {
+                    let q = *unit.get_or_insert_with(|| design.unit_value_variance(t));
                     (s * s * q).sqrt()
                 });
-                row.done[k] = true;
+                held.set(r, k, sums[k], sd);
             }
         }
     }
@@ -350,25 +305,51 @@ impl<P> BlockEstimator<P> {
         let design = &self.designs[d].2;
         let sigma = self.columns[k].sigma;
         let base = self.base;
-        let set = |row: &mut Slot<P>, value: f64| {
-            row.est[k] = value;
-            row.sd[k] = sigma.map_or(f64::NAN, |s| design.value_variance(row.t, s).sqrt());
-            row.done[k] = true;
-        };
-        let values = (a..b).map(|j| self.rows[j - base].values[k]);
+        let held = &mut self.held;
+        let sd_at = |t: f64| sigma.map_or(f64::NAN, |s| design.value_variance(t, s).sqrt());
+        let values = (a..b).map(|j| held.value(j - base, k));
         if at.len() == 1 {
             // One row of a window: its row of the smoothing matrix.
             let value = design.fitted_at(at.start - a, values);
-            set(&mut self.rows[at.start - base], value);
+            let r = at.start - base;
+            let sd = sd_at(held.t(r));
+            held.set(r, k, value, sd);
         } else {
             // A block: the polynomial once, evaluated at each row.
             let c = design.fit(values);
             for i in at {
-                let row = &mut self.rows[i - base];
-                let value = design.eval(&c, row.t);
-                set(row, value);
+                let r = i - base;
+                let t = held.t(r);
+                held.set(r, k, design.eval(&c, t), sd_at(t));
             }
         }
+    }
+}
+
+/// Σⱼ wⱼ·xⱼₖ for every column k of `window` (its rows of `sums.len()` values, one
+/// weight each), each sum from −0.0 in row order as `.sum()` makes it: four columns
+/// at a time in four lanes, the rest one by one.
+fn weighted_sums(weights: &[f64], window: &[f64], sums: &mut [f64]) {
+    let width = sums.len();
+    let rows = weights.len().min(window.len() / width.max(1));
+    let mut k = 0;
+    while k + 4 <= width {
+        let mut acc = [-0.0f64; 4];
+        for (j, &w) in weights[..rows].iter().enumerate() {
+            let at = j * width + k;
+            let x: &[f64; 4] = window[at..at + 4].try_into().expect("four columns");
+            for (a, x) in acc.iter_mut().zip(x) {
+                *a += w * x;
+            }
+        }
+        sums[k..k + 4].copy_from_slice(&acc);
+        k += 4;
+    }
+    for (k, sum) in sums.iter_mut().enumerate().skip(k) {
+        *sum = weights[..rows]
+            .iter()
+            .enumerate()
+            .fold(-0.0, |acc, (j, w)| acc + w * window[j * width + k]);
     }
 }
 
@@ -393,6 +374,23 @@ mod tests {
         est.finish();
         est.drain(|_, e, _| out.push(e.to_vec()));
         out
+    }
+
+    #[test]
+    fn the_lanes_sum_each_column_as_a_plain_sum_does() {
+        for width in 1..11 {
+            let rows = 9;
+            let window: Vec<f64> = (0..rows * width)
+                .map(|i| ((i * 7919) % 101) as f64 / 7.0 - 6.0)
+                .collect();
+            let weights: Vec<f64> = (0..rows).map(|j| (j as f64 * 0.37).cos()).collect();
+            let mut sums = vec![0.0; width];
+            weighted_sums(&weights, &window, &mut sums);
+            for (k, s) in sums.iter().enumerate() {
+                let plain: f64 = (0..rows).map(|j| weights[j] * window[j * width + k]).sum();
+                assert_eq!(s.to_bits(), plain.to_bits(), "width {width}, column {k}");
+            }
+        }
     }
 
     #[test]

@@ -7,6 +7,7 @@ pub mod autoregressive;
 pub mod block;
 pub mod crlb;
 pub mod filtering;
+mod held;
 pub mod kalman;
 pub mod poly;
 

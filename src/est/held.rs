@@ -1,0 +1,151 @@
+//! The rows a streaming estimator holds while their estimates are being formed, kept
+//! row-major in flat buffers: a row's values, estimates, standard deviations and
+//! done flags are `width` consecutive entries of one vector each, so a window's rows
+//! are one contiguous run and taking a row costs no allocation.
+//!
+//! Rows leave from the front. The space they leave is reclaimed by one move of the
+//! rows still held once it is at least as large as they are (and a few thousand
+//! entries), so a row's removal costs O(1) amortised and the memory stays a small
+//! multiple of the rows held.
+
+/// Rows that have left the front before their space is reclaimed, at the least.
+const RECLAIM_AFTER: usize = 1024;
+
+/// The held rows; indices are relative to the first row still held.
+pub(super) struct HeldRows<P> {
+    width: usize,
+    /// Rows before `front` have left.
+    front: usize,
+    t: Vec<f64>,
+    values: Vec<f64>,
+    est: Vec<f64>,
+    sd: Vec<f64>,
+    done: Vec<bool>,
+    payload: Vec<Option<P>>,
+}
+
+impl<P> HeldRows<P> {
+    /// No rows, each to carry `width` columns.
+    pub(super) fn new(width: usize) -> HeldRows<P> {
+        HeldRows {
+            width,
+            front: 0,
+            t: Vec::new(),
+            values: Vec::new(),
+            est: Vec::new(),
+            sd: Vec::new(),
+            done: Vec::new(),
+            payload: Vec::new(),
+        }
+    }
+
+    /// Appends a row: its time (s), one value per column and the caller's payload; its
+    /// estimates start at 0, their σ at NaN, no column done.
+    pub(super) fn push(&mut self, t: f64, values: &[f64], payload: P) {
+        debug_assert_eq!(values.len(), self.width);
+        self.t.push(t);
+        self.values.extend_from_slice(values);
+        self.est.extend(std::iter::repeat_n(0.0, self.width));
+        self.sd.extend(std::iter::repeat_n(f64::NAN, self.width));
+        self.done.extend(std::iter::repeat_n(false, self.width));
+        self.payload.push(Some(payload));
+    }
+
+    /// Lets the first row go.
+    pub(super) fn pop_front(&mut self) {
+        self.front += 1;
+        if self.front >= RECLAIM_AFTER && 2 * self.front >= self.t.len() {
+            let (rows, entries) = (self.front, self.front * self.width);
+            self.t.drain(..rows);
+            self.payload.drain(..rows);
+            self.values.drain(..entries);
+            self.est.drain(..entries);
+            self.sd.drain(..entries);
+            self.done.drain(..entries);
+            self.front = 0;
+        }
+    }
+
+    /// Row `r`'s time, s.
+    #[inline]
+    pub(super) fn t(&self, r: usize) -> f64 {
+        self.t[self.front + r]
+    }
+
+    /// The values of rows `from..to`, row after row.
+    #[inline]
+    pub(super) fn values_of(&self, from: usize, to: usize) -> &[f64] {
+        &self.values[(self.front + from) * self.width..(self.front + to) * self.width]
+    }
+
+    /// Row `r`'s value in column `k`.
+    #[inline]
+    pub(super) fn value(&self, r: usize, k: usize) -> f64 {
+        self.values[(self.front + r) * self.width + k]
+    }
+
+    /// Row `r`'s done flags, one per column.
+    #[inline]
+    pub(super) fn done(&self, r: usize) -> &[bool] {
+        let at = (self.front + r) * self.width;
+        &self.done[at..at + self.width]
+    }
+
+    /// Sets row `r`'s estimate in column `k` and its σ, and marks the column done.
+    #[inline]
+    pub(super) fn set(&mut self, r: usize, k: usize, est: f64, sd: f64) {
+        let at = (self.front + r) * self.width + k;
+        self.est[at] = est;
+        self.sd[at] = sd;
+        self.done[at] = true;
+    }
+
+    /// Row `r`'s payload (taken: each row is handed out once), estimates and σ.
+    pub(super) fn take(&mut self, r: usize) -> (P, &[f64], &[f64]) {
+        let row = self.front + r;
+        let payload = self.payload[row]
+            .take()
+            .expect("each row is handed out once");
+        let at = row * self.width;
+        (
+            payload,
+            &self.est[at..at + self.width],
+            &self.sd[at..at + self.width],
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_keep_their_numbers_across_the_reclaiming_of_the_front() {
+        let mut held = HeldRows::new(2);
+        let mut first = 0;
+        for k in 0..10_000usize {
+            held.push(k as f64, &[k as f64, -(k as f64)], k);
+            held.set(held_len(k, first) - 1, 1, 2.0 * k as f64, 0.5);
+            // Hold about 40 rows, as a window would.
+            if k - first >= 40 {
+                let (payload, est, sd) = held.take(0);
+                assert_eq!(payload, first);
+                assert_eq!((est[0], est[1], sd[1]), (0.0, 2.0 * first as f64, 0.5));
+                assert!(sd[0].is_nan());
+                held.pop_front();
+                first += 1;
+            }
+            let r = held_len(k, first) - 1;
+            assert_eq!(held.t(r), k as f64);
+            assert_eq!(held.values_of(r, r + 1), &[k as f64, -(k as f64)]);
+            assert_eq!(held.value(0, 0), first as f64);
+            assert_eq!(held.done(r), &[false, true]);
+        }
+        // The space of the rows gone was reclaimed: a few windows' worth is held.
+        assert!(held.t.len() < 2 * RECLAIM_AFTER + 41, "{}", held.t.len());
+    }
+
+    fn held_len(k: usize, first: usize) -> usize {
+        k + 1 - first
+    }
+}
