@@ -1,7 +1,8 @@
 //! The second threads (the table reader reading ahead, the pipelined table writer,
-//! imu-integrate's filter and smoother threads): the same bytes as on one thread, for
-//! the tools that write most, on inputs many blocks long; and rows that come slowly
-//! (a live capture's) leave the writer without waiting for a block to fill.
+//! imu-integrate's filter and smoother threads, imu-est rts's columns): the same bytes
+//! as on one thread, for the tools that write most, on inputs many blocks long; and
+//! rows that come slowly (a live capture's) leave the writer without waiting for a
+//! block to fill.
 
 use std::process::Command;
 
@@ -51,6 +52,8 @@ fn every_writer_thread_count_writes_the_same_bytes() {
             env!("CARGO_BIN_EXE_imu-est"),
             &["--model", "quad", "-n", "5", "--precision", "6"],
         ),
+        // Its columns on two threads, each reusing one buffer of steps.
+        (env!("CARGO_BIN_EXE_imu-est"), &["--model", "rts", "--sd"]),
         (env!("CARGO_BIN_EXE_imu-attitude"), &["--bias"]),
         (env!("CARGO_BIN_EXE_imu-integrate"), &[]),
         (
