@@ -4,9 +4,9 @@
 //! are one contiguous run and taking a row costs no allocation.
 //!
 //! Rows leave from the front. The space they leave is reclaimed by one move of the
-//! rows still held once it is at least as large as they are (and a few thousand
-//! entries), so a row's removal costs O(1) amortised and the memory stays a small
-//! multiple of the rows held.
+//! rows still held once it is at least as large as they are (and at least
+//! [`RECLAIM_AFTER`] rows), so a row's removal costs O(1) amortised and the memory
+//! stays within twice the rows held, or that many rows.
 
 /// Rows that have left the front before their space is reclaimed, at the least.
 const RECLAIM_AFTER: usize = 1024;
