@@ -5,7 +5,7 @@
 //! The model: z_t = μ + s_t + v_t, Var v_t = r (r = 0 for a plain ARMA series), and
 //! s_t = Σ_{i=1}^{p} φ_i s_{t−i} + e_t + Σ_{j=1}^{q} θ_j e_{t−j}, Var e_t = σ². Its state
 //! space is Harvey's (Durbin & Koopman, "Time Series Analysis by State Space Methods",
-//! 2nd ed. 2012, §3.4): m = max(p, q + 1), α_{t+1} = T α_t + R e_{t+1}, s_t = α_t[0],
+//! 2nd ed. 2012, §3.4): m = max(p, q + 1), α_{t+1} = T α_t + R e_{t+1}, s_t = α_t\[0\],
 //! T with φ in its first column and ones above the diagonal, R = (1, θ_1 … θ_{m−1})ᵀ.
 //! The filter and the state smoother are Durbin & Koopman's §4.3 and §4.4.4 (the r_t, N_t
 //! backward recursion, which needs no inverse). The model is time-invariant, so once

@@ -190,7 +190,7 @@ impl Transition {
 
     /// P ← Φ P Φᵀ in place for a symmetric P, exactly symmetric again: Φ applied to P's
     /// columns gives M = ΦP; then MΦᵀ adds multiples of M's columns to its p, v and θ
-    /// columns (their upper parts, in the order of [`Transition::apply`], so each reads
+    /// columns (their upper parts, in the order of `Transition::apply`, so each reads
     /// columns not yet changed), and the lower triangle is mirrored.
     pub fn propagate_in_place(&self, p: &mut Mat15) {
         super::wide::avx2(
@@ -314,11 +314,11 @@ impl Transition {
 pub struct ScalarUpdate {
     /// The observed error-state component i.
     pub index: usize,
-    /// Innovation variance s = P[i,i] + R.
+    /// Innovation variance s = P\[i,i\] + R.
     pub s: f64,
     /// Innovation: the residual less the correction earlier updates made to component i.
     pub innovation: f64,
-    /// Kalman gain P[:,i] / s.
+    /// Kalman gain P\[:,i\] / s.
     pub gain: Vec15,
 }
 

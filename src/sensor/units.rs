@@ -29,7 +29,7 @@ const G: f64 = crate::schema::STANDARD_GRAVITY;
 pub enum UnitProblem {
     /// The median interval between samples, in the table's time unit.
     SlowClock {
-        /// Median of t[k+1] − t[k].
+        /// Median of t\[k+1\] − t\[k\].
         interval: f64,
     },
     /// The median magnitude of the specific force is near 1: g, not m/s².
