@@ -22,6 +22,9 @@ use crate::table::columns::{Series, load};
 
 pub(super) const NAME: &str = "imu-noise";
 
+/// Samples from the start whose units are checked (100 s at 200 Hz).
+const UNITS_HEAD: usize = 20_000;
+
 const EXAMPLES: &str = "\
 Examples:
   # The report of a static recording (JSON, imukit.noise.v1):
@@ -168,6 +171,11 @@ pub enum Mode {
 /// (m/s³/√Hz), gyroscope_noise_density (rad/s/√Hz), gyroscope_random_walk (rad/s²/√Hz),
 /// the means over the three axes of N and K, and update_rate (Hz).
 ///
+/// Units are checked on the first 20 000 samples (100 s at 200 Hz): t in ms, a
+/// specific force in g or counts, rates in °/s or counts get a one-line warning
+/// (counts have noise too: the statistics are then in the table's units), and
+/// `--kalibr`, whose model is in m/s² and rad/s, stops with that line.
+///
 /// Needs the whole series in memory (the f64 columns); t must increase.
 #[derive(Debug, Clone, Parser)]
 #[command(name = NAME, version, after_help = EXAMPLES, args_conflicts_with_subcommands = true)]
@@ -245,6 +253,18 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         return Err(Error::usage("--bins must be at least 1"));
     }
     let (mut series, timing) = load_series(args.common(), input)?;
+    if let Some(problem) = units_problem(&series) {
+        // Kalibr's model is in m/s² and rad/s by definition; the statistics are not.
+        if args.mode.is_none() && args.report.kalibr {
+            return Err(Error::input(format!(
+                "{problem}; Kalibr's densities are in m/s² and rad/s"
+            )));
+        }
+        super::warn(
+            NAME,
+            &format!("{problem}; the statistics are in the table's units"),
+        );
+    }
     match &args.mode {
         None => report_mode(&args.report, &series, &timing, output),
         Some(Mode::Allan {
@@ -289,6 +309,27 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             super::noise_ar::ar_mode(&series, fit, *curve, output)
         }
     }
+}
+
+/// What is wrong with the units of `series`'s first [`UNITS_HEAD`] samples: the
+/// clock's, the accelerometer's when it has ax, ay and az, the gyro's from whichever
+/// of gx, gy, gz it has.
+fn units_problem(series: &Series) -> Option<crate::sensor::units::UnitProblem> {
+    let head = series.t.len().min(UNITS_HEAD);
+    let column = |name: &str| {
+        series
+            .names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| &series.data[i][..head])
+    };
+    let accel = match (column("ax"), column("ay"), column("az")) {
+        (Some(x), Some(y), Some(z)) => Some([x, y, z]),
+        _ => None,
+    };
+    let gyro = ["gx", "gy", "gz"].map(|n| column(n).unwrap_or(&[]));
+    let gyro = gyro.iter().any(|c| !c.is_empty()).then_some(gyro);
+    crate::sensor::units::problem_of_columns(&series.t[..head], accel, gyro)
 }
 
 fn report_mode(

@@ -93,27 +93,66 @@ impl fmt::Display for UnitProblem {
 /// The first unit problem `samples` (a record's first seconds, in time order) show.
 /// An accelerometer that reads nothing (all zeros, a gyro-only table) is not one.
 pub fn problem(samples: &[Sample]) -> Option<UnitProblem> {
-    if samples.len() >= 2 {
-        let steps: Vec<f64> = samples.windows(2).map(|p| p[1].t - p[0].t).collect();
-        let interval = percentile(steps, 0.5);
-        if interval > MAX_INTERVAL {
-            return Some(UnitProblem::SlowClock { interval });
-        }
-    }
+    let t: Vec<f64> = samples.iter().map(|s| s.t).collect();
     let norms: Vec<f64> = samples.iter().map(|s| s.f.norm()).collect();
-    if !norms.is_empty() {
-        let m = percentile(norms, 0.5);
-        if (0.5..=2.0).contains(&m) {
-            return Some(UnitProblem::AccelInG { median: m });
-        }
-        if m > 30.0 * G {
-            return Some(UnitProblem::AccelCounts { median: m });
-        }
-    }
-    let (peak, t) = samples
+    let peak = samples
         .iter()
         .map(|s| (s.w.amax(), s.t))
         .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+    clock_problem(&t)
+        .or_else(|| accel_problem(norms))
+        .or_else(|| gyro_problem(peak))
+}
+
+/// [`problem`] for a table read as columns: its time stamps and, when it has them,
+/// its specific force (ax, ay, az) and rates (gx, gy, gz), each in time order.
+pub fn problem_of_columns(
+    t: &[f64],
+    f: Option<[&[f64]; 3]>,
+    w: Option<[&[f64]; 3]>,
+) -> Option<UnitProblem> {
+    let norms = f.map(|[x, y, z]| {
+        (0..t.len().min(x.len()).min(y.len()).min(z.len()))
+            .map(|k| (x[k] * x[k] + y[k] * y[k] + z[k] * z[k]).sqrt())
+            .collect()
+    });
+    let peak = w.map(|axes| {
+        (0..t.len()).fold((0.0, 0.0), |a, k| {
+            let r = axes
+                .iter()
+                .filter_map(|c| c.get(k))
+                .fold(0.0f64, |m, v| m.max(v.abs()));
+            if r > a.0 { (r, t[k]) } else { a }
+        })
+    });
+    clock_problem(t)
+        .or_else(|| norms.and_then(accel_problem))
+        .or_else(|| peak.and_then(gyro_problem))
+}
+
+/// Time stamps that step by more than [`MAX_INTERVAL`] a sample (median).
+fn clock_problem(t: &[f64]) -> Option<UnitProblem> {
+    if t.len() < 2 {
+        return None;
+    }
+    let interval = percentile(t.windows(2).map(|p| p[1] - p[0]).collect(), 0.5);
+    (interval > MAX_INTERVAL).then_some(UnitProblem::SlowClock { interval })
+}
+
+/// A median specific-force magnitude near 1 (g) or above 30 g (counts).
+fn accel_problem(norms: Vec<f64>) -> Option<UnitProblem> {
+    if norms.is_empty() {
+        return None;
+    }
+    let m = percentile(norms, 0.5);
+    if (0.5..=2.0).contains(&m) {
+        return Some(UnitProblem::AccelInG { median: m });
+    }
+    (m > 30.0 * G).then_some(UnitProblem::AccelCounts { median: m })
+}
+
+/// The largest |rate| and when it was reached, beyond [`GYRO_RANGE`].
+fn gyro_problem((peak, t): (f64, f64)) -> Option<UnitProblem> {
     (peak > GYRO_RANGE).then_some(UnitProblem::GyroTooFast { peak, t })
 }
 
@@ -170,6 +209,39 @@ mod tests {
             "{deg:?}"
         );
         assert_eq!(problem(&record(1.0, 1.0, 1.0, 1.0f64.to_degrees())), None);
+    }
+
+    #[test]
+    fn the_columns_tell_what_the_samples_tell() {
+        let cases = [
+            record(3.0, 1.0, 1.0, 1.0),
+            record(3.0, 1000.0, 1.0, 1.0),
+            record(3.0, 1.0, 1.0 / G, 1.0),
+            record(3.0, 1.0, 16384.0 / G, 1.0),
+            record(3.0, 1.0, 1.0, 1.0f64.to_degrees()),
+        ];
+        for samples in &cases {
+            let t: Vec<f64> = samples.iter().map(|s| s.t).collect();
+            let axis = |i: usize, of: fn(&Sample) -> Vector3<f64>| -> Vec<f64> {
+                samples.iter().map(|s| of(s)[i]).collect()
+            };
+            let f: [Vec<f64>; 3] = std::array::from_fn(|i| axis(i, |s| s.f));
+            let w: [Vec<f64>; 3] = std::array::from_fn(|i| axis(i, |s| s.w));
+            let f = [&f[0][..], &f[1][..], &f[2][..]];
+            let w = [&w[0][..], &w[1][..], &w[2][..]];
+            assert_eq!(problem_of_columns(&t, Some(f), Some(w)), problem(samples));
+        }
+        // Without the accelerometer's columns, only the clock and the rates are told.
+        let deg = &cases[4];
+        let t: Vec<f64> = deg.iter().map(|s| s.t).collect();
+        let gz: Vec<f64> = deg.iter().map(|s| s.w.z).collect();
+        let zero = vec![0.0; t.len()];
+        let told = problem_of_columns(&t, None, Some([&zero, &zero, &gz]));
+        assert!(
+            matches!(told, Some(UnitProblem::GyroTooFast { .. })),
+            "{told:?}"
+        );
+        assert_eq!(problem_of_columns(&t, None, None), None);
     }
 
     #[test]
