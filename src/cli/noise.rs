@@ -17,6 +17,7 @@ use crate::noise::hist::{Bin, histogram};
 use crate::noise::kalibr::KalibrModel;
 use crate::noise::psd::welch;
 use crate::noise::report::{self, Options, Timing};
+use crate::sensor::units::{self, UnitProblem};
 use crate::table::TableWriter;
 use crate::table::columns::{Series, load};
 
@@ -253,7 +254,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         return Err(Error::usage("--bins must be at least 1"));
     }
     let (mut series, timing) = load_series(args.common(), input)?;
-    if let Some(problem) = units_problem(&series) {
+    if let Some(problem) = units_problem(&series, args.common().rate.is_none()) {
         // Kalibr's model is in m/s² and rad/s by definition; the statistics are not.
         if args.mode.is_none() && args.report.kalibr {
             return Err(Error::input(format!(
@@ -312,9 +313,10 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
 }
 
 /// What is wrong with the units of `series`'s first [`UNITS_HEAD`] samples: the
-/// clock's, the accelerometer's when it has ax, ay and az, the gyro's from whichever
-/// of gx, gy, gz it has.
-fn units_problem(series: &Series) -> Option<crate::sensor::units::UnitProblem> {
+/// clock's (when `clock`: not with `--rate`, which takes the rate from the user), the
+/// accelerometer's when it has ax, ay and az, the gyro's from whichever of gx, gy,
+/// gz it has.
+fn units_problem(series: &Series, clock: bool) -> Option<UnitProblem> {
     let head = series.t.len().min(UNITS_HEAD);
     let column = |name: &str| {
         series
@@ -329,7 +331,9 @@ fn units_problem(series: &Series) -> Option<crate::sensor::units::UnitProblem> {
     };
     let gyro = ["gx", "gy", "gz"].map(|n| column(n).unwrap_or(&[]));
     let gyro = gyro.iter().any(|c| !c.is_empty()).then_some(gyro);
-    crate::sensor::units::problem_of_columns(&series.t[..head], accel, gyro)
+    let t = &series.t[..head];
+    let slow = if clock { units::clock_problem(t) } else { None };
+    slow.or_else(|| units::sensor_problem(t, accel, gyro))
 }
 
 fn report_mode(

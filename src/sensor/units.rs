@@ -111,6 +111,16 @@ pub fn problem_of_columns(
     f: Option<[&[f64]; 3]>,
     w: Option<[&[f64]; 3]>,
 ) -> Option<UnitProblem> {
+    clock_problem(t).or_else(|| sensor_problem(t, f, w))
+}
+
+/// [`problem_of_columns`] without the clock's test (for a table whose rate is given
+/// apart from its time stamps).
+pub fn sensor_problem(
+    t: &[f64],
+    f: Option<[&[f64]; 3]>,
+    w: Option<[&[f64]; 3]>,
+) -> Option<UnitProblem> {
     let norms = f.map(|[x, y, z]| {
         (0..t.len().min(x.len()).min(y.len()).min(z.len()))
             .map(|k| (x[k] * x[k] + y[k] * y[k] + z[k] * z[k]).sqrt())
@@ -125,13 +135,14 @@ pub fn problem_of_columns(
             if r > a.0 { (r, t[k]) } else { a }
         })
     });
-    clock_problem(t)
-        .or_else(|| norms.and_then(accel_problem))
+    norms
+        .and_then(accel_problem)
         .or_else(|| peak.and_then(gyro_problem))
 }
 
-/// Time stamps that step by more than [`MAX_INTERVAL`] a sample (median).
-fn clock_problem(t: &[f64]) -> Option<UnitProblem> {
+/// Time stamps that step by more than [`MAX_INTERVAL`] a sample (median): not in
+/// seconds.
+pub fn clock_problem(t: &[f64]) -> Option<UnitProblem> {
     if t.len() < 2 {
         return None;
     }
