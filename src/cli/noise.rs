@@ -172,10 +172,10 @@ pub enum Mode {
 /// (m/s³/√Hz), gyroscope_noise_density (rad/s/√Hz), gyroscope_random_walk (rad/s²/√Hz),
 /// the means over the three axes of N and K, and update_rate (Hz).
 ///
-/// Units are checked on the first 20 000 samples (100 s at 200 Hz): t in ms, a
-/// specific force in g or counts, rates in °/s or counts get a one-line warning
-/// (counts have noise too: the statistics are then in the table's units), and
-/// `--kalibr`, whose model is in m/s² and rad/s, stops with that line.
+/// Units are checked on the first 20 000 samples (100 s at 200 Hz): t in ms (unless
+/// `--rate` is given), a specific force in g or counts, rates in °/s or counts get a
+/// one-line warning (counts have noise too: the statistics are then in the table's
+/// units), and `--kalibr`, whose model is in m/s² and rad/s, stops with that line.
 ///
 /// Needs the whole series in memory (the f64 columns); t must increase.
 #[derive(Debug, Clone, Parser)]
