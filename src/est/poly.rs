@@ -276,8 +276,15 @@ impl Design {
     /// h(t)ᵀ(HᵀH)⁻¹h(t): [`value_variance`](Design::value_variance) for σ = 1, which
     /// scales it by σ² (for several columns at one time, computed once).
     pub fn unit_value_variance(&self, t: f64) -> f64 {
-        let h = self.row(t);
-        (h.transpose() * &self.shape.inverse * &h)[(0, 0)]
+        // On the stack: called for every row with --sd. The sums run in the order of
+        // nalgebra's product hᵀ·M (each column's dot with h), then ·h.
+        let n = self.shape.degree + 1;
+        let tau = (t - self.t0) / self.scale;
+        let h: [f64; MAX_COEFFS] = std::array::from_fn(|j| tau.powi(j as i32));
+        let m = &self.shape.inverse;
+        (0..n)
+            .map(|j| (0..n).map(|i| h[i] * m[(i, j)]).sum::<f64>() * h[j])
+            .sum()
     }
 
     /// CRLB of the coefficients in physical units (value, per s, per s², …): σ²(HᵀH)⁻¹
