@@ -371,6 +371,33 @@ fn mirror_upper(m: &mut [f64], columns: usize) {
     }
 }
 
+/// P ← P − Σ g gᵀ over the first `K` of `g`, each element taking its terms in order.
+/// Rows go in pieces of four, a piece per register in the AVX2 kernel (written as a
+/// loop over rows, it was compiled to scalar code).
+#[inline(always)]
+fn downdate<const K: usize>(cov: &mut [f64], g: &[[f64; N]; FUSED]) {
+    for (c, p) in cov.chunks_exact_mut(N).enumerate() {
+        let gc: [f64; K] = std::array::from_fn(|k| g[k][c]);
+        for (rows, p) in p.chunks_mut(4).enumerate() {
+            let from = 4 * rows;
+            let mut x = [0.0; 4];
+            x[..p.len()].copy_from_slice(p);
+            for k in 0..K {
+                let mut gr = [0.0; 4];
+                gr[..p.len()].copy_from_slice(&g[k][from..from + p.len()]);
+                for l in 0..4 {
+                    x[l] -= gr[l] * gc[k];
+                }
+            }
+            let n = p.len();
+            p.copy_from_slice(&x[..n]);
+        }
+    }
+}
+
+/// Scalar updates applied in one pass over the covariance (see `Filter::update_kernel`).
+const FUSED: usize = 4;
+
 /// The filter: nominal state, error covariance and the last two samples.
 #[derive(Debug, Clone)]
 pub struct Filter {
@@ -466,6 +493,12 @@ impl Filter {
     }
 
     /// The updates of [`Filter::observe`] on the covariance: the correction δx.
+    ///
+    /// Each update is P ← P − g gᵀ with g = P[:,i]/√s, in turn. Up to [`FUSED`] of them
+    /// share one pass over P: each g is found first from P's column less the earlier
+    /// g's terms, then every element takes its terms in the same order as one update
+    /// after another would: the same numbers, with one load and store of P instead of
+    /// one per update.
     #[inline(always)]
     fn update_kernel(
         &mut self,
@@ -473,32 +506,47 @@ impl Filter {
         mut log: Option<&mut Vec<ScalarUpdate>>,
     ) -> Vec15 {
         let mut dx = Vec15::zeros();
-        for &(i, residual, var) in rows {
-            let s = self.cov[(i, i)] + var;
-            if s <= 0.0 {
-                continue;
-            }
-            let col = column_of(&self.cov, i);
-            let inv_s = 1.0 / s;
-            let gain: Vec15 = col * inv_s;
-            let innovation = residual - dx[i];
-            dx += gain * innovation;
-            // P ← P − P[:,i] P[i,:] / s, in place, as g gᵀ with g = P[:,i]/√s: g_r g_c is
-            // the same number at (r, c) and (c, r), so P stays exactly symmetric.
-            let g = col * inv_s.sqrt();
-            for (c, p) in self.cov.as_mut_slice().chunks_exact_mut(N).enumerate() {
-                let gc = g[c];
-                for (p, gr) in p.iter_mut().zip(g.as_slice()) {
-                    *p -= gr * gc;
+        for chunk in rows.chunks(FUSED) {
+            let mut downdates = [[0.0; N]; FUSED];
+            let mut used = 0;
+            for &(i, residual, var) in chunk {
+                let mut col = [0.0; N];
+                col.copy_from_slice(&self.cov.as_slice()[i * N..(i + 1) * N]);
+                for g in &downdates[..used] {
+                    let gi = g[i];
+                    for (c, gr) in col.iter_mut().zip(g) {
+                        *c -= gr * gi;
+                    }
+                }
+                let s = col[i] + var;
+                if s <= 0.0 {
+                    continue;
+                }
+                let col = Vec15::from(col);
+                let inv_s = 1.0 / s;
+                let gain: Vec15 = col * inv_s;
+                let innovation = residual - dx[i];
+                dx += gain * innovation;
+                // g_r g_c is the same number at (r, c) and (c, r): P stays exactly
+                // symmetric.
+                downdates[used].copy_from_slice((col * inv_s.sqrt()).as_slice());
+                used += 1;
+                if let Some(log) = log.as_deref_mut() {
+                    log.push(ScalarUpdate {
+                        index: i,
+                        s,
+                        innovation,
+                        gain,
+                    });
                 }
             }
-            if let Some(log) = log.as_deref_mut() {
-                log.push(ScalarUpdate {
-                    index: i,
-                    s,
-                    innovation,
-                    gain,
-                });
+            let cov = self.cov.as_mut_slice();
+            match used {
+                1 => downdate::<1>(cov, &downdates),
+                2 => downdate::<2>(cov, &downdates),
+                3 => downdate::<3>(cov, &downdates),
+                4 => downdate::<4>(cov, &downdates),
+                _ => {}
             }
         }
         dx
@@ -563,6 +611,77 @@ mod tests {
                 (ours.coords - exact.coords).norm() < 4e-16,
                 "{angle}: {ours:?} against {exact:?}"
             );
+        }
+    }
+
+    /// Scalar updates one after another, each a full pass over P: the filter's
+    /// arithmetic before its updates shared a pass.
+    fn one_by_one(cov: &mut Mat15, rows: &[(usize, f64, f64)]) -> (Vec15, Vec<ScalarUpdate>) {
+        let mut dx = Vec15::zeros();
+        let mut log = Vec::new();
+        for &(i, residual, var) in rows {
+            let s = cov[(i, i)] + var;
+            if s <= 0.0 {
+                continue;
+            }
+            let col = column_of(cov, i);
+            let inv_s = 1.0 / s;
+            let gain: Vec15 = col * inv_s;
+            let innovation = residual - dx[i];
+            dx += gain * innovation;
+            let g = col * inv_s.sqrt();
+            for (c, p) in cov.as_mut_slice().chunks_exact_mut(N).enumerate() {
+                for (p, gr) in p.iter_mut().zip(g.as_slice()) {
+                    *p -= gr * g[c];
+                }
+            }
+            log.push(ScalarUpdate {
+                index: i,
+                s,
+                innovation,
+                gain,
+            });
+        }
+        (dx, log)
+    }
+
+    #[test]
+    fn updates_sharing_a_pass_give_the_one_by_one_numbers() {
+        let x = Nominal {
+            nav: State::at_rest(UnitQuaternion::identity()),
+            ba: Vector3::zeros(),
+            bg: Vector3::zeros(),
+        };
+        let noise = ProcessNoise {
+            accel: 0.0,
+            gyro: 0.0,
+            accel_bias: 0.0,
+            gyro_bias: 0.0,
+        };
+        // Three, six (two passes), one, and one skipped for a negative s.
+        let cases: [&[(usize, f64, f64)]; 4] = [
+            &[(3, 0.1, 0.01), (4, -0.2, 0.02), (5, 0.05, 0.03)],
+            &[
+                (3, 0.1, 0.01),
+                (4, -0.2, 0.02),
+                (5, 0.05, 0.03),
+                (12, 0.01, 1e-4),
+                (13, -0.02, 1e-4),
+                (14, 0.003, 1e-4),
+            ],
+            &[(2, 0.4, 1e-5)],
+            &[(3, 0.1, 0.01), (7, 0.2, -1e3), (8, -0.1, 0.02)],
+        ];
+        for (seed, rows) in cases.iter().enumerate() {
+            let p = random_spd(10 + seed as u64);
+            let mut f = Filter::new(x, p, noise, 9.8);
+            let mut log = Vec::new();
+            let dx = f.update_kernel(rows, Some(&mut log));
+            let mut cov = p;
+            let (dx_ref, log_ref) = one_by_one(&mut cov, rows);
+            assert_eq!(dx, dx_ref, "case {seed}");
+            assert_eq!(f.cov, cov, "case {seed}");
+            assert_eq!(log, log_ref, "case {seed}");
         }
     }
 
