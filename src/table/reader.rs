@@ -65,6 +65,9 @@ enum Rows<'a> {
 pub struct TableReader<'a> {
     rows_from: Rows<'a>,
     delimiter: u8,
+    /// The records are cut from the input's own bytes (its delimiter is not whitespace,
+    /// which is read as commas).
+    verbatim: bool,
     /// Records read before reading ahead; `None`: never.
     ahead_after: Option<u64>,
     headers: Vec<String>,
@@ -122,6 +125,7 @@ impl<'a> TableReader<'a> {
         Ok(TableReader {
             rows_from: Rows::Here(split),
             delimiter: byte,
+            verbatim: !matches!(delimiter, Delimiter::Whitespace),
             ahead_after: crate::threads::second_core().then_some(AHEAD_AFTER),
             headers,
             record,
@@ -288,6 +292,13 @@ impl<'a> TableReader<'a> {
             Some((block, r)) if self.delimiter == b',' => Some(block.text(r)),
             _ => None,
         }
+    }
+
+    /// True when every [`row_text`](Self::row_text) is the input's line itself, its line
+    /// end left off: the line [`line`](Self::line) says, byte for byte (false for a
+    /// whitespace-delimited input, whose text has commas for the whitespace).
+    pub fn text_is_verbatim(&self) -> bool {
+        self.verbatim
     }
 
     /// The current record as a filter passes it through: its

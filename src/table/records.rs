@@ -4,7 +4,12 @@
 //! a `ByteRecord` (three allocations) per row. A record whose fields need no quotes
 //! is kept as the writer writes it (its fields with a comma between), so that it goes
 //! back out in one copy ([`Records::text`]); any other as its fields and where each
-//! ends.
+//! ends. A record whose text is a line of an input file that can be read again need
+//! not be kept at all: its line number and length are, and [`Replay`] reads it back
+//! from the file when it is written (a tenth of the memory, and no page to fault in
+//! for it).
+
+use std::io::Read;
 
 use csv::ByteRecord;
 
@@ -31,10 +36,24 @@ struct Chunk {
     ends: Vec<u32>,
     /// Per record, its first byte and its first entry in `ends`; one more at the end.
     starts: Vec<(usize, usize)>,
-    /// Per record, true when its bytes are its text (fields with commas between, none
-    /// needing quotes) and it has no entries in `ends`.
-    joined: Vec<bool>,
+    /// Per record, what its bytes are.
+    kinds: Vec<Kind>,
 }
+
+/// What a record's bytes in its chunk are.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    /// Its fields back to back, their ends in `ends`.
+    Fields,
+    /// Its text: fields with commas between, none needing quotes; no entries in `ends`.
+    Text,
+    /// Where its text is in the input: [`LINE_BYTES`] bytes, the line (u64) and the
+    /// text's length (u32), little-endian.
+    Line,
+}
+
+/// Bytes a [`Kind::Line`] record takes.
+const LINE_BYTES: usize = 12;
 
 impl Chunk {
     /// An empty chunk sized like `like` (the previous one), so it does not regrow.
@@ -46,12 +65,12 @@ impl Chunk {
             bytes: Vec::with_capacity(bytes + bytes / 8),
             ends: Vec::with_capacity(ends + ends / 8),
             starts,
-            joined: Vec::with_capacity(CHUNK),
+            kinds: Vec::with_capacity(CHUNK),
         }
     }
 
     fn len(&self) -> usize {
-        self.joined.len()
+        self.kinds.len()
     }
 
     /// The bytes of record `i`.
@@ -97,7 +116,7 @@ impl Records {
                 .push(u32::try_from(c.bytes.len() - start).expect("a record under 4 GiB"));
         }
         c.starts.push((c.bytes.len(), c.ends.len()));
-        c.joined.push(false);
+        c.kinds.push(Kind::Fields);
     }
 
     /// Appends a record given as its text: its fields with a comma between, none
@@ -107,7 +126,46 @@ impl Records {
         let c = self.open_chunk();
         c.bytes.extend_from_slice(text);
         c.starts.push((c.bytes.len(), c.ends.len()));
-        c.joined.push(true);
+        c.kinds.push(Kind::Text);
+    }
+
+    /// Appends a record left in the input: its text (a
+    /// [`TableReader::row_text`](super::TableReader::row_text) that
+    /// [`is verbatim`](super::TableReader::text_is_verbatim)) is line `line` of the input
+    /// (1-based, as [`TableReader::line`](super::TableReader::line) counts), `len` bytes
+    /// long. Only a [`Replay`] of the input gives it back.
+    ///
+    /// Panics if the text is 4 GiB or more.
+    pub fn push_line(&mut self, line: u64, len: usize) {
+        let len = u32::try_from(len).expect("a record under 4 GiB");
+        let c = self.open_chunk();
+        c.bytes.extend_from_slice(&line.to_le_bytes());
+        c.bytes.extend_from_slice(&len.to_le_bytes());
+        c.starts.push((c.bytes.len(), c.ends.len()));
+        c.kinds.push(Kind::Line);
+    }
+
+    /// Where record `i` is in the input, when it was left there: its line and length.
+    fn line_of(&self, i: usize) -> Option<(u64, usize)> {
+        let c = &self.chunks[i / CHUNK];
+        let i = i % CHUNK;
+        (c.kinds[i] == Kind::Line).then(|| {
+            let b = c.bytes_of(i);
+            let mut line = [0; 8];
+            line.copy_from_slice(&b[..8]);
+            let mut len = [0; 4];
+            len.copy_from_slice(&b[8..LINE_BYTES]);
+            (u64::from_le_bytes(line), u32::from_le_bytes(len) as usize)
+        })
+    }
+
+    /// The records in order, with those left in the input read back from `input` (the
+    /// same input from its start; `None` when no record was left there).
+    pub fn replay<R: Read>(&self, input: Option<R>) -> Replay<'_, R> {
+        Replay {
+            records: self,
+            input: input.map(Lines::new),
+        }
     }
 
     /// Number of records.
@@ -125,15 +183,19 @@ impl Records {
     pub fn text(&self, i: usize) -> Option<&[u8]> {
         let c = &self.chunks[i / CHUNK];
         let i = i % CHUNK;
-        c.joined[i].then(|| c.bytes_of(i))
+        (c.kinds[i] == Kind::Text).then(|| c.bytes_of(i))
     }
 
-    /// The fields of record `i`.
+    /// The fields of record `i` (none for one left in the input: [`Replay::text`] has
+    /// its text).
     pub fn fields(&self, i: usize) -> impl Iterator<Item = &[u8]> {
         let c = &self.chunks[i / CHUNK];
         let i = i % CHUNK;
-        let row = c.bytes_of(i);
-        let joined = c.joined[i].then(|| row.split(|&b| b == b','));
+        let row = match c.kinds[i] {
+            Kind::Line => &[][..],
+            _ => c.bytes_of(i),
+        };
+        let joined = (c.kinds[i] == Kind::Text).then(|| row.split(|&b| b == b','));
         let (first, last) = (c.starts[i].1, c.starts[i + 1].1);
         let mut from = 0;
         let kept = c.ends[first..last].iter().map(move |&end| {
@@ -142,6 +204,146 @@ impl Records {
             field
         });
         joined.into_iter().flatten().chain(kept)
+    }
+}
+
+/// [`Records`] written back in order: each record's text, from memory or, for one
+/// left in the input, read again from it.
+pub struct Replay<'r, R> {
+    records: &'r Records,
+    input: Option<Lines<R>>,
+}
+
+impl<R: Read> Replay<'_, R> {
+    /// Record `i`'s text when it has one ([`Records::text`], or its line read back),
+    /// `None` for one kept as fields. Records left in the input must be asked for in
+    /// order. An error when the input no longer has the line as it was.
+    pub fn text(&mut self, i: usize) -> crate::error::Result<Option<&[u8]>> {
+        let Some((line, len)) = self.records.line_of(i) else {
+            return Ok(self.records.text(i));
+        };
+        let changed = |why: &str| {
+            crate::error::Error::input(format!(
+                "the input changed while it was read: its line {line} {why}"
+            ))
+        };
+        let Some(input) = self.input.as_mut() else {
+            return Err(changed("cannot be read again"));
+        };
+        match input.line(line, len) {
+            Ok(Some(text)) => Ok(Some(text)),
+            Ok(None) => Err(changed("is not as it was")),
+            Err(e) => Err(crate::error::Error::io("reading the input again", e)),
+        }
+    }
+}
+
+/// The lines of an input, read forward: LF, CRLF and a lone CR each end one, as
+/// [`Position`](super::splitter::Position) counts them.
+struct Lines<R> {
+    input: R,
+    buf: Vec<u8>,
+    /// `buf[start..end]` is read and not yet passed.
+    start: usize,
+    end: usize,
+    /// The line that starts at `start`, 1-based.
+    line: u64,
+    /// The last line passed ended in a CR: an LF at `start` belongs to it.
+    after_cr: bool,
+    eof: bool,
+}
+
+impl<R: Read> Lines<R> {
+    fn new(input: R) -> Lines<R> {
+        Lines {
+            input,
+            buf: vec![0; 1 << 16],
+            start: 0,
+            end: 0,
+            line: 1,
+            after_cr: false,
+            eof: false,
+        }
+    }
+
+    /// Line `n` without its line end, passing the lines before it, when it is `len`
+    /// bytes long; `None` when it is not, the input ends first or line `n` is already
+    /// passed. The line wanted is found by its line end; the lines before it, by
+    /// searching.
+    fn line(&mut self, n: u64, len: usize) -> std::io::Result<Option<&[u8]>> {
+        loop {
+            if self.after_cr {
+                if self.start == self.end && !self.eof {
+                    self.read_more()?;
+                    continue;
+                }
+                self.after_cr = false;
+                if self.start < self.end && self.buf[self.start] == b'\n' {
+                    self.start += 1;
+                }
+            }
+            if self.line > n {
+                return Ok(None);
+            }
+            if self.line == n {
+                let stop = self.start + len;
+                if self.end <= stop && !self.eof {
+                    self.read_more()?;
+                    continue;
+                }
+                let from = self.start;
+                let ended = match self.buf[from..self.end].get(len) {
+                    None => stop == self.end,
+                    Some(&b'\n') => true,
+                    Some(&b'\r') => {
+                        self.after_cr = true;
+                        true
+                    }
+                    Some(_) => false,
+                };
+                if !ended {
+                    return Ok(None);
+                }
+                self.line += 1;
+                self.start = (stop + 1).min(self.end);
+                return Ok(Some(&self.buf[from..stop]));
+            }
+            // A line before the one wanted: passed.
+            match memchr::memchr2(b'\n', b'\r', &self.buf[self.start..self.end]) {
+                Some(k) => {
+                    self.after_cr = self.buf[self.start + k] == b'\r';
+                    self.line += 1;
+                    self.start += k + 1;
+                }
+                None if self.eof => return Ok(None),
+                None => self.read_more()?,
+            }
+        }
+    }
+
+    /// Moves what is not yet passed to the front and reads after it (the buffer
+    /// doubles for a line longer than it).
+    fn read_more(&mut self) -> std::io::Result<()> {
+        self.buf.copy_within(self.start..self.end, 0);
+        self.end -= self.start;
+        self.start = 0;
+        if self.end == self.buf.len() {
+            self.buf.resize(2 * self.buf.len(), 0);
+        }
+        loop {
+            match self.input.read(&mut self.buf[self.end..]) {
+                Ok(0) => {
+                    self.eof = true;
+                    return Ok(());
+                }
+                Ok(k) => {
+                    self.end += k;
+                    return Ok(());
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(e) => return Err(e),
+            }
+        }
     }
 }
 
@@ -313,5 +515,75 @@ mod tests {
             );
             assert_eq!(store.text(i), (i % 3 != 0).then_some(text), "{i}");
         }
+    }
+
+    /// A reader that gives at most `most` bytes a read, to cut lines (and CRLFs)
+    /// across reads.
+    struct Trickle<'a> {
+        bytes: &'a [u8],
+        most: usize,
+    }
+
+    impl Read for Trickle<'_> {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            let k = self.bytes.len().min(self.most).min(buf.len());
+            buf[..k].copy_from_slice(&self.bytes[..k]);
+            self.bytes = &self.bytes[k..];
+            Ok(k)
+        }
+    }
+
+    #[test]
+    fn rows_left_in_the_input_are_read_back_by_line_through_any_line_end() {
+        // A comment and the header, then rows ended by LF, CRLF and a lone CR, a blank
+        // line, a line longer than the replay's first buffer, and a last line without
+        // an end. Lines: 1 comment, 2 header, 3.. rows.
+        let long = "9,".repeat(40_000) + "9";
+        let rows = ["0,1.5", "1,2.5", "2,x", "3,4", "", long.as_str(), "5,6"];
+        let ends = ["\n", "\r\n", "\r", "\n", "\r\n", "\n", ""];
+        let mut input = String::from("# note\nt,v\r\n");
+        for (row, end) in rows.iter().zip(ends) {
+            input.push_str(row);
+            input.push_str(end);
+        }
+        let mut store = Records::new();
+        // The first row kept as text, the second as fields, the rest left in the input.
+        store.push_text(rows[0].as_bytes());
+        store.push_fields(rows[1].split(',').map(str::as_bytes));
+        let mut kept = vec![0, 1];
+        for (k, row) in rows.iter().enumerate().skip(2) {
+            if !row.is_empty() {
+                store.push_line(3 + k as u64, row.len());
+                kept.push(k);
+            }
+        }
+        for most in [1, 2, 3, 7, 1 << 20] {
+            let mut replay = store.replay(Some(Trickle {
+                bytes: input.as_bytes(),
+                most,
+            }));
+            for (i, &k) in kept.iter().enumerate() {
+                let text = replay.text(i).unwrap();
+                match i {
+                    1 => assert_eq!(text, None),
+                    _ => assert_eq!(text, Some(rows[k].as_bytes()), "row {k}, reads of {most}"),
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_row_changed_in_the_input_is_an_error_not_another_row() {
+        let mut store = Records::new();
+        store.push_line(2, 5);
+        store.push_line(3, 5);
+        for changed in ["t,v\n0,1.5\n1,2.55\n", "t,v\n0,1.5\n", "t,v\n0,1.5\n1,2\n"] {
+            let mut replay = store.replay(Some(changed.as_bytes()));
+            assert_eq!(replay.text(0).unwrap(), Some(&b"0,1.5"[..]));
+            let e = replay.text(1).unwrap_err().to_string();
+            assert!(e.contains("input changed") && e.contains("line 3"), "{e}");
+        }
+        let mut no_input = store.replay(None::<&[u8]>);
+        assert!(no_input.text(0).is_err());
     }
 }

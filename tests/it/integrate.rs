@@ -447,3 +447,45 @@ fn without_a_still_column_the_square_and_a_walk_both_get_their_rests() {
     );
     assert!(num(&r, "final_error_pct") < 1.0, "walk: {r}");
 }
+
+#[test]
+fn a_file_read_again_for_its_rows_gives_what_standard_input_gives() {
+    // From a file imu-integrate reads the rows back from it when it writes them
+    // instead of holding them; the bytes must be the ones held from a pipe. A comment
+    // before the header, CRLF line ends and a blank line, past the first few thousand
+    // rows (those are held either way).
+    let mut motion = vec!["--seed", "4"];
+    motion.extend(CALIBRATED);
+    motion.extend(["walk", "--steps", "40"]);
+    let (_truth, data) = simulate(&motion);
+    let labelled = run(DETECT, &["--preset", "foot"], Some(&data));
+    for table in [&data, &labelled] {
+        let text = String::from_utf8(table.clone()).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert!(lines.len() > 6000, "{} lines", lines.len());
+        let mut odd = String::from("# a recording\r\n");
+        for (k, line) in lines.iter().enumerate() {
+            odd.push_str(line);
+            odd.push_str("\r\n");
+            if k == 5000 {
+                odd.push_str("\r\n");
+            }
+        }
+        let file = temp("odd.csv");
+        std::fs::write(&file, &odd).unwrap();
+        for flags in [&["--zupt", "--smooth", "--sd"][..], &["--zupt"][..]] {
+            let mut args = flags.to_vec();
+            let piped = run(INTEGRATE, &args, Some(odd.as_bytes()));
+            args.push(file.to_str().unwrap());
+            let from_file = run(INTEGRATE, &args, None);
+            assert!(piped == from_file, "{flags:?}: the outputs differ");
+            // Each output row starts with its input row.
+            let out = String::from_utf8(from_file).unwrap();
+            let rows: Vec<&str> = out.lines().skip(1).collect();
+            assert_eq!(rows.len(), lines.len() - 1, "{flags:?}");
+            for (row, line) in rows.iter().zip(&lines[1..]).step_by(997) {
+                assert!(row.starts_with(&format!("{line},")), "{row} from {line}");
+            }
+        }
+    }
+}

@@ -70,7 +70,8 @@ Examples:
 /// the initial rest's scatter; bias random walks from `--accel-bias-rw/--gyro-bias-rw`.
 /// `--zaru` adds zero angular rate at rest (the gyro bias along gravity becomes
 /// observable); `--level` holds the height of each rest to the previous rest's (a flat
-/// floor). `--smooth`: Rauch–Tung–Striebel over the whole record (held in memory; in
+/// floor). `--smooth`: Rauch–Tung–Striebel over the whole record (held in memory, but
+/// for the rows of an input file, which are read from it again as they are written; in
 /// Bierman's modified Bryson–Frazier form, with the filter checkpointed every 1024
 /// samples and re-run backwards); the last smoothed state is the filtered one. `--sd`:
 /// standard deviations of position and velocity from the covariance.
@@ -250,9 +251,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         header::peek_names(buf).map(|h| h.iter().any(|c| c == schema::STILL))
     };
     if plan.smooth || (plan.nav.aided.is_some() && labelled != Some(true)) {
+        let again = Reopened::open(args.io.input.as_deref());
         return whole(
             &plan,
             TableReader::new(input, &ReadOptions::default())?,
+            again,
             output,
         );
     }
@@ -337,8 +340,15 @@ fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()>
 
 /// Labels (when the input has no `still` column), filters and smooths the whole
 /// record, then writes it.
-fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> {
-    // The input rows are kept to be written beside the states once all are known.
+fn whole(
+    plan: &Plan,
+    mut r: TableReader,
+    again: Option<Reopened>,
+    output: &mut dyn Write,
+) -> Result<()> {
+    // The input rows are kept to be written beside the states once all are known: as
+    // where they are in the input when it can be read again.
+    let by_line = again.is_some() && r.text_is_verbatim();
     let mut records = Records::new();
     let cols = Columns::locate(&r, plan.attitude)?;
     say_attitude_sd(plan, &cols);
@@ -347,7 +357,7 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
     let mut head: Vec<Sample> = Vec::new();
     while r.read()? {
         let s = cols.read(&r)?;
-        keep(&mut records, &r);
+        keep(&mut records, &r, by_line);
         head.push(s);
         if finder.push(reading(&s)) {
             break;
@@ -367,14 +377,15 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
             (Some(aided), true) if !label => {
                 // Labelled: the filter runs forward while the rest is read.
                 let tracker = navigator::tracker(aided, plan.nav.g, &rest, q0);
-                let smoother = forward_while_reading(tracker, head, &mut r, &cols, &mut records)?;
+                let smoother =
+                    forward_while_reading(tracker, head, &mut r, &cols, (&mut records, by_line))?;
                 smoothed = smoother.finish(plan.sd);
                 &mut smoothed.iter().map(|s| (s.nav, s.sd))
             }
             _ => {
                 // Read in the smoother's blocks, so they go to it without a copy.
                 let mut blocks: Vec<Vec<Sample>> = Vec::new();
-                read_blocks(head, &mut r, &cols, &mut records, |b| {
+                read_blocks(head, &mut r, &cols, (&mut records, by_line), |b| {
                     blocks.push(b);
                     true
                 })?;
@@ -404,21 +415,63 @@ fn whole(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> 
             }
         };
     super::warn_gaps(NAME, &r);
+    let input = match again {
+        Some(again) if by_line => Some(again.unchanged()?),
+        _ => None,
+    };
+    let mut replay = records.replay(input);
     let mut writer = Output::new(plan, r.headers(), label);
     let mut w = TableWriter::new(output, plan.precision);
     w.header(writer.header())?;
     for (k, (state, sd)) in states.enumerate() {
         let label = labels.get(k).copied();
-        writer.write(
-            &mut w,
-            records.text(k),
-            records.fields(k),
-            label,
-            &state,
-            sd,
-        )?;
+        let text = replay.text(k)?;
+        writer.write(&mut w, text, records.fields(k), label, &state, sd)?;
     }
     w.flush()
+}
+
+/// The input file opened a second time before it is read, so that the rows can be
+/// read back from it when they are written instead of held in memory.
+struct Reopened {
+    file: std::fs::File,
+    len: u64,
+    modified: Option<std::time::SystemTime>,
+}
+
+impl Reopened {
+    /// `path` opened again, when it is a regular file (standard input, a pipe or a
+    /// device cannot be read twice; nor can a file that no longer opens).
+    fn open(path: Option<&std::path::Path>) -> Option<Reopened> {
+        let path = path.filter(|p| p.as_os_str() != "-")?;
+        let file = std::fs::File::open(path).ok()?;
+        let meta = file.metadata().ok()?;
+        meta.is_file().then(|| Reopened {
+            len: meta.len(),
+            modified: meta.modified().ok(),
+            file,
+        })
+    }
+
+    /// The file to read the rows back from, at its start; an error when it is shorter
+    /// than when it was opened, or as long and modified since: its rows would not be
+    /// the ones read. A file that grew (a recording still being written) was only
+    /// added to; each row's length and line end are checked again as it is read back.
+    /// Unbuffered: the replay reads it in large pieces of its own.
+    fn unchanged(self) -> Result<std::fs::File> {
+        let meta = self
+            .file
+            .metadata()
+            .map_err(|e| Error::io("reading the input again", e))?;
+        let rewritten = meta.len() == self.len && meta.modified().ok() != self.modified;
+        if meta.len() < self.len || rewritten {
+            return Err(Error::input(
+                "the input file changed while it was read (shorter, or rewritten): run \
+                 again on a copy that no longer changes",
+            ));
+        }
+        Ok(self.file)
+    }
 }
 
 /// Samples per block handed to the forward pass while the rest of the record is read.
@@ -431,7 +484,7 @@ fn forward_while_reading(
     head: Vec<Sample>,
     r: &mut TableReader,
     cols: &Columns,
-    records: &mut Records,
+    records: (&mut Records, bool),
 ) -> Result<Smoother> {
     let mut head = head;
     if crate::threads::second_core() {
@@ -449,7 +502,8 @@ fn forward_while_reading(
             // No thread: everything below runs here instead.
             let Ok(worker) = worker else { return Err(head) };
             // A send fails only when the worker has stopped (a panic, passed on below).
-            let read = read_blocks(head, r, cols, records, |b| to_filter.send(b).is_ok());
+            let kept = (&mut *records.0, records.1);
+            let read = read_blocks(head, r, cols, kept, |b| to_filter.send(b).is_ok());
             drop(to_filter);
             let smoother = worker
                 .join()
@@ -470,12 +524,13 @@ fn forward_while_reading(
 }
 
 /// Hands `head`, then the rest of `r` in blocks of [`FORWARD_BLOCK`] samples, to `take`
-/// (which says whether to go on), keeping each row in `records`.
+/// (which says whether to go on), keeping each row in `records` (by its line when the
+/// flag is set, see [`keep`]).
 fn read_blocks(
     head: Vec<Sample>,
     r: &mut TableReader,
     cols: &Columns,
-    records: &mut Records,
+    (records, by_line): (&mut Records, bool),
     mut take: impl FnMut(Vec<Sample>) -> bool,
 ) -> Result<()> {
     if !take(head) {
@@ -484,7 +539,7 @@ fn read_blocks(
     let mut block = Vec::with_capacity(FORWARD_BLOCK);
     while r.read()? {
         block.push(cols.read(r)?);
-        keep(records, r);
+        keep(records, r, by_line);
         if block.len() == FORWARD_BLOCK {
             let full = std::mem::replace(&mut block, Vec::with_capacity(FORWARD_BLOCK));
             if !take(full) {
@@ -496,9 +551,12 @@ fn read_blocks(
     Ok(())
 }
 
-/// Keeps the current row of `r` in `records`: as its text when it has one.
-fn keep(records: &mut Records, r: &TableReader) {
+/// Keeps the current row of `r` in `records`: as its text when it has one, or only as
+/// where that text is (`by_line`: the input can be read again, and the text is its
+/// line).
+fn keep(records: &mut Records, r: &TableReader, by_line: bool) {
     match r.row_text() {
+        Some(text) if by_line => records.push_line(r.line(), text.len()),
         Some(text) => records.push_text(text),
         None => records.push_fields(r.fields()),
     }
