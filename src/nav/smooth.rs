@@ -24,9 +24,11 @@
 use std::ops::Range;
 use std::sync::mpsc::{Receiver, Sender, channel};
 
+use nalgebra::Vector3;
+
 use super::eskf::{Mat15, N, Nominal, ScalarUpdate, Transition, Vec15, column_of, times_vector};
 use super::strapdown::State;
-use super::zupt::{Sample, Tracker};
+use super::zupt::{GivenAttitude, Sample, Tracker};
 
 /// A smoothed sample: attitude, velocity and position and, when asked for, the
 /// standard deviations of its position (m) and velocity (m/s) errors. (The smoothed
@@ -61,14 +63,15 @@ struct Rerun {
 }
 
 impl Rerun {
-    /// Re-runs `samples` from `checkpoint` into `self`, reusing its buffers.
-    fn fill(&mut self, checkpoint: &Tracker, samples: &[Sample]) {
+    /// Re-runs `block` from its checkpoint into `self`, reusing its buffers.
+    fn fill(&mut self, block: &Block) {
         self.records.clear();
         self.log.clear();
-        let mut t = checkpoint.clone();
-        for s in samples {
+        let mut t = block.checkpoint.clone();
+        for k in 0..block.samples.len() {
+            let s = block.sample(k);
             let from = self.log.len();
-            let step = t.step_logged(s, Some(&mut self.log));
+            let step = t.step_logged(&s, Some(&mut self.log));
             self.records.push(Record {
                 transition: step.transition,
                 updates: from..self.log.len(),
@@ -169,7 +172,54 @@ fn smooth_in_blocks(
 /// A block of the record with the filter as it was at the block's first sample.
 struct Block {
     checkpoint: Tracker,
-    samples: Vec<Sample>,
+    samples: Vec<Kept>,
+    /// Each sample's attitude when one of them has one; else empty.
+    attitudes: Vec<Option<GivenAttitude>>,
+}
+
+/// A sample as a block keeps it: 64 bytes, without the 56 of room for an attitude
+/// that few records have (an hour at 200 Hz: 40 MB less).
+#[derive(Debug, Clone, Copy)]
+struct Kept {
+    t: f64,
+    f: Vector3<f64>,
+    w: Vector3<f64>,
+    still: bool,
+}
+
+impl Block {
+    fn new(checkpoint: Tracker, samples: &[Sample]) -> Block {
+        let attitudes = if samples.iter().any(|s| s.attitude.is_some()) {
+            samples.iter().map(|s| s.attitude).collect()
+        } else {
+            Vec::new()
+        };
+        Block {
+            checkpoint,
+            samples: samples
+                .iter()
+                .map(|s| Kept {
+                    t: s.t,
+                    f: s.f,
+                    w: s.w,
+                    still: s.still,
+                })
+                .collect(),
+            attitudes,
+        }
+    }
+
+    /// Sample `k` as it was pushed.
+    fn sample(&self, k: usize) -> Sample {
+        let Kept { t, f, w, still } = self.samples[k];
+        Sample {
+            t,
+            f,
+            w,
+            still,
+            attitude: self.attitudes.get(k).copied().flatten(),
+        }
+    }
 }
 
 /// The smoother fed the record a block at a time: each block runs the filter forward
@@ -203,10 +253,7 @@ impl Smoother {
             self.tracker.step(s);
         }
         self.samples += samples.len();
-        self.blocks.push(Block {
-            checkpoint,
-            samples,
-        });
+        self.blocks.push(Block::new(checkpoint, &samples));
     }
 
     /// Samples pushed so far.
@@ -287,7 +334,7 @@ fn lane(
     let mut run = Rerun::default();
     let mut done = Vec::new();
     while let Some((i, b)) = blocks.pop() {
-        run.fill(&b.checkpoint, &b.samples);
+        run.fill(&b);
         drop(b);
         // The sender keeps its end until it has passed the adjoint on.
         let Ok(mut adjoint) = inbox.recv() else { break };
@@ -378,7 +425,7 @@ mod tests {
     use crate::nav::eskf::{Filter, ProcessNoise};
     use crate::nav::strapdown::State;
     use crate::nav::zupt::Aiding;
-    use nalgebra::{UnitQuaternion, Vector3};
+    use nalgebra::UnitQuaternion;
 
     fn tracker() -> Tracker {
         let x = Nominal {
@@ -465,6 +512,23 @@ mod tests {
                 assert!((x - y).abs() <= 1e-6 * x + 1e-9, "σ {x} against {y}");
             }
         }
+    }
+
+    #[test]
+    fn a_block_gives_back_its_samples_with_and_without_attitudes() {
+        let plain = samples(50);
+        let mut given = plain.clone();
+        given[7].attitude = Some(crate::nav::zupt::GivenAttitude {
+            q: UnitQuaternion::from_euler_angles(0.1, -0.2, 0.3),
+            tilt_sd: 0.01,
+            heading_sd: 0.05,
+        });
+        for pushed in [plain, given] {
+            let block = Block::new(tracker(), &pushed);
+            let back: Vec<Sample> = (0..pushed.len()).map(|k| block.sample(k)).collect();
+            assert_eq!(back, pushed);
+        }
+        assert_eq!(std::mem::size_of::<Kept>(), 64);
     }
 
     #[test]
