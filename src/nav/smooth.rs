@@ -52,13 +52,15 @@ struct Record {
     /// Its scalar updates, in the block's update log.
     updates: Range<usize>,
     x: Nominal,
-    cov: Mat15,
 }
 
 /// A block of samples re-run from its checkpoint: what the backward pass needs.
 #[derive(Default)]
 struct Rerun {
     records: Vec<Record>,
+    /// Each record's filtered covariance P⁺ (beside the records: appended straight
+    /// from the filter, it is copied once, not twice).
+    covs: Vec<Mat15>,
     log: Vec<ScalarUpdate>,
 }
 
@@ -66,6 +68,7 @@ impl Rerun {
     /// Re-runs `block` from its checkpoint into `self`, reusing its buffers.
     fn fill(&mut self, block: &Block) {
         self.records.clear();
+        self.covs.clear();
         self.log.clear();
         let mut t = block.checkpoint.clone();
         for k in 0..block.samples.len() {
@@ -76,8 +79,9 @@ impl Rerun {
                 transition: step.transition,
                 updates: from..self.log.len(),
                 x: *t.state(),
-                cov: *t.covariance(),
             });
+            self.covs
+                .extend_from_slice(std::slice::from_ref(t.covariance()));
         }
     }
 }
@@ -354,7 +358,7 @@ fn sweep(run: &Rerun, adjoint: &mut Adjoint) -> SmoothedBlock {
         sd: vec![[0.0; 6]; if adjoint.big.is_some() { n } else { 0 }],
     };
     for (k, r) in run.records.iter().enumerate().rev() {
-        let (error, sd) = adjoint.smoothed(&r.cov);
+        let (error, sd) = adjoint.smoothed(&run.covs[k]);
         let mut x = r.x;
         x.inject(&error);
         out.states[k] = x.nav;
