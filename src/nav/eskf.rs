@@ -682,6 +682,11 @@ mod tests {
             assert_eq!(dx, dx_ref, "case {seed}");
             assert_eq!(f.cov, cov, "case {seed}");
             assert_eq!(log, log_ref, "case {seed}");
+            assert_eq!(
+                log.len(),
+                rows.len() - usize::from(seed == 3),
+                "case {seed}"
+            );
         }
     }
 

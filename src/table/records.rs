@@ -26,6 +26,8 @@ const CHUNK: usize = 4096;
 #[derive(Debug, Clone, Default)]
 pub struct Records {
     chunks: Vec<Chunk>,
+    /// Records left in the input ([`Records::push_line`]).
+    left_in_input: usize,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -143,6 +145,13 @@ impl Records {
         c.bytes.extend_from_slice(&len.to_le_bytes());
         c.starts.push((c.bytes.len(), c.ends.len()));
         c.kinds.push(Kind::Line);
+        self.left_in_input += 1;
+    }
+
+    /// True when some record was left in the input: only a [`Replay`] of it writes
+    /// them all.
+    pub fn left_in_input(&self) -> bool {
+        self.left_in_input > 0
     }
 
     /// Where record `i` is in the input, when it was left there: its line and length.
@@ -455,6 +464,7 @@ mod tests {
             store.push(&ByteRecord::from(row.clone()));
         }
         assert_eq!(store.len(), 2 * CHUNK + 7);
+        assert!(!store.left_in_input());
         for (i, row) in many.enumerate() {
             let back = ByteRecord::from(store.fields(i).collect::<Vec<_>>());
             assert_eq!(back, ByteRecord::from(row.clone()), "record {i}");
@@ -557,6 +567,7 @@ mod tests {
                 kept.push(k);
             }
         }
+        assert!(store.left_in_input());
         for most in [1, 2, 3, 7, 1 << 20] {
             let mut replay = store.replay(Some(Trickle {
                 bytes: input.as_bytes(),

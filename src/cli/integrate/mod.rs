@@ -416,7 +416,7 @@ fn whole(
         };
     super::warn_gaps(NAME, &r);
     let input = match again {
-        Some(again) if by_line => Some(again.unchanged()?),
+        Some(again) if records.left_in_input() => Some(again.unchanged()?),
         _ => None,
     };
     let mut replay = records.replay(input);
