@@ -614,6 +614,22 @@ mod tests {
         }
     }
 
+    /// A filter at rest, level, with covariance `p` and no process noise.
+    fn at_rest_without_noise(p: Mat15) -> Filter {
+        let x = Nominal {
+            nav: State::at_rest(UnitQuaternion::identity()),
+            ba: Vector3::zeros(),
+            bg: Vector3::zeros(),
+        };
+        let noise = ProcessNoise {
+            accel: 0.0,
+            gyro: 0.0,
+            accel_bias: 0.0,
+            gyro_bias: 0.0,
+        };
+        Filter::new(x, p, noise, 9.8)
+    }
+
     /// Scalar updates one after another, each a full pass over P: the filter's
     /// arithmetic before its updates shared a pass.
     fn one_by_one(cov: &mut Mat15, rows: &[(usize, f64, f64)]) -> (Vec15, Vec<ScalarUpdate>) {
@@ -647,17 +663,6 @@ mod tests {
 
     #[test]
     fn updates_sharing_a_pass_give_the_one_by_one_numbers() {
-        let x = Nominal {
-            nav: State::at_rest(UnitQuaternion::identity()),
-            ba: Vector3::zeros(),
-            bg: Vector3::zeros(),
-        };
-        let noise = ProcessNoise {
-            accel: 0.0,
-            gyro: 0.0,
-            accel_bias: 0.0,
-            gyro_bias: 0.0,
-        };
         // Three, six (two passes), one, and one skipped for a negative s.
         let cases: [&[(usize, f64, f64)]; 4] = [
             &[(3, 0.1, 0.01), (4, -0.2, 0.02), (5, 0.05, 0.03)],
@@ -674,7 +679,7 @@ mod tests {
         ];
         for (seed, rows) in cases.iter().enumerate() {
             let p = random_spd(10 + seed as u64);
-            let mut f = Filter::new(x, p, noise, 9.8);
+            let mut f = at_rest_without_noise(p);
             let mut log = Vec::new();
             let dx = f.update_kernel(rows, Some(&mut log));
             let mut cov = p;
@@ -693,18 +698,7 @@ mod tests {
     #[test]
     fn a_scalar_sequence_equals_the_batch_update() {
         let p = random_spd(3);
-        let x = Nominal {
-            nav: State::at_rest(UnitQuaternion::identity()),
-            ba: Vector3::zeros(),
-            bg: Vector3::zeros(),
-        };
-        let noise = ProcessNoise {
-            accel: 0.0,
-            gyro: 0.0,
-            accel_bias: 0.0,
-            gyro_bias: 0.0,
-        };
-        let mut f = Filter::new(x, p, noise, 9.8);
+        let mut f = at_rest_without_noise(p);
         let rows = [(3, 0.1, 0.01), (4, -0.2, 0.02), (5, 0.05, 0.03)];
         let dx = f.observe(&rows, None);
         // Batch: H selects 3..6, R = diag.
