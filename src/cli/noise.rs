@@ -332,8 +332,11 @@ fn units_problem(series: &Series, clock: bool) -> Option<UnitProblem> {
     let gyro = ["gx", "gy", "gz"].map(|n| column(n).unwrap_or(&[]));
     let gyro = gyro.iter().any(|c| !c.is_empty()).then_some(gyro);
     let t = &series.t[..head];
-    let slow = if clock { units::clock_problem(t) } else { None };
-    slow.or_else(|| units::sensor_problem(t, accel, gyro))
+    if clock {
+        units::problem_of_columns(t, accel, gyro)
+    } else {
+        units::sensor_problem(t, accel, gyro)
+    }
 }
 
 fn report_mode(

@@ -462,7 +462,7 @@ impl Drop for ReadAhead<'_> {
 
 /// Reads into `buf` after its first `len` bytes, which it grows to hold `want`
 /// (4096 more at least); bytes read, added to `len` (0 at the end of the source).
-fn read_more(
+pub(super) fn read_more(
     source: &mut dyn Read,
     buf: &mut Vec<u8>,
     len: &mut usize,

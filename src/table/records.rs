@@ -336,23 +336,14 @@ impl<R: Read> Lines<R> {
         self.buf.copy_within(self.start..self.end, 0);
         self.end -= self.start;
         self.start = 0;
-        if self.end == self.buf.len() {
-            self.buf.resize(2 * self.buf.len(), 0);
-        }
-        loop {
-            match self.input.read(&mut self.buf[self.end..]) {
-                Ok(0) => {
-                    self.eof = true;
-                    return Ok(());
-                }
-                Ok(k) => {
-                    self.end += k;
-                    return Ok(());
-                }
-                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-                Err(e) => return Err(e),
-            }
-        }
+        let want = if self.end == self.buf.len() {
+            2 * self.buf.len()
+        } else {
+            self.buf.len()
+        };
+        let read = super::ahead::read_more(&mut self.input, &mut self.buf, &mut self.end, want)?;
+        self.eof = read == 0;
+        Ok(())
     }
 }
 
