@@ -188,10 +188,16 @@ impl Transition {
         m
     }
 
-    /// P ← Φ P Φᵀ in place for a symmetric P, exactly symmetric again: Φ applied to P's
-    /// columns gives M = ΦP; then MΦᵀ adds multiples of M's columns to its p, v and θ
-    /// columns (their upper parts, in the order of `Transition::apply`, so each reads
-    /// columns not yet changed), and the lower triangle is mirrored.
+    /// P ← Φ P Φᵀ in place for a symmetric P, exactly symmetric again.
+    ///
+    /// P is symmetric, so its row j is its column j: each of the rows of M = ΦP that
+    /// Φ changes (p, v and θ) is a sum of P's columns, four lanes at a time, where
+    /// applying Φ to each column would go three rows at a time. The rows go into the
+    /// columns' upper parts; then MΦᵀ adds multiples of M's columns to the upper parts
+    /// of its p, v and θ columns, and the lower triangle is the upper mirrored. Each
+    /// element takes the terms, in the order, of applying Φ column by column
+    /// (`propagate_by_columns` in the tests, which this equals bit for bit, at a third
+    /// fewer instructions).
     pub fn propagate_in_place(&self, p: &mut Mat15) {
         super::wide::avx2(
             #[inline(always)]
@@ -201,27 +207,63 @@ impl Transition {
 
     #[inline(always)]
     fn propagate_kernel(&self, p: &mut Mat15) {
-        // M = ΦP is needed only where the second pass reads it: the upper parts of
-        // the p, v and θ columns and all of rows p, v, θ in the others. So M's p
-        // columns get only their p rows and its v columns their p and v rows; the
-        // rest of those columns lies below the diagonal and is mirrored over.
-        let (pv, rest) = p.as_mut_slice().split_at_mut(idx::TH * N);
-        let (p_columns, v_columns) = pv.split_at_mut(idx::V * N);
-        for c in p_columns.chunks_exact_mut(N) {
-            self.apply_to_p(c);
-        }
-        for c in v_columns.chunks_exact_mut(N) {
-            self.apply_to_p(c);
-            let add_v = self.v_increment(c);
-            for r in 0..3 {
-                c[idx::V + r] += add_v[r];
+        let (h, a, b) = (self.h, &self.v_th, &self.minus_hr);
+        let m = p.as_mut_slice();
+        let col = |j: usize| -> [f64; N] {
+            let mut c = [0.0; N];
+            c.copy_from_slice(&m[j * N..(j + 1) * N]);
+            c
+        };
+        // Rows 0..9 of M; rows v and θ only from column 3 on (their entries left of
+        // it lie below the diagonal).
+        let mut rows = [[0.0; N]; idx::BA];
+        for r in 0..3 {
+            let (pc, vc) = (col(idx::P + r), col(idx::V + r));
+            for k in 0..N {
+                rows[idx::P + r][k] = pc[k] + h * vc[k];
             }
         }
-        for c in rest.chunks_exact_mut(N) {
-            self.apply(c);
+        for r in 0..3 {
+            let mut acc = [0.0; N];
+            for l in 0..3 {
+                let (th, ba) = (col(idx::TH + l), col(idx::BA + l));
+                for k in idx::V..N {
+                    // Added one product at a time, as `v_increment` adds them.
+                    acc[k] = acc[k] + a[(r, l)] * th[k] + b[(r, l)] * ba[k];
+                }
+            }
+            let vc = col(idx::V + r);
+            for k in idx::V..N {
+                rows[idx::V + r][k] = vc[k] + acc[k];
+            }
         }
-        let m = p.as_mut_slice();
-        let (h, a, b) = (self.h, &self.v_th, &self.minus_hr);
+        for r in 0..3 {
+            let mut acc = [0.0; N];
+            for l in 0..3 {
+                let bg = col(idx::BG + l);
+                for k in idx::V..N {
+                    acc[k] += b[(r, l)] * bg[k];
+                }
+            }
+            let thc = col(idx::TH + r);
+            for k in idx::V..N {
+                rows[idx::TH + r][k] = thc[k] + acc[k];
+            }
+        }
+        // M's rows into the upper parts of the columns (what lies below the diagonal
+        // there is mirrored over at the end), and their bias places, which MΦᵀ does
+        // not change, into the lower parts of the first nine columns.
+        for (k, c) in m.chunks_exact_mut(N).enumerate() {
+            for (i, row) in rows.iter().enumerate() {
+                c[i] = row[k];
+            }
+        }
+        for (c, row) in m.chunks_exact_mut(N).zip(&rows) {
+            c[idx::BA..].copy_from_slice(&row[idx::BA..]);
+        }
+        // MΦᵀ: multiples of M's columns added to the upper parts of its p, v and θ
+        // columns (in the order of `Transition::apply`, so each reads columns not yet
+        // changed).
         for r in 0..3 {
             add_columns(m, idx::P + r, &[(idx::V + r, h)]);
         }
@@ -251,7 +293,7 @@ impl Transition {
             );
         }
         // Columns 9.. are M's own, which are ΦPΦᵀ's (Φ is the identity there).
-        mirror_upper(m, idx::BA);
+        mirror_upper(m, idx::BA, idx::BA);
     }
 
     /// Φ P Φᵀ of a symmetric P.
@@ -298,7 +340,7 @@ impl Transition {
         for c in 0..3 {
             add_columns(m, idx::V + c, &[(idx::P + c, h)]);
         }
-        mirror_upper(m, N);
+        mirror_upper(m, N, N);
     }
 
     /// Φᵀ y.
@@ -361,11 +403,11 @@ pub fn times_vector(m: &Mat15, x: &Vec15) -> Vec15 {
 }
 
 /// Copies the upper triangle of a column-major 15×15 `m` onto its lower one, in the
-/// first `columns` columns (the later ones' lower parts are already right), so a
-/// product known to be symmetric is exactly symmetric.
-fn mirror_upper(m: &mut [f64], columns: usize) {
+/// first `rows` rows of the first `columns` columns (the rest of the lower triangle is
+/// already right), so a product known to be symmetric is exactly symmetric.
+fn mirror_upper(m: &mut [f64], columns: usize, rows: usize) {
     for j in 0..columns {
-        for i in j + 1..N {
+        for i in j + 1..rows {
             m[j * N + i] = m[i * N + j];
         }
     }
@@ -599,6 +641,81 @@ mod tests {
         let mut l = p;
         tr.propagate_transposed_in_place(&mut l);
         assert!((l - phi.transpose() * p * phi).abs().max() < 1e-13);
+    }
+
+    /// The propagation as it was first written: M = ΦP column by column, then MΦᵀ
+    /// adding columns, the lower triangle mirrored.
+    fn propagate_by_columns(tr: &Transition, p: &mut Mat15) {
+        // M = ΦP is needed only where the second pass reads it: the upper parts of
+        // the p, v and θ columns and all of rows p, v, θ in the others. So M's p
+        // columns get only their p rows and its v columns their p and v rows; the
+        // rest of those columns lies below the diagonal and is mirrored over.
+        let (pv, rest) = p.as_mut_slice().split_at_mut(idx::TH * N);
+        let (p_columns, v_columns) = pv.split_at_mut(idx::V * N);
+        for c in p_columns.chunks_exact_mut(N) {
+            tr.apply_to_p(c);
+        }
+        for c in v_columns.chunks_exact_mut(N) {
+            tr.apply_to_p(c);
+            let add_v = tr.v_increment(c);
+            for r in 0..3 {
+                c[idx::V + r] += add_v[r];
+            }
+        }
+        for c in rest.chunks_exact_mut(N) {
+            tr.apply(c);
+        }
+        let m = p.as_mut_slice();
+        let (h, a, b) = (tr.h, &tr.v_th, &tr.minus_hr);
+        for r in 0..3 {
+            add_columns(m, idx::P + r, &[(idx::V + r, h)]);
+        }
+        for r in 0..3 {
+            add_columns(
+                m,
+                idx::V + r,
+                &[
+                    (idx::TH, a[(r, 0)]),
+                    (idx::TH + 1, a[(r, 1)]),
+                    (idx::TH + 2, a[(r, 2)]),
+                    (idx::BA, b[(r, 0)]),
+                    (idx::BA + 1, b[(r, 1)]),
+                    (idx::BA + 2, b[(r, 2)]),
+                ],
+            );
+        }
+        for r in 0..3 {
+            add_columns(
+                m,
+                idx::TH + r,
+                &[
+                    (idx::BG, b[(r, 0)]),
+                    (idx::BG + 1, b[(r, 1)]),
+                    (idx::BG + 2, b[(r, 2)]),
+                ],
+            );
+        }
+        // Columns 9.. are M's own, which are ΦPΦᵀ's (Φ is the identity there).
+        mirror_upper(m, idx::BA, N);
+    }
+
+    #[test]
+    fn the_row_kernel_gives_the_column_kernel_bit_for_bit() {
+        for seed in 0..20 {
+            let (roll, pitch, yaw) = (0.3 * seed as f64, -0.2, 1.1 - 0.4 * seed as f64);
+            let r = UnitQuaternion::from_euler_angles(roll, pitch, yaw)
+                .to_rotation_matrix()
+                .into_inner();
+            let tr = Transition::new(0.005, &r, &Vector3::new(0.4, -1.2, 9.9 + seed as f64));
+            let p = random_spd(seed);
+            assert_eq!(p, p.transpose(), "the test needs an exactly symmetric P");
+            let mut by_columns = p;
+            propagate_by_columns(&tr, &mut by_columns);
+            let by_rows = tr.propagate(&p);
+            for (x, y) in by_rows.iter().zip(by_columns.iter()) {
+                assert_eq!(x.to_bits(), y.to_bits(), "seed {seed}");
+            }
+        }
     }
 
     #[test]
