@@ -46,9 +46,12 @@ pub struct Block {
     /// Fields in every record.
     width: usize,
     /// Each field as [`parse_f64`] reads it, NaN for a field that is not a number
-    /// (8 bytes a field, not an `Option`'s 16: [`number`](Self::number) tells the two
-    /// NaNs apart).
+    /// or is not parsed (8 bytes a field, not an `Option`'s 16:
+    /// [`number`](Self::number) reads the text of a NaN again).
     numbers: Vec<f64>,
+    /// Columns (bit i: column i, for i < 64) whose fields are not parsed: no tool reads
+    /// them as numbers.
+    unparsed: u64,
     /// Why cutting stopped after the last record, if it did.
     error: Option<SplitError>,
     /// Where the input is after this block.
@@ -114,7 +117,8 @@ impl Block {
     }
 
     /// Every field of record `r` parsed, in order: NaN where a field is not a
-    /// number or reads NaN ([`number`](Self::number) tells which).
+    /// number, reads NaN or is in a column not parsed ([`number`](Self::number)
+    /// tells which).
     #[inline]
     pub fn numbers_of(&self, r: usize) -> &[f64] {
         let first = self.records[r].1;
@@ -177,18 +181,34 @@ impl Block {
     }
 
     /// Parses the fields cut and not yet parsed, up to `share` of all of them
-    /// counted from the first.
+    /// counted from the first; fields of the `unparsed` columns are NaN.
     fn parse(&mut self, share: f64) {
         let text = &self.chunk[..self.valid];
         let upto = ((self.bounds.len() as f64 * share) as usize).min(self.bounds.len());
         let from = self.numbers.len();
-        if upto > from {
-            self.numbers.extend(
-                self.bounds[from..upto]
-                    .iter()
-                    .map(|&(a, b)| parse_f64(&text[a..b]).unwrap_or(f64::NAN)),
-            );
+        if upto <= from {
+            return;
         }
+        let fields = self.bounds[from..upto].iter();
+        // Two loops, each with the parse inlined: behind one shared closure the
+        // parse was a call a field.
+        if self.unparsed == 0 || self.width == 0 {
+            self.numbers
+                .extend(fields.map(|&(a, b)| parse_f64(&text[a..b]).unwrap_or(f64::NAN)));
+            return;
+        }
+        let (width, unparsed) = (self.width, self.unparsed);
+        // Every record has `width` fields, so a field's column counts round.
+        let mut column = from % width;
+        self.numbers.extend(fields.map(|&(a, b)| {
+            let skip = column < 64 && unparsed >> column & 1 == 1;
+            column = if column + 1 == width { 0 } else { column + 1 };
+            if skip {
+                f64::NAN
+            } else {
+                parse_f64(&text[a..b]).unwrap_or(f64::NAN)
+            }
+        }));
     }
 }
 
@@ -248,6 +268,8 @@ pub struct ReadAhead<'a> {
     spare: Vec<Block>,
     /// Where the input is after the last block received.
     at: Position,
+    /// The columns not parsed in the chunks handed over from now on.
+    unparsed: u64,
 }
 
 impl<'a> ReadAhead<'a> {
@@ -317,7 +339,15 @@ impl<'a> ReadAhead<'a> {
             short: false,
             spare: Vec::new(),
             at,
+            unparsed: 0,
         })
+    }
+
+    /// Leaves the fields of columns `unparsed` (bit i: column i) unparsed in the
+    /// chunks handed over from now on: they read as NaN, which
+    /// [`Block::number`] reads again from the text.
+    pub fn leave_unparsed(&mut self, unparsed: u64) {
+        self.unparsed = unparsed;
     }
 
     /// The next block of records, or `None` when the thread has no more: then
@@ -415,6 +445,7 @@ impl<'a> ReadAhead<'a> {
         }
         block.chunk = buf;
         block.valid = cut;
+        block.unparsed = self.unparsed;
         let Some(to_cut) = &self.to_cut else {
             return false;
         };
@@ -518,5 +549,43 @@ mod tests {
             assert_eq!(bits(&parts), bits(&whole), "{shares:?}");
         }
         assert!(!block(&[0.5]).parsed());
+    }
+
+    #[test]
+    fn fields_of_columns_left_unparsed_are_nan_and_read_from_their_text() {
+        let text: String = (0..500)
+            .map(|i| format!("{},{},x,{},NaN\n", i as f64 * 0.005, (i as f64).cos(), -i))
+            .collect();
+        let block = |unparsed: u64, shares: &[f64]| {
+            let mut b = Block {
+                chunk: text.clone().into_bytes(),
+                valid: text.len(),
+                unparsed,
+                ..Block::default()
+            };
+            b.cut(b',', &mut Position::start());
+            for &share in shares {
+                b.parse(share);
+            }
+            b
+        };
+        let whole = block(0, &[1.0]);
+        // Columns 1 and 3 unparsed, in shares that end inside records.
+        for shares in [&[1.0][..], &[0.3, 0.2, 0.7, 1.0], &[0.999, 1.0]] {
+            let some = block(0b1010, shares);
+            assert!(some.parsed());
+            for r in 0..some.len() {
+                for i in 0..5 {
+                    let (kept, all) = (some.numbers_of(r)[i], whole.numbers_of(r)[i]);
+                    if i == 1 || i == 3 {
+                        assert!(kept.is_nan(), "{shares:?} {r} {i}");
+                    } else {
+                        assert_eq!(kept.to_bits(), all.to_bits(), "{shares:?} {r} {i}");
+                    }
+                    let bits = |v: Option<f64>| v.map(f64::to_bits);
+                    assert_eq!(bits(some.number(r, i)), bits(whole.number(r, i)));
+                }
+            }
+        }
     }
 }

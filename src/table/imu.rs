@@ -31,6 +31,12 @@ impl ImuColumns {
         })
     }
 
+    /// The seven columns' indices: t, then ax..gz.
+    pub fn indices(&self) -> [usize; 7] {
+        let i = self.imu;
+        [self.t, i[0], i[1], i[2], i[3], i[4], i[5]]
+    }
+
     /// The current row as a sample, its time after the previous row's; the error names
     /// the line, column and value.
     ///

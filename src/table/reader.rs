@@ -70,6 +70,9 @@ pub struct TableReader<'a> {
     verbatim: bool,
     /// Records read before reading ahead; `None`: never.
     ahead_after: Option<u64>,
+    /// Columns (bit i: column i) the tool does not read as numbers, left unparsed
+    /// when read ahead (see [`parse_only`](Self::parse_only)).
+    unparsed: u64,
     headers: Vec<String>,
     /// The current record when cut here.
     record: ByteRecord,
@@ -127,6 +130,7 @@ impl<'a> TableReader<'a> {
             delimiter: byte,
             verbatim: !matches!(delimiter, Delimiter::Whitespace),
             ahead_after: crate::threads::second_core().then_some(AHEAD_AFTER),
+            unparsed: 0,
             headers,
             record,
             made: std::cell::OnceCell::new(),
@@ -238,15 +242,38 @@ impl<'a> TableReader<'a> {
             return;
         };
         self.rows_from = match ReadAhead::start(split.into_parts(), self.delimiter) {
-            Ok(ahead) => Rows::Ahead {
-                ahead,
-                block: Block::default(),
-                next: 0,
-            },
+            Ok(mut ahead) => {
+                ahead.leave_unparsed(self.unparsed);
+                Rows::Ahead {
+                    ahead,
+                    block: Block::default(),
+                    next: 0,
+                }
+            }
             Err((leftover, source, eof, at)) => {
                 Rows::Here(Splitter::resume(leftover, source, eof, self.delimiter, at))
             }
         };
+    }
+
+    /// Says that the tool reads numbers only from `columns` (indices): the others
+    /// are not parsed when read ahead, the work a passthrough column costs. Reading one
+    /// of them as a number all the same gives the same value, parsed then.
+    pub fn parse_only(&mut self, columns: &[usize]) {
+        let read = columns
+            .iter()
+            .filter(|&&c| c < 64)
+            .fold(0u64, |bits, &c| bits | 1 << c);
+        let width = self.headers.len().min(64);
+        let all = if width == 64 {
+            u64::MAX
+        } else {
+            (1 << width) - 1
+        };
+        self.unparsed = all & !read;
+        if let Rows::Ahead { ahead, .. } = &mut self.rows_from {
+            ahead.leave_unparsed(self.unparsed);
+        }
     }
 
     /// The record being read ahead, and its index in its block.
@@ -340,7 +367,11 @@ impl<'a> TableReader<'a> {
             for (o, &i) in out.iter_mut().zip(idx) {
                 match row.get(i) {
                     Some(&v) if v.is_finite() => *o = v,
-                    _ => return Err(self.number_error(i, block.number(r, i))),
+                    // Not a number, or not parsed: the text says which.
+                    _ => match block.number(r, i) {
+                        Some(v) if v.is_finite() => *o = v,
+                        parsed => return Err(self.number_error(i, parsed)),
+                    },
                 }
             }
             return Ok(());
@@ -501,6 +532,53 @@ mod tests {
                 assert_eq!(r.field(i), f.as_bytes());
             }
             seen.push(format!("{} {fields:?} {numbers:?}", r.line()));
+        }
+    }
+
+    #[test]
+    fn columns_left_unparsed_read_as_they_would_parsed() {
+        let mut text = String::from("t,a,b,c\n");
+        for i in 0..20_000 {
+            let b = match i % 5 {
+                0 => "x".to_string(),
+                1 => String::new(),
+                2 => "NaN".into(),
+                3 => "-inf".into(),
+                _ => (i as f64 * 0.25).to_string(),
+            };
+            text.push_str(&format!("{i},{},{b},{}\n", (i as f64).sin(), -i));
+        }
+        // Every value and error as f64 and f64s give them, with `only` declared after
+        // `after` rows (before or after the reading ahead starts).
+        let read = |only: Option<&[usize]>, after: u64| -> Vec<String> {
+            let mut r = TableReader::new(text.as_bytes(), &ReadOptions::default()).unwrap();
+            r.ahead_after = Some(100);
+            let mut out = Vec::new();
+            while r.read().unwrap() {
+                if r.rows() == after
+                    && let Some(only) = only
+                {
+                    r.parse_only(only);
+                }
+                // Declared before the reading ahead started: no block parses column 1.
+                if only == Some(&[0][..]) && after == 1 && r.rows() == 10_000 {
+                    let (block, k) = r.ahead().expect("read ahead by now");
+                    assert!(block.numbers_of(k)[1].is_nan(), "column 1 was parsed");
+                }
+                for i in 0..4 {
+                    out.push(format!("{:?}", r.f64(i).map_err(|e| e.to_string())));
+                }
+                let mut row = [0.0; 4];
+                let at_once = r.f64s(&[0, 1, 2, 3], &mut row);
+                out.push(format!("{:?} {row:?}", at_once.map_err(|e| e.to_string())));
+            }
+            out
+        };
+        let all = read(None, 0);
+        for only in [&[0][..], &[1, 3], &[], &[2, 70]] {
+            for after in [1, 5_000] {
+                assert!(read(Some(only), after) == all, "{only:?} after {after}");
+            }
         }
     }
 

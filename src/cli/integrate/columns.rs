@@ -59,6 +59,15 @@ impl Columns {
         })
     }
 
+    /// Every column [`read`](Self::read) reads a number from.
+    pub(super) fn indices(&self) -> Vec<usize> {
+        let mut all = self.imu.indices().to_vec();
+        all.extend(self.still);
+        all.extend(self.quat.iter().flatten());
+        all.extend(self.sd.iter().flatten());
+        all
+    }
+
     /// True when the attitude σ come from the input's tilt_sd,heading_sd columns.
     pub(super) fn has_attitude_sd(&self) -> bool {
         self.sd.is_some()
