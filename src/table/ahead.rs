@@ -29,8 +29,12 @@ const SHORT: usize = CHUNK / 8;
 /// one block to the next: from all to none in twenty blocks.
 const SHARE_STEP: f64 = 0.05;
 
-/// Chunks with the cutting thread at once: one being cut, one waiting.
-const IN_FLIGHT: usize = 2;
+/// Chunks with the cutting thread at once (512 KiB). The calling thread hands chunks
+/// over only between blocks, so with two the cutting thread ran dry while the caller
+/// worked on a block and the caller then waited for the next: on a 10⁶-row
+/// passthrough the caller waited a fifth of the run for blocks, the cutting thread a
+/// third for chunks (with four: under 4 % and about 15 %).
+const IN_FLIGHT: usize = 4;
 
 /// The records of one chunk: field bounds and every field parsed as a number.
 #[derive(Default)]
