@@ -261,9 +261,17 @@ impl Transition {
         for (c, row) in m.chunks_exact_mut(N).zip(&rows) {
             c[idx::BA..].copy_from_slice(&row[idx::BA..]);
         }
-        // MΦᵀ: multiples of M's columns added to the upper parts of its p, v and θ
-        // columns (in the order of `Transition::apply`, so each reads columns not yet
-        // changed).
+        self.times_transposed_upper(m);
+        // Columns 9.. are M's own, which are ΦPΦᵀ's (Φ is the identity there).
+        mirror_upper(m, idx::BA, idx::BA);
+    }
+
+    /// M ← MΦᵀ in the upper parts of a column-major 15×15 `m`'s p, v and θ columns:
+    /// multiples of M's columns added to them (in the order of `Transition::apply`, so
+    /// each reads columns not yet changed).
+    #[inline(always)]
+    fn times_transposed_upper(&self, m: &mut [f64]) {
+        let (h, a, b) = (self.h, &self.v_th, &self.minus_hr);
         for r in 0..3 {
             add_columns(m, idx::P + r, &[(idx::V + r, h)]);
         }
@@ -292,8 +300,6 @@ impl Transition {
                 ],
             );
         }
-        // Columns 9.. are M's own, which are ΦPΦᵀ's (Φ is the identity there).
-        mirror_upper(m, idx::BA, idx::BA);
     }
 
     /// Φ P Φᵀ of a symmetric P.
@@ -666,35 +672,7 @@ mod tests {
             tr.apply(c);
         }
         let m = p.as_mut_slice();
-        let (h, a, b) = (tr.h, &tr.v_th, &tr.minus_hr);
-        for r in 0..3 {
-            add_columns(m, idx::P + r, &[(idx::V + r, h)]);
-        }
-        for r in 0..3 {
-            add_columns(
-                m,
-                idx::V + r,
-                &[
-                    (idx::TH, a[(r, 0)]),
-                    (idx::TH + 1, a[(r, 1)]),
-                    (idx::TH + 2, a[(r, 2)]),
-                    (idx::BA, b[(r, 0)]),
-                    (idx::BA + 1, b[(r, 1)]),
-                    (idx::BA + 2, b[(r, 2)]),
-                ],
-            );
-        }
-        for r in 0..3 {
-            add_columns(
-                m,
-                idx::TH + r,
-                &[
-                    (idx::BG, b[(r, 0)]),
-                    (idx::BG + 1, b[(r, 1)]),
-                    (idx::BG + 2, b[(r, 2)]),
-                ],
-            );
-        }
+        tr.times_transposed_upper(m);
         // Columns 9.. are M's own, which are ΦPΦᵀ's (Φ is the identity there).
         mirror_upper(m, idx::BA, N);
     }
