@@ -26,8 +26,8 @@ const CHUNK: usize = 4096;
 #[derive(Debug, Clone, Default)]
 pub struct Records {
     chunks: Vec<Chunk>,
-    /// Records left in the input ([`Records::push_line`]).
-    left_in_input: usize,
+    /// Some record was left in the input ([`Records::push_line`]).
+    left_in_input: bool,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -145,13 +145,13 @@ impl Records {
         c.bytes.extend_from_slice(&len.to_le_bytes());
         c.starts.push((c.bytes.len(), c.ends.len()));
         c.kinds.push(Kind::Line);
-        self.left_in_input += 1;
+        self.left_in_input = true;
     }
 
     /// True when some record was left in the input: only a [`Replay`] of it writes
     /// them all.
     pub fn left_in_input(&self) -> bool {
-        self.left_in_input > 0
+        self.left_in_input
     }
 
     /// Where record `i` is in the input, when it was left there: its line and length.

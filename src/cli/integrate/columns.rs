@@ -32,9 +32,10 @@ pub(super) struct Columns {
 }
 
 impl Columns {
-    /// Finds the columns; `attitude` with the σ (tilt per axis, heading; rad) to
-    /// assume when the input gives none.
-    pub(super) fn locate(r: &TableReader, attitude: Option<[f64; 2]>) -> Result<Columns> {
+    /// Finds the columns, and tells `r` that only they are read as numbers;
+    /// `attitude` with the σ (tilt per axis, heading; rad) to assume when the input
+    /// gives none.
+    pub(super) fn locate(r: &mut TableReader, attitude: Option<[f64; 2]>) -> Result<Columns> {
         let quat = match attitude {
             Some(_) => {
                 let idx = r.require(&schema::QUAT).map_err(|e| {
@@ -50,17 +51,19 @@ impl Columns {
             (Some(a), Some(b)) if quat.is_some() => Some([a, b]),
             _ => None,
         };
-        Ok(Columns {
+        let columns = Columns {
             imu: ImuColumns::locate(r)?,
             still: r.column(schema::STILL),
             quat,
             sd,
             default_sd: attitude.unwrap_or_default(),
-        })
+        };
+        r.parse_only(&columns.indices());
+        Ok(columns)
     }
 
     /// Every column [`read`](Self::read) reads a number from.
-    pub(super) fn indices(&self) -> Vec<usize> {
+    fn indices(&self) -> Vec<usize> {
         let mut all = self.imu.indices().to_vec();
         all.extend(self.still);
         all.extend(self.quat.iter().flatten());

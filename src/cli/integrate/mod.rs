@@ -312,8 +312,7 @@ fn found_rest(found: &Found) -> Result<&Rest> {
 /// Integrates row by row after buffering the initial rest; without a `still` column
 /// under `--zupt`, the built-in labeller marks the rests on the way (a delay of its window).
 fn stream(plan: &Plan, mut r: TableReader, output: &mut dyn Write) -> Result<()> {
-    let cols = Columns::locate(&r, plan.attitude)?;
-    r.parse_only(&cols.indices());
+    let cols = Columns::locate(&mut r, plan.attitude)?;
     say_attitude_sd(plan, &cols);
     let config = super::rest::config(plan.init_rest, plan.nav.g);
     let head = super::rest::read_head(&mut r, config, 2, |r| {
@@ -351,8 +350,7 @@ fn whole(
     // where they are in the input when it can be read again.
     let by_line = again.is_some() && r.text_is_verbatim();
     let mut records = Records::new();
-    let cols = Columns::locate(&r, plan.attitude)?;
-    r.parse_only(&cols.indices());
+    let cols = Columns::locate(&mut r, plan.attitude)?;
     say_attitude_sd(plan, &cols);
     // The samples up to where the initial rest is decided.
     let mut finder = RestFinder::new(super::rest::config(plan.init_rest, plan.nav.g));
