@@ -267,8 +267,8 @@ pub struct Converter {
     timing: Timing,
     values: Vec<f64>,
     /// When every column is a number of the main input taken as it is written
-    /// (no join, no relative time): their input columns and scales, so that a
-    /// row converts in one pass.
+    /// (no join, no relative time): their input columns and scales (none when
+    /// every scale is 1), so that a row converts in one pass.
     plain: Option<(Vec<usize>, Vec<f64>)>,
     dedup: bool,
     dropped: u64,
@@ -288,7 +288,12 @@ impl Converter {
                 _ => None,
             })
             .collect();
-        let plain = sources.map(|idx| (idx, mapping.columns.iter().map(|c| c.scale).collect()));
+        let plain = sources.map(|idx| {
+            let scales: Vec<f64> = mapping.columns.iter().map(|c| c.scale).collect();
+            // Multiplying by 1 changes nothing, so unit scales are left out.
+            let scaled = scales.iter().any(|&s| s != 1.0);
+            (idx, if scaled { scales } else { Vec::new() })
+        });
         Converter {
             values: vec![0.0; mapping.columns.len()],
             plain,

@@ -16,6 +16,10 @@ pub struct Intervals {
     /// Quantum, ns.
     quantum: i64,
     total: u64,
+    /// The latest run of equal keys, not yet in `counts`: (key, intervals). A logger's
+    /// intervals mostly repeat, and counting a run costs a comparison where the map
+    /// costs a hash and a probe (a tenth of a canonical passthrough's calling thread).
+    run: (i64, u64),
 }
 
 /// Hashes an interval key (ns over the quantum) with one multiplication: the keys
@@ -54,9 +58,26 @@ impl Intervals {
         if self.quantum == 0 {
             self.quantum = 1;
         }
-        let ns = (dt * 1e9).round() as i64;
-        *self.counts.entry(ns / self.quantum).or_default() += 1;
+        let ns = round_non_negative(dt * 1e9);
         self.total += 1;
+        if self.run.1 > 0 && ns / self.quantum == self.run.0 {
+            self.run.1 += 1;
+            return;
+        }
+        self.end_run();
+        self.run = (ns / self.quantum, 1);
+    }
+
+    /// Moves the run into the counts, coarsening them if they grow too many. Adding a
+    /// run at once leaves the counts and the quantum as adding its intervals one by one
+    /// would: the run's later intervals only add to the entry the first one made, and
+    /// keys are non-negative, so `ns / (10 q) == (ns / q) / 10`.
+    fn end_run(&mut self) {
+        let (key, n) = std::mem::take(&mut self.run);
+        if n == 0 {
+            return;
+        }
+        *self.counts.entry(key).or_default() += n;
         while self.counts.len() > DISTINCT {
             self.quantum *= 10;
             let old = std::mem::take(&mut self.counts);
@@ -70,6 +91,12 @@ impl Intervals {
     pub fn median(&self) -> Option<f64> {
         if self.total == 0 {
             return None;
+        }
+        if self.run.1 > 0 {
+            // The run may be the value that coarsens the counts.
+            let mut all = self.clone();
+            all.end_run();
+            return all.median();
         }
         let mut keys: Vec<(&i64, &u64)> = self.counts.iter().collect();
         keys.sort_unstable();
@@ -90,6 +117,16 @@ impl Intervals {
         }
         Some((at_lo? + at_hi?) / 2.0)
     }
+}
+
+/// `x.round() as i64` for `x >= 0`, without the library call `round` is on a
+/// processor without SSE4.1 (half the cost of counting an interval): the integer
+/// part and the fraction are exact below 2⁵³, and above it `x` has no fraction.
+#[inline]
+fn round_non_negative(x: f64) -> i64 {
+    debug_assert!(x >= 0.0 || x.is_nan(), "{x}");
+    let whole = x as i64;
+    whole.saturating_add(i64::from(x - whole as f64 >= 0.5))
 }
 
 /// Running statistics of the sample times of one capture (constant memory).
@@ -264,6 +301,67 @@ mod tests {
         }
         let m = i.median().unwrap();
         assert!((m - 0.00501).abs() < 2e-6, "{m}");
+    }
+
+    #[test]
+    fn rounds_as_round_does() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let specials = [
+            0.0,
+            0.5,
+            1.5,
+            2.5,
+            0.49999999999999994,
+            4503599627370495.5,
+            4503599627370497.0,
+            9007199254740993.0,
+            1e300,
+            f64::INFINITY,
+            f64::MAX,
+        ];
+        for x in specials.into_iter().chain((0..100_000).map(|k| {
+            let v: f64 = rng.random();
+            match k % 3 {
+                // Halves, where rounding turns.
+                0 => rng.random_range(0..5_000_000_000u64) as f64 + 0.5,
+                _ => v * 10f64.powi(k % 20) * 5.0,
+            }
+        })) {
+            assert_eq!(round_non_negative(x), x.round() as i64, "{x:e}");
+        }
+    }
+
+    #[test]
+    fn counting_runs_at_once_is_counting_one_by_one() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for case in 0..20 {
+            let (mut runs, mut single) = (Intervals::default(), Intervals::default());
+            // Runs of repeated intervals among jittered ones, enough distinct values
+            // to coarsen the quantum several times in the later cases.
+            let distinct = 10u64.pow(case % 5 + 1);
+            let mut dt = 0.005;
+            let mut quantum = 1;
+            for _ in 0..30_000 {
+                if rng.random_bool(0.3) {
+                    dt = 0.005 + rng.random_range(0..distinct) as f64 * 1e-9;
+                }
+                runs.push(dt);
+                single.push(dt);
+                single.end_run();
+                // Whenever the counts coarsen, and now and then.
+                if single.quantum != quantum || rng.random_bool(0.001) {
+                    assert_eq!(runs.median(), single.median());
+                    quantum = single.quantum;
+                }
+            }
+            assert_eq!(runs.median(), single.median(), "case {case}");
+            runs.end_run();
+            assert_eq!(runs.quantum, single.quantum, "case {case}");
+            assert_eq!(runs.counts, single.counts, "case {case}");
+            assert_eq!(runs.total, single.total);
+        }
     }
 
     #[test]

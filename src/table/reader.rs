@@ -358,12 +358,23 @@ impl<'a> TableReader<'a> {
     }
 
     /// Fields `idx` as finite f64s into `out`, one for each index in order; the
-    /// error as [`f64`](Self::f64) gives it for the first that is not one. A row at a
-    /// time instead of a field at a time: one look at where the record is.
+    /// error as [`f64`](Self::f64) gives it for the first that is not one (and `out`
+    /// then holds no promised values). A row at a time instead of a field at a time:
+    /// one look at where the record is.
     pub fn f64s(&self, idx: &[usize], out: &mut [f64]) -> Result<()> {
         debug_assert_eq!(idx.len(), out.len());
         if let Some((block, r)) = self.ahead() {
             let row = block.numbers_of(r);
+            // Without a branch a field: the row is finite almost always.
+            let mut finite = true;
+            for (o, &i) in out.iter_mut().zip(idx) {
+                let v = row.get(i).copied().unwrap_or(f64::NAN);
+                finite &= v.is_finite();
+                *o = v;
+            }
+            if finite {
+                return Ok(());
+            }
             for (o, &i) in out.iter_mut().zip(idx) {
                 match row.get(i) {
                     Some(&v) if v.is_finite() => *o = v,
@@ -569,8 +580,11 @@ mod tests {
                     out.push(format!("{:?}", r.f64(i).map_err(|e| e.to_string())));
                 }
                 let mut row = [0.0; 4];
-                let at_once = r.f64s(&[0, 1, 2, 3], &mut row);
-                out.push(format!("{:?} {row:?}", at_once.map_err(|e| e.to_string())));
+                // After an error `row` holds no promised values.
+                match r.f64s(&[0, 1, 2, 3], &mut row) {
+                    Ok(()) => out.push(format!("{row:?}")),
+                    Err(e) => out.push(e.to_string()),
+                }
             }
             out
         };
