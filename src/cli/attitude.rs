@@ -154,8 +154,9 @@ struct Columns {
 }
 
 impl Columns {
-    fn locate(r: &TableReader, mag: bool) -> Result<Columns> {
-        Ok(Columns {
+    /// Finds the columns and declares them the only ones read as numbers.
+    fn locate(r: &mut TableReader, mag: bool) -> Result<Columns> {
+        let cols = Columns {
             imu: ImuColumns::locate(r)?,
             mag: if mag {
                 let idx = r.require(&schema::MAG)?;
@@ -163,7 +164,11 @@ impl Columns {
             } else {
                 None
             },
-        })
+        };
+        let mut read = cols.imu.indices().to_vec();
+        read.extend(cols.mag.into_iter().flatten());
+        r.parse_only(&read);
+        Ok(cols)
     }
 
     fn read(&self, r: &TableReader) -> Result<(Sample, Option<Vector3<f64>>)> {
@@ -241,7 +246,7 @@ const SD: [&str; 2] = ["tilt_sd", "heading_sd"];
 pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<()> {
     let plan = Plan::try_from(args)?;
     let mut r = TableReader::new(input, &ReadOptions::default())?;
-    let cols = Columns::locate(&r, args.mag)?;
+    let cols = Columns::locate(&mut r, args.mag)?;
     let layout = Layout::new(r.headers(), &plan.outputs, &[]);
     let mut w = TableWriter::new(output, args.precision);
     w.header(layout.header())?;

@@ -245,6 +245,8 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     let plan = Plan::try_from(args)?;
     let mut r = TableReader::new(input, &ReadOptions::default())?;
     let cols = ImuColumns::locate(&r)?;
+    // The other columns pass through as text.
+    r.parse_only(&cols.indices());
     if let Some(truth) = &args.tune {
         let plan = Plan {
             config: Config {

@@ -317,6 +317,8 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         t_col,
         values: vec![0.0; targets.len()],
     };
+    // The other columns pass through as text.
+    r.parse_only(&[&[t_col][..], &rows.inputs].concat());
     let slots = {
         let mut s = vec![None; r.headers().len()];
         for (k, tg) in targets.iter().enumerate() {
