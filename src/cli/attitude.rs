@@ -18,6 +18,7 @@ use crate::schema;
 use crate::sensor::Sample;
 use crate::table::imu::ImuColumns;
 use crate::table::layout::{Layout, Row};
+use crate::table::records::Records;
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-attitude";
@@ -253,10 +254,12 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
     let config = super::rest::config(plan.init_rest, schema::STANDARD_GRAVITY);
     let mut head = super::rest::read_head(&mut r, config, 1, |r| cols.read(r))?;
     say_what_reads_nothing(&head);
+    let mut later = Later::default();
     if args.offline {
         while r.read()? {
             let (s, mag) = cols.read(&r)?;
-            head.rows.push((r.record().clone(), mag));
+            later.rows.push_row(&r);
+            later.mags.push(mag);
             head.samples.push(s);
         }
     }
@@ -276,7 +279,8 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         .unwrap_or_else(|| initial_attitude(&head.found, &head.samples, plan.filter));
     if args.offline {
         super::warn_gaps(NAME, &r);
-        return write_offline(args, &layout, &mut w, &head, ts, plan.params, start);
+        let all = (&head, &later);
+        return write_offline(args, &layout, &mut w, all, ts, plan.params, start);
     }
     let mut filter = match plan.filter {
         FilterKind::Vqf => {
@@ -421,14 +425,16 @@ fn write_offline<W: Write>(
     args: &Args,
     layout: &Layout,
     w: &mut TableWriter<W>,
-    head: &Head<Option<Vector3<f64>>>,
+    (head, later): (&Head<Option<Vector3<f64>>>, &Later),
     ts: f64,
     params: VqfParams,
     start: UnitQuaternion<f64>,
 ) -> Result<()> {
     let gyr: Vec<Vector3<f64>> = head.samples.iter().map(|s| s.w).collect();
     let acc: Vec<Vector3<f64>> = head.samples.iter().map(|s| s.f).collect();
-    let mag: Option<Vec<Vector3<f64>>> = head.rows.iter().map(|r| r.1).collect();
+    let mag: Option<Vec<Vector3<f64>>> = (head.rows.iter().map(|r| r.1))
+        .chain(later.mags.iter().copied())
+        .collect();
     let est = crate::attitude::offline::offline(ts, params, &gyr, &acc, mag.as_deref());
     // 6D: the heading turned so that the first sample's is the initial one (0 by default).
     let turn = if args.mag {
@@ -438,14 +444,32 @@ fn write_offline<W: Write>(
         UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw(&start) - yaw(&est.q[0]))
     };
     let mut values = Vec::with_capacity(7);
-    for (i, (record, _)) in head.rows.iter().enumerate() {
+    for i in 0..head.samples.len() {
         let q = turn * est.q[i];
         values.clear();
         values.extend([q.w, q.i, q.j, q.k]);
         if args.bias {
             values.extend(est.bias[i].iter());
         }
-        layout.write(w, record, &values)?;
+        match head.rows.get(i) {
+            Some((record, _)) => layout.write(w, record, &values)?,
+            None => {
+                let k = i - head.rows.len();
+                match later.rows.text(k) {
+                    Some(text) => layout.write_text(w, text, &values)?,
+                    None => layout.write_fields(w, later.rows.fields(k), &values)?,
+                }
+            }
+        }
     }
     Ok(())
+}
+
+/// The rows after the head, kept for `--offline` (which needs them all before it
+/// writes the first): compactly, their text as it was read, and their magnetometer
+/// readings.
+#[derive(Default)]
+struct Later {
+    rows: Records,
+    mags: Vec<Option<Vector3<f64>>>,
 }

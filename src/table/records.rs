@@ -121,6 +121,15 @@ impl Records {
         c.kinds.push(Kind::Fields);
     }
 
+    /// Appends the current record of `r`: as its text when it has one, else as its
+    /// fields.
+    pub fn push_row(&mut self, r: &super::TableReader) {
+        match r.row_text() {
+            Some(text) => self.push_text(text),
+            None => self.push_fields(r.fields()),
+        }
+    }
+
     /// Appends a record given as its text: its fields with a comma between, none
     /// holding a comma, quote or line end (a
     /// [`TableReader::row_text`](super::TableReader::row_text)).

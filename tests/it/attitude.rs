@@ -554,3 +554,34 @@ fn imu_integrate_takes_its_attitude_from_columns() {
         "its own attitude should miss the heading: {own:.3e} m"
     );
 }
+
+/// `--offline` holds every row until the whole recording is read. Rows kept as their
+/// text and rows with a quoted field (kept as fields) must come out as the streaming
+/// run writes them: each input row, then the attitude.
+#[test]
+fn offline_writes_every_input_row_as_it_came() {
+    let data = run(SIM, &["figure8", "--laps", "2", "--seed", "3"], None);
+    let text = String::from_utf8(data).unwrap();
+    let mut lines = text.lines();
+    let mut input = format!("{},note\n", lines.next().unwrap());
+    for (k, line) in lines.enumerate() {
+        // Every seventh row's note needs quotes.
+        let note = if k % 7 == 0 {
+            format!("\"n{k},x\"")
+        } else {
+            format!("n{k}")
+        };
+        input.push_str(&format!("{line},{note}\n"));
+    }
+    let input_rows: Vec<&str> = input.lines().skip(1).collect();
+    for args in [&["--offline"][..], &[]] {
+        let out = String::from_utf8(run(ATTITUDE, args, Some(input.as_bytes()))).unwrap();
+        let rows: Vec<&str> = out.lines().skip(1).collect();
+        assert_eq!(rows.len(), input_rows.len(), "{args:?}");
+        for (k, (row, want)) in rows.iter().zip(&input_rows).enumerate() {
+            // The attitude is the last four fields; none holds a comma.
+            let kept = row.rsplitn(5, ',').nth(4).unwrap();
+            assert_eq!(kept, *want, "{args:?}: row {k}");
+        }
+    }
+}

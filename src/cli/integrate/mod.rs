@@ -557,8 +557,7 @@ fn read_blocks(
 fn keep(records: &mut Records, r: &TableReader, by_line: bool) {
     match r.row_text() {
         Some(text) if by_line => records.push_line(r.line(), text.len()),
-        Some(text) => records.push_text(text),
-        None => records.push_fields(r.fields()),
+        _ => records.push_row(r),
     }
 }
 
