@@ -7,8 +7,7 @@
 source "$(dirname "$0")/lib.sh"
 rows=${1:-1000000}
 base=${BASE:-}
-csv="$dir/est-$rows.csv"
-[ -s "$csv" ] || "$bin/imu-sim" static --duration "$(awk -v n="$rows" 'BEGIN{printf "%.6f", (n-1)/200}')" --sensor mpu9250 > "$csv"
+csv=$(static_csv "$rows")
 pass=$(best "$bin/imu-capture" -q --format csv "$csv")
 printf '%-28s %7s %12s %10s %10s\n' task "wall s" "rows/s" "vs pass" "baseline"
 printf '%-28s %7.2f %12.3g %9.0f%%\n' passthrough "$pass" "$(awk -v n="$rows" -v s="$pass" 'BEGIN{print n/s}')" 100

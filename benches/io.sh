@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Throughput of imu-capture (Arduino log -> canonical CSV) and of a canonical
 # read-then-write passthrough, against `cat` (the I/O floor) and pandas on the same
-# file in the same run. Prints wall time, peak memory, rows/s and ratios.
+# file in the same run; then the passthrough and pandas' read_csv once more on as many
+# rows written by `imu-sim static` (longer floats). Prints wall time, peak memory,
+# rows/s and ratios.
 #
 #   bash benches/io.sh [ROWS]        (default 1000000)
 #
@@ -9,15 +11,10 @@
 # and ../shared/bench/peers.py; without them those rows are skipped. pandas is timed two
 # ways: the whole process (start-up and `import pandas` included, as /usr/bin/time sees
 # it) and in-process (peers.py's perf_counter around read_csv alone, import excluded).
-set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/lib.sh"
 rows=${1:-1000000}
 peer_py=${PEER_PY:-.peer-venv/bin/python}
 peers=../shared/bench/peers.py
-dir=bench-data
-mkdir -p "$dir"
-cargo build --release --quiet --bins
-bin=target/release
 
 log="$dir/arduino-$rows.txt"
 csv="$dir/canonical-$rows.csv"
@@ -32,6 +29,9 @@ if [ ! -s "$log" ]; then
       print line (4 + s % 3) } }' > "$log"
 fi
 [ -s "$csv" ] || "$bin/imu-capture" --quiet --format arduino7 "$log" > "$csv"
+
+# The same number of rows written by imu-sim static, the file the aim is set on.
+sim=$(static_csv "$rows")
 
 # measure NAME CMD... : prints "NAME seconds peak_kB" using the best of 3 runs.
 declare -A secs mem
@@ -53,24 +53,30 @@ measure capture "$bin/imu-capture" --quiet --format arduino7 "$log"
 measure passthrough "$bin/imu-capture" --quiet --format csv "$csv"
 # The same with formatting on the calling thread (the writer before it was pipelined).
 measure passthrough_1thread env IMUKIT_THREADS=1 "$bin/imu-capture" --quiet --format csv "$csv"
+measure passthrough_sim "$bin/imu-capture" --quiet --format csv "$sim"
 have_peers=0
 if [ -x "$peer_py" ] && [ -f "$peers" ] && "$peer_py" -c 'import pandas' 2>/dev/null; then
   have_peers=1
   measure pandas_read "$peer_py" "$peers" read "$csv"
   measure pandas_roundtrip "$peer_py" "$peers" roundtrip "$csv"
   # In-process read_csv alone: the best "load" of three runs.
-  best_load=""
-  for _ in 1 2 3; do
-    l=$("$peer_py" "$peers" read "$csv" 2>/dev/null | sed -n 's/.*"load": *\([0-9.eE+-]*\).*/\1/p')
-    if [ -n "$l" ] && { [ -z "$best_load" ] || awk -v a="$l" -v b="$best_load" 'BEGIN{exit !(a<b)}'; }; then best_load=$l; fi
-  done
-  secs[pandas_read_inproc]=$best_load; mem[pandas_read_inproc]=${mem[pandas_read]}
+  best_load() {
+    local best="" l
+    for _ in 1 2 3; do
+      l=$("$peer_py" "$peers" read "$1" 2>/dev/null | sed -n 's/.*"load": *\([0-9.eE+-]*\).*/\1/p')
+      if [ -n "$l" ] && { [ -z "$best" ] || awk -v a="$l" -v b="$best" 'BEGIN{exit !(a<b)}'; }; then best=$l; fi
+    done
+    echo "$best"
+  }
+  secs[pandas_read_inproc]=$(best_load "$csv"); mem[pandas_read_inproc]=${mem[pandas_read]}
+  secs[pandas_read_inproc_sim]=$(best_load "$sim"); mem[pandas_read_inproc_sim]=${mem[pandas_read]}
 fi
 
 size=$(du -m "$csv" | cut -f1)
 printf '%s rows, canonical file %s MB\n' "$rows" "$size"
 printf '%-34s %9s %10s %12s\n' task "wall s" "peak MB" "rows/s"
-for k in cat capture passthrough passthrough_1thread pandas_read pandas_read_inproc pandas_roundtrip; do
+for k in cat capture passthrough passthrough_1thread pandas_read pandas_read_inproc pandas_roundtrip \
+  passthrough_sim pandas_read_inproc_sim; do
   [ -n "${secs[$k]:-}" ] || continue
   awk -v k="$k" -v s="${secs[$k]}" -v m="${mem[$k]}" -v n="$rows" \
     'BEGIN { printf "%-34s %9.3f %10.1f %12.3g\n", k, s, m / 1024, (s > 0 ? n / s : 0) }'
@@ -83,6 +89,7 @@ if [ "$have_peers" = 1 ]; then
   ratio pandas_roundtrip passthrough "pandas read+write time / passthrough time (aim >= 10)"
   ratio pandas_read passthrough "pandas read-only process time / passthrough time"
   ratio pandas_read_inproc passthrough "pandas read_csv in-process / passthrough time (aim >= 0.6)"
+  ratio pandas_read_inproc_sim passthrough_sim "the same on the imu-sim static file (aim >= 0.6)"
   ratio pandas_read capture "pandas read-only time / imu-capture arduino7 time"
 else
   echo "(pandas not found at $peer_py or $peers missing: peer ratios skipped)"

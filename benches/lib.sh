@@ -18,3 +18,12 @@ best() {
   done
   echo "$b"
 }
+
+# static_csv ROWS : the path of ROWS rows written by `imu-sim static` (200 Hz,
+# mpu9250), made once.
+static_csv() {
+  local csv="$dir/est-$1.csv"
+  [ -s "$csv" ] || "$bin/imu-sim" static \
+    --duration "$(awk -v n="$1" 'BEGIN{printf "%.6f", (n-1)/200}')" --sensor mpu9250 > "$csv"
+  echo "$csv"
+}

@@ -8,8 +8,8 @@ use std::io::Write;
 /// non-finite values are allowed. The whole field must be the number.
 #[inline]
 pub fn parse_f64(bytes: &[u8]) -> Option<f64> {
-    // Fields rarely have blanks: trimming only when the parse fails saved a tenth
-    // of the parse.
+    // Fields rarely have blanks: trimming only when the parse fails saved 6 % of a
+    // passthrough's reading thread.
     match fast_float2::parse(bytes) {
         Ok(v) => Some(v),
         Err(_) => parse_trimmed(bytes),
