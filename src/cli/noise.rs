@@ -130,7 +130,7 @@ pub enum Mode {
         /// Fit this order instead of choosing one.
         #[arg(long, value_parser = crate::cli::parse::count::<0, 1000>)]
         order: Option<usize>,
-        /// Write order,<criterion>_<col> (CSV) instead of the models.
+        /// Write `order,<criterion>_<col>` (CSV) instead of the models.
         #[arg(long)]
         curve: bool,
         /// Fit ARMA(P,Q) by exact maximum likelihood (Kalman filter) instead.
