@@ -292,20 +292,13 @@ impl<'a> Splitter<'a> {
             let n = self.buf.len();
             self.buf.resize(2 * n, 0);
         }
-        loop {
-            match self.source.read(&mut self.buf[self.end..]) {
-                Ok(0) => {
-                    self.eof = true;
-                    return Ok(());
-                }
-                Ok(n) => {
-                    self.end += n;
-                    return Ok(());
-                }
-                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-                Err(e) => return Err(SplitError::Io(e)),
-            }
+        let room = self.buf.len();
+        match super::ahead::read_more(&mut self.source, &mut self.buf, &mut self.end, room) {
+            Ok(0) => self.eof = true,
+            Ok(_) => {}
+            Err(e) => return Err(SplitError::Io(e)),
         }
+        Ok(())
     }
 
     /// Reads until `n` bytes are buffered or the source ends.
