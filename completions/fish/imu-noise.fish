@@ -67,7 +67,7 @@ bic\t'Bayesian (Schwarz): N ln σ̂²_p + p ln N'"
 complete -c imu-noise -n "__fish_imu_noise_using_subcommand ar" -l max-order -d 'Largest order tried' -r
 complete -c imu-noise -n "__fish_imu_noise_using_subcommand ar" -l order -d 'Fit this order instead of choosing one' -r
 complete -c imu-noise -n "__fish_imu_noise_using_subcommand ar" -l arma -d 'Fit ARMA(P,Q) by exact maximum likelihood (Kalman filter) instead' -r
-complete -c imu-noise -n "__fish_imu_noise_using_subcommand ar" -l curve -d 'Write order,<criterion>_<col> (CSV) instead of the models'
+complete -c imu-noise -n "__fish_imu_noise_using_subcommand ar" -l curve -d 'Write `order,<criterion>_<col>` (CSV) instead of the models'
 complete -c imu-noise -n "__fish_imu_noise_using_subcommand ar" -l white -d 'Fit AR(p) plus white measurement noise by exact maximum likelihood, the order by --criterion (adds measurement_sd)'
 complete -c imu-noise -n "__fish_imu_noise_using_subcommand ar" -s h -l help -d 'Print help (see more with \'--help\')'
 complete -c imu-noise -n "__fish_imu_noise_using_subcommand psd" -s o -l output -d 'Write to this file instead of standard output' -r -F
