@@ -148,6 +148,42 @@ mod tests {
     }
 
     #[test]
+    fn parses_what_trimming_first_parses() {
+        // The definition before blanks were trimmed only on failure.
+        let trimmed_first = |b: &[u8]| {
+            let b = b.trim_ascii();
+            if b.is_empty() {
+                None
+            } else {
+                fast_float2::parse::<f64, _>(b).ok()
+            }
+        };
+        let alphabet = b" \t\r\n0123456789.eE+-naifNIF,x";
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
+        for k in 0..200_000 {
+            let len = rng.random_range(0..12);
+            let mut field: Vec<u8> = (0..len)
+                .map(|_| alphabet[rng.random_range(0..alphabet.len())])
+                .collect();
+            if k % 2 == 0 {
+                // Mostly numbers, with blanks around some.
+                field = format!("{}", rng.random::<f64>() * 10f64.powi(k % 30 - 15)).into_bytes();
+                if k % 4 == 0 {
+                    field.insert(0, b' ');
+                    field.push(b'\t');
+                }
+            }
+            let (got, want) = (parse_f64(&field), trimmed_first(&field));
+            assert_eq!(
+                got.map(f64::to_bits),
+                want.map(f64::to_bits),
+                "{:?}",
+                String::from_utf8_lossy(&field)
+            );
+        }
+    }
+
+    #[test]
     fn parse_and_round_trip() {
         assert_eq!(parse_f64(b" -1.25e3 "), Some(-1250.0));
         assert_eq!(parse_f64(b"1.2.3"), None);
