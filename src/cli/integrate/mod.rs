@@ -555,9 +555,10 @@ fn read_blocks(
 /// where that text is (`by_line`: the input can be read again, and the text is its
 /// line).
 fn keep(records: &mut Records, r: &TableReader, by_line: bool) {
-    match r.row_text() {
-        Some(text) if by_line => records.push_line(r.line(), text.len()),
-        _ => records.push_row(r),
+    if by_line && let Some(text) = r.row_text() {
+        records.push_line(r.line(), text.len());
+    } else {
+        records.push_row(r);
     }
 }
 
