@@ -326,6 +326,16 @@ impl Converter {
         self.dropped
     }
 
+    /// The input columns of the output columns when every value is written as the
+    /// main input has it: all numbers of the main input, unscaled, no relative time,
+    /// no join (so each can be copied as its text when that is the writer's own).
+    pub fn unchanged(&self) -> Option<&[usize]> {
+        match &self.plain {
+            Some((idx, scales)) if scales.is_empty() => Some(idx),
+            _ => None,
+        }
+    }
+
     /// The numeric values of the last row converted, in output order (text columns 0).
     pub fn values(&self) -> &[f64] {
         &self.values

@@ -15,6 +15,7 @@ use std::sync::mpsc::{Receiver, RecvError, SyncSender, TryRecvError, sync_channe
 use std::thread::JoinHandle;
 
 use super::number::parse_f64;
+use super::shortest::parse_vouched;
 use super::splitter::{Position, SplitError, Splitter};
 
 /// Bytes read into a chunk before it is cut at its last line end.
@@ -56,6 +57,11 @@ pub struct Block {
     /// Columns (bit i: column i, for i < 64) whose fields are not parsed: no tool reads
     /// them as numbers.
     unparsed: u64,
+    /// Whether to note which fields' texts are the writer's own (see `shortest`).
+    mark_shortest: bool,
+    /// Each record's fields (bit i: column i, for i < 64) whose text is what the writer
+    /// writes for their value ([`parse_vouched`]); all clear unless `mark_shortest`.
+    shortest: Vec<u64>,
     /// Why cutting stopped after the last record, if it did.
     error: Option<SplitError>,
     /// Where the input is after this block.
@@ -120,6 +126,13 @@ impl Block {
         }
     }
 
+    /// Record `r`'s fields (bit i: column i) whose text is the writer's own for their
+    /// value, as [`parse_vouched`] tells; none unless the block was marked.
+    #[inline]
+    pub fn shortest_of(&self, r: usize) -> u64 {
+        self.shortest.get(r).copied().unwrap_or(0)
+    }
+
     /// Every field of record `r` parsed, in order: NaN where a field is not a
     /// number, reads NaN or is in a column not parsed ([`number`](Self::number)
     /// tells which).
@@ -139,6 +152,7 @@ impl Block {
         self.bounds.clear();
         self.records.clear();
         self.numbers.clear();
+        self.shortest.clear();
         self.error = None;
     }
 
@@ -194,6 +208,10 @@ impl Block {
             return;
         }
         let fields = self.bounds[from..upto].iter();
+        if self.mark_shortest && self.width > 0 {
+            self.parse_marking(from, upto);
+            return;
+        }
         // Two loops, each with the parse inlined: behind one shared closure the
         // parse was a call a field.
         if self.unparsed == 0 || self.width == 0 {
@@ -213,6 +231,36 @@ impl Block {
                 parse_f64(&text[a..b]).unwrap_or(f64::NAN)
             }
         }));
+    }
+}
+
+impl Block {
+    /// [`parse`](Self::parse) of fields `from..upto`, noting in `shortest` which texts
+    /// are the writer's own.
+    fn parse_marking(&mut self, from: usize, upto: usize) {
+        let text = &self.chunk[..self.valid];
+        let (width, unparsed) = (self.width, self.unparsed);
+        self.shortest.resize(self.records.len(), 0);
+        let (mut column, mut record) = (from % width, from / width);
+        let (numbers, shortest) = (&mut self.numbers, &mut self.shortest);
+        for &(a, b) in &self.bounds[from..upto] {
+            let field = &text[a..b];
+            let v = if column < 64 && unparsed >> column & 1 == 1 {
+                f64::NAN
+            } else {
+                let (v, vouched) = parse_vouched(field);
+                if vouched && column < 64 {
+                    shortest[record] |= 1 << column;
+                }
+                v.unwrap_or(f64::NAN)
+            };
+            numbers.push(v);
+            column += 1;
+            if column == width {
+                column = 0;
+                record += 1;
+            }
+        }
     }
 }
 
@@ -274,6 +322,8 @@ pub struct ReadAhead<'a> {
     at: Position,
     /// The columns not parsed in the chunks handed over from now on.
     unparsed: u64,
+    /// Whether the chunks handed over from now on note their writer's-own texts.
+    mark_shortest: bool,
 }
 
 impl<'a> ReadAhead<'a> {
@@ -344,6 +394,7 @@ impl<'a> ReadAhead<'a> {
             spare: Vec::new(),
             at,
             unparsed: 0,
+            mark_shortest: false,
         })
     }
 
@@ -352,6 +403,12 @@ impl<'a> ReadAhead<'a> {
     /// [`Block::number`] reads again from the text.
     pub fn leave_unparsed(&mut self, unparsed: u64) {
         self.unparsed = unparsed;
+    }
+
+    /// Notes in the chunks handed over from now on which fields' texts are what the
+    /// writer writes for their value ([`Block::shortest_of`]).
+    pub fn mark_shortest(&mut self, on: bool) {
+        self.mark_shortest = on;
     }
 
     /// The next block of records, or `None` when the thread has no more: then
@@ -450,6 +507,7 @@ impl<'a> ReadAhead<'a> {
         block.chunk = buf;
         block.valid = cut;
         block.unparsed = self.unparsed;
+        block.mark_shortest = self.mark_shortest;
         let Some(to_cut) = &self.to_cut else {
             return false;
         };
@@ -553,6 +611,68 @@ mod tests {
             assert_eq!(bits(&parts), bits(&whole), "{shares:?}");
         }
         assert!(!block(&[0.5]).parsed());
+    }
+
+    #[test]
+    fn fields_marked_shortest_are_those_the_writer_writes_as_they_are() {
+        // Stamps and readings as the writer writes them, the same padded with a zero
+        // or given to 20 digits, an integer, text: marked in shares or at once, and
+        // with a column left unparsed.
+        let mut digits = zmij::Buffer::new();
+        let mut text = String::new();
+        for i in 0..400 {
+            let v = (i as f64 * 0.37).sin() * 10f64.powi(i % 9 - 4);
+            let mut own = Vec::new();
+            super::super::write_f64(&mut own, &mut digits, v, None);
+            let own = String::from_utf8(own).expect("ascii");
+            text.push_str(&format!(
+                "{},{own},{own}0,{v:.20},{i},x\n",
+                i as f64 * 0.005
+            ));
+        }
+        let block = |shares: &[f64], unparsed: u64| {
+            let mut b = Block {
+                chunk: text.clone().into_bytes(),
+                valid: text.len(),
+                mark_shortest: true,
+                unparsed,
+                ..Block::default()
+            };
+            b.cut(b',', &mut Position::start());
+            for &share in shares {
+                b.parse(share);
+            }
+            b
+        };
+        let whole = block(&[1.0], 0);
+        for r in 0..whole.len() {
+            let marks = whole.shortest_of(r);
+            for i in 0..whole.width() {
+                let field = whole.field(r, i);
+                let mut written = Vec::new();
+                if let Some(v) = parse_f64(field) {
+                    super::super::write_f64(&mut written, &mut digits, v, None);
+                }
+                let marked = marks >> i & 1 == 1;
+                // Marked only if written back the same; and the writer's own texts in
+                // fixed notation (column 1 but for exponents) are.
+                assert!(!marked || written == field, "row {r} field {i}");
+                if i == 1 && !field.contains(&b'e') {
+                    assert!(marked, "row {r}: {:?}", String::from_utf8_lossy(field));
+                }
+                if i >= 4 {
+                    assert!(!marked, "row {r} field {i}");
+                }
+            }
+        }
+        for shares in [&[0.0, 1.0][..], &[0.3, 0.2, 0.7, 1.0], &[0.999, 1.0]] {
+            let parts = block(shares, 0);
+            let marks: Vec<u64> = (0..parts.len()).map(|r| parts.shortest_of(r)).collect();
+            let want: Vec<u64> = (0..whole.len()).map(|r| whole.shortest_of(r)).collect();
+            assert_eq!(marks, want, "{shares:?}");
+        }
+        let skipping = block(&[1.0], 1 << 1);
+        assert!((0..skipping.len()).all(|r| skipping.shortest_of(r) == whole.shortest_of(r) & !2));
     }
 
     #[test]

@@ -8,6 +8,17 @@ use std::io::Write;
 /// non-finite values are allowed. The whole field must be the number.
 #[inline]
 pub fn parse_f64(bytes: &[u8]) -> Option<f64> {
+    // Fixed notation read by hand is a fifth cheaper than fast_float's general
+    // parse (the same value to the bit; see `fixed`).
+    match super::fixed::read(bytes) {
+        Some(f) => Some(f.value),
+        None => parse_other(bytes),
+    }
+}
+
+/// [`parse_f64`] of a field that is not in fixed notation: fast_float's parse.
+#[inline]
+pub(crate) fn parse_other(bytes: &[u8]) -> Option<f64> {
     // Fields rarely have blanks: trimming only when the parse fails saved 6 % of a
     // passthrough's reading thread.
     match fast_float2::parse(bytes) {

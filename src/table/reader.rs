@@ -7,6 +7,7 @@ use csv::ByteRecord;
 use super::ahead::{Block, ReadAhead};
 use super::header;
 use super::number::parse_f64;
+use super::shortest::Shortest;
 use super::splitter::{SplitError, Splitter};
 use super::whitespace::WhitespaceToComma;
 use crate::error::{Error, NameList, Result};
@@ -73,6 +74,9 @@ pub struct TableReader<'a> {
     /// Columns (bit i: column i) the tool does not read as numbers, left unparsed
     /// when read ahead (see [`parse_only`](Self::parse_only)).
     unparsed: u64,
+    /// Whether the reading thread notes the fields whose text is the writer's own
+    /// (see [`note_shortest`](Self::note_shortest)).
+    mark_shortest: bool,
     headers: Vec<String>,
     /// The current record when cut here.
     record: ByteRecord,
@@ -131,6 +135,7 @@ impl<'a> TableReader<'a> {
             verbatim: !matches!(delimiter, Delimiter::Whitespace),
             ahead_after: crate::threads::second_core().then_some(AHEAD_AFTER),
             unparsed: 0,
+            mark_shortest: false,
             headers,
             record,
             made: std::cell::OnceCell::new(),
@@ -244,6 +249,7 @@ impl<'a> TableReader<'a> {
         self.rows_from = match ReadAhead::start(split.into_parts(), self.delimiter) {
             Ok(mut ahead) => {
                 ahead.leave_unparsed(self.unparsed);
+                ahead.mark_shortest(self.mark_shortest);
                 Rows::Ahead {
                     ahead,
                     block: Block::default(),
@@ -274,6 +280,48 @@ impl<'a> TableReader<'a> {
         if let Rows::Ahead { ahead, .. } = &mut self.rows_from {
             ahead.leave_unparsed(self.unparsed);
         }
+    }
+
+    /// Says that the tool writes some fields' values unchanged, through
+    /// [`shortest`](Self::shortest): when read ahead, the reading thread then notes
+    /// which fields' texts are what the writer writes for their value.
+    pub fn note_shortest(&mut self) {
+        self.mark_shortest = true;
+        if let Rows::Ahead { ahead, .. } = &mut self.rows_from {
+            ahead.mark_shortest(true);
+        }
+    }
+
+    /// Field `idx` when its text is byte for byte what the writer writes for its value
+    /// (see [`crate::table::shortest`]): a tool writing that value unchanged copies the
+    /// text with [`TableWriter::shortest`](super::TableWriter::shortest) instead of
+    /// formatting it. Read ahead after [`note_shortest`](Self::note_shortest), the
+    /// reading thread has looked; otherwise this looks now.
+    #[inline]
+    pub fn shortest(&self, idx: usize) -> Option<Shortest<'_>> {
+        match self.ahead() {
+            Some((block, r)) if self.mark_shortest => (idx < 64
+                && block.shortest_of(r) >> idx & 1 == 1)
+                .then(|| Shortest::known(block.field(r, idx), block.numbers_of(r)[idx])),
+            _ => Shortest::read(self.field(idx)),
+        }
+    }
+
+    /// The current record's [`row_text`](Self::row_text) when every one of its fields
+    /// is [`shortest`](Self::shortest): the row the writer would write for its values,
+    /// in one slice. `None` when the reading thread has not looked.
+    #[inline]
+    pub fn shortest_row(&self) -> Option<&[u8]> {
+        let (block, r) = self.ahead()?;
+        let width = block.width();
+        let all = match width {
+            0 => return None,
+            1..64 => (1u64 << width) - 1,
+            _ => return None,
+        };
+        (self.mark_shortest && block.shortest_of(r) == all)
+            .then(|| self.row_text())
+            .flatten()
     }
 
     /// The record being read ahead, and its index in its block.

@@ -9,6 +9,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use super::number::{append_short, write_f64};
+use super::shortest::Shortest;
 use crate::error::{Error, Result};
 
 /// The most decimals `--precision` may ask for: beyond 17 significant digits an f64
@@ -390,6 +391,27 @@ impl<W: Write> TableWriter<W> {
         }
         self.fields += vs.len();
         p.filling.push_floats(vs);
+    }
+
+    /// Whether [`shortest`](Self::shortest) copies texts (no `--precision`): then a row
+    /// of them may also go in one [`joined`](Self::joined).
+    pub fn copies_shortest(&self) -> bool {
+        self.precision.is_none()
+    }
+
+    /// Appends a float field given as its text, which is what [`f64`](Self::f64)
+    /// writes for it: copied, not formatted again (formatted with `--precision`).
+    #[inline]
+    pub fn shortest(&mut self, s: Shortest<'_>) {
+        if self.precision.is_some() {
+            self.f64(s.value());
+            return;
+        }
+        self.sep();
+        match &mut self.pipeline {
+            Some(p) => p.filling.push_raw(s.text()),
+            None => append_short(&mut self.line, s.text()),
+        }
     }
 
     /// Appends an integer field.

@@ -154,3 +154,58 @@ fn a_live_stream_flows_through_without_waiting_for_a_block() {
         );
     }
 }
+
+#[test]
+fn a_passthrough_copies_a_number_only_where_formatting_it_writes_the_same() {
+    // Enough rows to be read ahead, where the reading thread marks the texts that
+    // are the writer's own; the others (padded, too long, exponents, a plus sign,
+    // blanks, integers ending in zero) must come out as the writer formats them.
+    use imukit::table::{parse_f64, write_f64};
+    let mut digits = zmij::Buffer::new();
+    let mut own = |v: f64| {
+        let mut out = Vec::new();
+        write_f64(&mut out, &mut digits, v, None);
+        String::from_utf8(out).expect("ascii")
+    };
+    let mut input = String::from("t,ax,ay,az,gx,gy,gz\n");
+    for i in 0..20_000 {
+        let v = (i as f64 * 0.731).sin() * 10f64.powi(i % 7 - 3);
+        let others = match i % 6 {
+            0 => format!("{}0", own(v)),
+            1 => format!("{v:.20}"),
+            2 => format!("{v:e}"),
+            3 => format!("+{}", own(v.abs())),
+            4 => format!(" {} ", own(v)),
+            _ => ["10.0", "-0.0", "0.0", "100.0", "3.0", "1e16"][(i / 6 % 6) as usize].to_string(),
+        };
+        input.push_str(&format!(
+            "{},{},{others},{},{},{others},{}\n",
+            own(i as f64 * 0.005),
+            own(v),
+            own(v * 1e-3),
+            own(-v / 3.0),
+            own(v + 1e-9)
+        ));
+    }
+    let mut expected = String::from("t,ax,ay,az,gx,gy,gz\n");
+    for line in input.lines().skip(1) {
+        let fields: Vec<String> = line
+            .split(',')
+            .map(|f| own(parse_f64(f.as_bytes()).expect("a number")))
+            .collect();
+        expected.push_str(&fields.join(","));
+        expected.push('\n');
+    }
+    for one in [false, true] {
+        let out = with_threads(
+            env!("CARGO_BIN_EXE_imu-capture"),
+            &["-q", "--format", "csv"],
+            input.as_bytes(),
+            one,
+        );
+        let out = String::from_utf8(out).expect("utf-8");
+        let first_difference = out.lines().zip(expected.lines()).position(|(a, b)| a != b);
+        assert_eq!(first_difference, None, "one thread: {one}");
+        assert_eq!(out.len(), expected.len(), "one thread: {one}");
+    }
+}

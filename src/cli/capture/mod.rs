@@ -344,6 +344,17 @@ fn capture_table(
     writer.header(&mapping.names())?;
     let all_numeric = mapping.columns.iter().all(|c| c.numeric);
     let mut conv = Converter::new(mapping).dedup(args.dedup);
+    // Numbers written as they came: a text that is the writer's own is copied.
+    let unchanged = match conv.unchanged() {
+        Some(idx) if all_numeric && writer.copies_shortest() => Some(idx.to_vec()),
+        _ => None,
+    };
+    let whole_rows = unchanged.as_ref().is_some_and(|idx| {
+        idx.len() == main.headers().len() && idx.iter().enumerate().all(|(k, &i)| k == i)
+    });
+    if unchanged.is_some() {
+        main.note_shortest();
+    }
     let mut stopped = false;
     while main.read()? {
         let step = match conv.convert(&main, join.as_mut())? {
@@ -373,7 +384,19 @@ fn capture_table(
                 _ => {}
             }
         }
-        if all_numeric {
+        if let Some(idx) = &unchanged {
+            match main.shortest_row() {
+                Some(row) if whole_rows => writer.joined(row, idx.len()),
+                _ => {
+                    for (k, &i) in idx.iter().enumerate() {
+                        match main.shortest(i) {
+                            Some(s) => writer.shortest(s),
+                            None => writer.f64(conv.values()[k]),
+                        }
+                    }
+                }
+            }
+        } else if all_numeric {
             writer.f64s(conv.values());
         } else {
             for (k, c) in conv.mapping().columns.iter().enumerate() {
