@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 seconds="${1:-30}"
-targets=(table_reader capture arduino documents)
+targets=(table_reader capture arduino documents numbers)
 
 # Seed corpora (rebuilt each run; libFuzzer adds what it finds beside them).
 for t in "${targets[@]}"; do mkdir -p "corpus/$t"; done
@@ -23,6 +23,11 @@ for f in ../tests/cmd/*.stdin; do
 done
 find ../tests/cmd ../examples -name '*.json' -size -64k 2>/dev/null | while read -r f; do
   cp "$f" "corpus/documents/$(echo "$f" | tr '/.' '__')"
+done
+# Numbers: the forms a table holds, and ones near them.
+for n in 0.0 -0.0 0.005 9.80665 -0.0013323124061025418 0.10 1e-7 10.0 1e16 " 2.5" +1.5 \
+    9007199254740993.0 4503599627370496.5 0.000012345678901234567; do
+  printf '%s' "$n" > "corpus/numbers/$(echo "$n" | tr -c '0-9a-z' '_')"
 done
 printf ',start,end\nx_p,0,10\nx_a,10,20\ny_p,20,30\ny_a,30,40\nz_p,40,50\nz_a,50,60\nx_rot,60,70\ny_rot,70,80\nz_rot,80,90\n' \
   > corpus/documents/sections.csv
