@@ -207,11 +207,11 @@ impl Block {
         if upto <= from {
             return;
         }
-        let fields = self.bounds[from..upto].iter();
         if self.mark_shortest && self.width > 0 {
             self.parse_marking(from, upto);
             return;
         }
+        let fields = self.bounds[from..upto].iter();
         // Two loops, each with the parse inlined: behind one shared closure the
         // parse was a call a field.
         if self.unparsed == 0 || self.width == 0 {
@@ -232,9 +232,7 @@ impl Block {
             }
         }));
     }
-}
 
-impl Block {
     /// [`parse`](Self::parse) of fields `from..upto`, noting in `shortest` which texts
     /// are the writer's own.
     fn parse_marking(&mut self, from: usize, upto: usize) {

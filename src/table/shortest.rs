@@ -12,9 +12,12 @@
 //! 2. `T` is the closest of its length to `x`: |T − x| < 10^q / 2, so no other
 //!    `d`-digit decimal is as close (one further than 10^q / 2 cannot beat it).
 //!
-//! Both are compared in 128-bit integers, after scaling by 10^p · 2^(2 − e) (p = −q,
-//! x = m · 2^e), which makes every quantity an integer. A text that fails either
-//! test, or has a layout other than ryu's, is simply formatted.
+//! Both hold at once when decimals of `T`'s length are further apart than doubles
+//! near `x` (`T` is then within half a double's gap of `x`, every other such decimal
+//! a gap away or more); otherwise both are compared in 128-bit integers, after
+//! scaling by 10^p · 2^(2 − e) (p = −q, x = m · 2^e), which makes every quantity an
+//! integer. A text that fails either test, or has a layout other than ryu's, is
+//! simply formatted.
 
 use super::fixed;
 
