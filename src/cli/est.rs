@@ -5,7 +5,6 @@ use std::io::{Read, Write};
 use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
-use csv::ByteRecord;
 
 use super::{IoArgs, NoiseArgs};
 use crate::calib::file::CalibFile;
@@ -18,7 +17,7 @@ use crate::est::crlb::{CrlbReport, SigmaSource, column_bound};
 use crate::est::filtering::{KalmanEstimator, RtsEstimator, Setup};
 use crate::est::kalman::SignalModel;
 use crate::schema;
-use crate::table::records::{RecordPool, Records};
+use crate::table::records::{FieldQueue, Records};
 use crate::table::{ReadOptions, TableReader, TableWriter};
 
 const NAME: &str = "imu-est";
@@ -344,30 +343,34 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         ma_order: args.ma_order,
         fit_window: args.fit_window,
     };
-    let plan = Slot::plan(&slots);
+    let ops = Op::plan(&slots);
     let mut out = Out {
         w: &mut w,
-        plan: &plan,
+        ops: &ops,
         sd: args.sd,
     };
+    // The columns whose text is written: all a waiting row needs to keep.
+    let kept: Vec<usize> = (0..slots.len()).filter(|&i| slots[i].is_none()).collect();
     let mut input = Input {
         r: &mut r,
         rows,
         targets: &targets,
+        kept: &kept,
     };
     // A smoother holds every row to the end: their text waits compactly in one
     // store. The other estimators hold a few rows, in records they give back.
     let result = match linear {
         Some(model) => {
+            // σ gives only the σ columns: without --sd they are not computed.
             let columns: Vec<Column> = targets
                 .iter()
                 .map(|t| Column {
                     n: t.n,
-                    sigma: t.sigma,
+                    sigma: t.sigma.filter(|_| args.sd),
                 })
                 .collect();
             let est = BlockEstimator::new(model, &columns);
-            estimate(est, Pooled::default(), &mut input, &mut out)
+            estimate(est, Queued::default(), &mut input, &mut out)
         }
         None if signal.is_none() && smooth => {
             let est = ArSmoother::new(ar_setup, &sigmas, given, args.sd);
@@ -375,7 +378,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         }
         None if signal.is_none() => {
             let est = ArFilter::new(ar_setup, &sigmas, given);
-            estimate(est, Pooled::default(), &mut input, &mut out)
+            estimate(est, Queued::default(), &mut input, &mut out)
         }
         None if smooth => {
             let est = RtsEstimator::new(setup, &sigmas);
@@ -383,7 +386,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         }
         None => {
             let est = KalmanEstimator::new(setup, &sigmas);
-            estimate(est, Pooled::default(), &mut input, &mut out)
+            estimate(est, Queued::default(), &mut input, &mut out)
         }
     };
     // The block models and filters take the samples as evenly spaced.
@@ -401,8 +404,10 @@ trait RowStore {
     /// Keeps the fields of the reader's current record in the columns `kept` (in
     /// order).
     fn keep(&mut self, r: &TableReader, kept: &[usize]) -> Self::Row;
-    /// Writes the kept fields of `row` in order with `write`, then forgets it.
-    fn write(&mut self, row: Self::Row, write: impl FnMut(&[u8]));
+    /// Writes the kept fields `from..from + count` of `row`.
+    fn write<W: Write>(&self, row: &Self::Row, w: &mut TableWriter<W>, from: usize, count: usize);
+    /// Forgets `row`, written.
+    fn forget(&mut self, row: Self::Row);
 }
 
 /// The fields of the current record in the columns `kept`.
@@ -410,20 +415,31 @@ fn kept_fields<'r>(r: &'r TableReader, kept: &'r [usize]) -> impl Iterator<Item 
     kept.iter().map(|&i| r.field(i))
 }
 
-/// Records given back once written and reused: no allocation per row.
+/// Rows queued in one buffer and written in the order they came (the estimators
+/// that stream hand their rows out in order): no allocation per row.
 #[derive(Default)]
-struct Pooled(RecordPool);
+struct Queued(FieldQueue);
 
-impl RowStore for Pooled {
-    type Row = ByteRecord;
+impl RowStore for Queued {
+    /// Nothing: the row written is always the oldest kept.
+    type Row = ();
 
-    fn keep(&mut self, r: &TableReader, kept: &[usize]) -> ByteRecord {
-        self.0.record_of(kept_fields(r, kept))
+    fn keep(&mut self, r: &TableReader, kept: &[usize]) {
+        self.0.push(kept_fields(r, kept));
     }
 
-    fn write(&mut self, row: ByteRecord, write: impl FnMut(&[u8])) {
-        row.iter().for_each(write);
-        self.0.give_back(row);
+    fn write<W: Write>(&self, _row: &(), w: &mut TableWriter<W>, from: usize, count: usize) {
+        let Some(front) = self.0.front() else {
+            unreachable!("a row is written only once kept")
+        };
+        match front.joined(from, count) {
+            Some(joined) => w.joined(joined, count),
+            None => (from..from + count).for_each(|i| w.text(front.field(i))),
+        }
+    }
+
+    fn forget(&mut self, _row: ()) {
+        self.0.pop_front();
     }
 }
 
@@ -439,44 +455,49 @@ impl RowStore for Held {
         self.0.len() - 1
     }
 
-    fn write(&mut self, row: usize, write: impl FnMut(&[u8])) {
-        self.0.fields(row).for_each(write);
+    fn write<W: Write>(&self, row: &usize, w: &mut TableWriter<W>, from: usize, count: usize) {
+        self.0
+            .fields(*row)
+            .skip(from)
+            .take(count)
+            .for_each(|f| w.text(f));
     }
+
+    fn forget(&mut self, _row: usize) {}
 }
 
-/// What an input column becomes in the output.
+/// What goes into an output row, in order.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Slot {
-    /// Its field, as it came.
-    Text,
-    /// The first of a run of columns holding targets `k0..k1` in order: their
-    /// estimates, written as one run.
+enum Op {
+    /// The kept fields `from..from + count`, as they came.
+    Texts { from: usize, count: usize },
+    /// The estimates of targets `k0..k1`, in order.
     Run(usize, usize),
-    /// Inside a run, written with its first column.
-    InRun,
 }
 
-impl Slot {
-    /// The plan for input columns holding the targets `slots` (per column, the
-    /// target it holds, if any).
-    fn plan(slots: &[Option<usize>]) -> Vec<Slot> {
-        let mut plan = Vec::with_capacity(slots.len());
-        let mut i = 0;
+impl Op {
+    /// The output row of input columns holding the targets `slots` (per column, the
+    /// target it holds, if any): neighbouring columns of text as one run, neighbouring
+    /// targets in order as one.
+    fn plan(slots: &[Option<usize>]) -> Vec<Op> {
+        let mut ops = Vec::new();
+        let (mut i, mut kept) = (0, 0);
         while i < slots.len() {
             let Some(k0) = slots[i] else {
-                plan.push(Slot::Text);
-                i += 1;
+                let count = slots[i..].iter().take_while(|s| s.is_none()).count();
+                ops.push(Op::Texts { from: kept, count });
+                kept += count;
+                i += count;
                 continue;
             };
             let mut len = 1;
             while slots.get(i + len).copied().flatten() == Some(k0 + len) {
                 len += 1;
             }
-            plan.push(Slot::Run(k0, k0 + len));
-            plan.extend(std::iter::repeat_n(Slot::InRun, len - 1));
+            ops.push(Op::Run(k0, k0 + len));
             i += len;
         }
-        plan
+        ops
     }
 }
 
@@ -484,8 +505,8 @@ impl Slot {
 /// they came, then the σ if asked.
 struct Out<'w, 'o> {
     w: &'w mut TableWriter<&'o mut dyn Write>,
-    /// For each input column, what it becomes ([`Slot::plan`]).
-    plan: &'w [Slot],
+    /// The output row ([`Op::plan`]).
+    ops: &'w [Op],
     sd: bool,
 }
 
@@ -497,25 +518,13 @@ impl Out<'_, '_> {
         est: &[f64],
         sd: &[f64],
     ) -> Result<()> {
-        let (w, plan) = (&mut *self.w, self.plan);
-        // The kept fields are the Text slots' in order; the runs go between them.
-        let mut at = 0;
-        let runs_until_text = |w: &mut TableWriter<_>, at: &mut usize| {
-            while let Some(&slot) = plan.get(*at) {
-                match slot {
-                    Slot::Text => return,
-                    Slot::Run(k0, k1) => w.f64s(&est[k0..k1]),
-                    Slot::InRun => {}
-                }
-                *at += 1;
+        for op in self.ops {
+            match *op {
+                Op::Texts { from, count } => store.write(&row, self.w, from, count),
+                Op::Run(k0, k1) => self.w.f64s(&est[k0..k1]),
             }
-        };
-        store.write(row, |field| {
-            runs_until_text(w, &mut at);
-            w.text(field);
-            at += 1;
-        });
-        runs_until_text(w, &mut at);
+        }
+        store.forget(row);
         if self.sd {
             self.w.f64s(sd);
         }
@@ -528,6 +537,8 @@ struct Input<'i, 'r> {
     r: &'i mut TableReader<'r>,
     rows: Rows<'i>,
     targets: &'i [Target],
+    /// The columns written as they came, in order.
+    kept: &'i [usize],
 }
 
 /// Runs `est` over the input, its rows waiting in `store`.
@@ -537,11 +548,12 @@ fn estimate<S: RowStore>(
     input: &mut Input,
     out: &mut Out,
 ) -> Result<()> {
-    let Input { r, rows, targets } = input;
-    // The columns whose text is written: all a waiting row needs to keep.
-    let kept: Vec<usize> = (0..out.plan.len())
-        .filter(|&i| out.plan[i] == Slot::Text)
-        .collect();
+    let Input {
+        r,
+        rows,
+        targets,
+        kept,
+    } = input;
     let mut warned = false;
     let mut drain = |est: &mut dyn Estimator<S::Row>, store: &mut S| -> Result<()> {
         let mut result = Ok(());
@@ -553,7 +565,7 @@ fn estimate<S: RowStore>(
         result
     };
     while let Some(t) = rows.next(r)? {
-        let row = store.keep(r, &kept);
+        let row = store.keep(r, kept);
         est.push(t, &rows.values, row);
         warn_unfitted(&est, targets, &mut warned);
         drain(&mut est, &mut store)?;
@@ -725,23 +737,33 @@ fn read_ar_models(
 
 #[cfg(test)]
 mod tests {
-    use super::Slot;
+    use super::Op;
 
     #[test]
-    fn targets_in_order_in_neighbouring_columns_are_written_as_one_run() {
+    fn neighbouring_texts_and_targets_in_order_are_written_as_one_run() {
+        use Op::{Run, Texts};
         // t, ax..gz estimated in order, then a text column.
         let slots = [None, Some(0), Some(1), Some(2), Some(3), None];
-        use Slot::{InRun, Run, Text};
         assert_eq!(
-            Slot::plan(&slots),
-            [Text, Run(0, 4), InRun, InRun, InRun, Text]
+            Op::plan(&slots),
+            [
+                Texts { from: 0, count: 1 },
+                Run(0, 4),
+                Texts { from: 1, count: 1 }
+            ]
         );
-        // Out of order, or apart: runs of their own.
-        let slots = [Some(1), Some(0), None, Some(2), Some(3)];
+        // Out of order, or apart: runs of their own; texts together.
+        let slots = [Some(1), Some(0), None, None, Some(2), Some(3), None];
         assert_eq!(
-            Slot::plan(&slots),
-            [Run(1, 2), Run(0, 1), Text, Run(2, 4), InRun]
+            Op::plan(&slots),
+            [
+                Run(1, 2),
+                Run(0, 1),
+                Texts { from: 0, count: 2 },
+                Run(2, 4),
+                Texts { from: 2, count: 1 }
+            ]
         );
-        assert_eq!(Slot::plan(&[]), []);
+        assert_eq!(Op::plan(&[]), []);
     }
 }

@@ -28,7 +28,7 @@
 //! ```
 
 use super::held::HeldRows;
-use super::poly::{Design, DesignCache, MAX_COEFFS};
+use super::poly::{Coeffs, Design, DesignCache, MAX_COEFFS};
 
 /// The linear models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -90,17 +90,45 @@ pub struct BlockEstimator<P> {
     read: usize,
     /// Next row to hand out.
     next: usize,
-    /// Per column, the first row of its open block.
-    block_start: Vec<usize>,
+    /// The block models' columns by their n, each group with its open block.
+    groups: Vec<Group>,
+    /// The fitted coefficients of a group's columns (the block being fitted).
+    coeffs: Vec<Coeffs>,
+    /// Per column, the point estimator's σ (NaN when unknown).
+    point_sd: Vec<f64>,
     /// Designs of recent windows, shared by the columns that use the same rows.
     designs: std::collections::VecDeque<(usize, usize, Design)>,
     /// Designs by the pattern of their times.
     cache: DesignCache,
-    /// The times of the block being fitted.
-    times: Vec<f64>,
     /// Per column, the fitted value being summed (Savitzky–Golay rows).
     sums: Vec<f64>,
     eof: bool,
+}
+
+/// The columns of one block size, fitted together block by block.
+struct Group {
+    n: usize,
+    columns: Vec<usize>,
+    /// The first row of the open block.
+    start: usize,
+}
+
+impl Group {
+    /// The columns grouped by their n, in order of first appearance.
+    fn of(columns: &[Column]) -> Vec<Group> {
+        let mut groups: Vec<Group> = Vec::new();
+        for (k, c) in columns.iter().enumerate() {
+            match groups.iter_mut().find(|g| g.n == c.n) {
+                Some(g) => g.columns.push(k),
+                None => groups.push(Group {
+                    n: c.n,
+                    columns: vec![k],
+                    start: 0,
+                }),
+            }
+        }
+        groups
+    }
 }
 
 impl<P> super::Estimator<P> for BlockEstimator<P> {
@@ -130,7 +158,12 @@ impl<P> BlockEstimator<P> {
             .collect();
         BlockEstimator {
             model,
-            block_start: vec![0; columns.len()],
+            groups: Group::of(&columns),
+            coeffs: Vec::new(),
+            point_sd: columns
+                .iter()
+                .map(|c| c.sigma.unwrap_or(f64::NAN))
+                .collect(),
             sums: vec![0.0; columns.len()],
             held: HeldRows::new(columns.len()),
             columns,
@@ -139,7 +172,6 @@ impl<P> BlockEstimator<P> {
             next: 0,
             designs: std::collections::VecDeque::new(),
             cache: DesignCache::default(),
-            times: Vec::new(),
             eof: false,
         }
     }
@@ -182,51 +214,86 @@ impl<P> BlockEstimator<P> {
 
     /// Computes every estimate that the rows pushed so far (all of them at the end) allow.
     fn process(&mut self) {
-        if let LinearModel::Sg(_) = self.model
-            && let Some(first) = self.columns.first()
-            && self.columns.iter().all(|c| c.n == first.n)
-        {
-            return self.process_sg_rows(first.n);
-        }
-        let eof = self.eof;
-        for k in 0..self.columns.len() {
-            let col = self.columns[k];
-            match self.model {
-                LinearModel::Point => {
-                    for i in self.next.max(self.base)..self.read {
-                        let r = i - self.base;
-                        if !self.held.done(r)[k] {
-                            let value = self.held.value(r, k);
-                            self.held.set(r, k, value, col.sigma.unwrap_or(f64::NAN));
-                        }
-                    }
-                }
-                LinearModel::Const | LinearModel::Line | LinearModel::Quad => {
-                    while self.read - self.block_start[k] >= col.n
-                        || (eof && self.block_start[k] < self.read)
-                    {
-                        let a = self.block_start[k];
-                        let b = (a + col.n).min(self.read);
-                        self.fit_range(k, a, b, a..b);
-                        self.block_start[k] = b;
-                    }
-                }
-                LinearModel::Sg(_) => {
-                    for i in self.next..self.read {
-                        if self.held.done(i - self.base)[k] {
-                            continue;
-                        }
-                        let Some((start, end)) = self.sg_window(i, col.n) else {
-                            break;
-                        };
-                        self.fit_range(k, start, end, i..i + 1);
-                    }
+        match self.model {
+            LinearModel::Point => {
+                for i in self.next.max(self.base)..self.read {
+                    self.held.settle_as_values(i - self.base, &self.point_sd);
                 }
             }
+            LinearModel::Const | LinearModel::Line | LinearModel::Quad => {
+                for g in 0..self.groups.len() {
+                    self.process_blocks(g);
+                }
+            }
+            LinearModel::Sg(_) => match self.columns.first() {
+                Some(first) if self.columns.iter().all(|c| c.n == first.n) => {
+                    self.process_sg_rows(first.n)
+                }
+                _ => {
+                    for k in 0..self.columns.len() {
+                        self.process_sg_column(k);
+                    }
+                }
+            },
         }
     }
 
-    /// Fits column `k` over rows `[a, b)` and writes the fit at the rows of `at`.
+    /// Fits every block of group `g` that the rows pushed so far complete (the short
+    /// last one at the end): one design and one pass over the block's rows for all
+    /// the group's columns, each column's sums as its own fit would make them.
+    fn process_blocks(&mut self, g: usize) {
+        loop {
+            let (n, a) = (self.groups[g].n, self.groups[g].start);
+            if self.read - a < n && !(self.eof && a < self.read) {
+                return;
+            }
+            let b = (a + n).min(self.read);
+            let design = self.design_of(a, b);
+            let (held, base, columns) = (&mut self.held, self.base, &self.columns);
+            let group = &mut self.groups[g];
+            let coeffs = &mut self.coeffs;
+            coeffs.resize(group.columns.len(), [0.0; MAX_COEFFS]);
+            let window = held.values_of(a - base, b - base);
+            design.fit_columns(window, columns.len(), &group.columns, coeffs);
+            let with_sd = group.columns.iter().any(|&k| columns[k].sigma.is_some());
+            for r in a - base..b - base {
+                let t = held.t(r);
+                let tau = design.scaled(t);
+                let (est, sd, done) = held.row_mut(r);
+                for (&k, c) in group.columns.iter().zip(coeffs.iter()) {
+                    est[k] = design.eval_scaled(c, tau);
+                    done[k] = true;
+                }
+                if with_sd {
+                    // σ²·q with q = h(t)ᵀ(HᵀH)⁻¹h(t) shared by the columns: the same
+                    // product as `value_variance`, once a row. Without σ it stays NaN.
+                    let q = design.unit_value_variance(t);
+                    for &k in &group.columns {
+                        if let Some(s) = columns[k].sigma {
+                            sd[k] = (s * s * q).sqrt();
+                        }
+                    }
+                }
+            }
+            group.start = b;
+        }
+    }
+
+    /// Savitzky–Golay for column `k` alone (the columns' n differ): each row whose
+    /// window the rows pushed so far complete.
+    fn process_sg_column(&mut self, k: usize) {
+        let n = self.columns[k].n;
+        for i in self.next..self.read {
+            if self.held.done(i - self.base)[k] {
+                continue;
+            }
+            let Some((start, end)) = self.sg_window(i, n) else {
+                break;
+            };
+            self.fit_window_row(k, start, end, i);
+        }
+    }
+
     /// The design of rows `[a, b)`: one of the recent windows', or made (from the cache).
     fn design_index(&mut self, a: usize, b: usize) -> usize {
         match self
@@ -248,10 +315,8 @@ impl<P> BlockEstimator<P> {
 
     /// The design of rows `[a, b)` from the pattern cache.
     fn design_of(&mut self, a: usize, b: usize) -> Design {
-        self.times.clear();
-        self.times
-            .extend((a..b).map(|i| self.held.t(i - self.base)));
-        self.cache.design(&self.times, self.model.degree())
+        let times = self.held.times(a - self.base, b - self.base);
+        self.cache.design(times, self.model.degree())
     }
 
     /// The rows `[start, end)` of row `i`'s Savitzky–Golay window of `n`: centred on i,
@@ -287,70 +352,75 @@ impl<P> BlockEstimator<P> {
             weighted_sums(design.smoothing_row(i - start), window, sums);
             let r = i - base;
             let t = held.t(r);
-            // σ²·q with q = h(t)ᵀ(HᵀH)⁻¹h(t) shared by the columns: the same product
-            // as `value_variance`, once a row.
-            let mut unit = None;
-            for (k, col) in self.columns.iter().enumerate() {
-                let sd = col.sigma.map_or(f64::NAN, |s| {
-                    let q = *unit.get_or_insert_with(|| design.unit_value_variance(t));
-                    (s * s * q).sqrt()
-                });
-                held.set(r, k, sums[k], sd);
+            let (est, sd, done) = held.row_mut(r);
+            est.copy_from_slice(sums);
+            done.fill(true);
+            if self.columns.iter().any(|c| c.sigma.is_some()) {
+                // σ²·q with q = h(t)ᵀ(HᵀH)⁻¹h(t) shared by the columns: the same
+                // product as `value_variance`, once a row. Without σ it stays NaN.
+                let q = design.unit_value_variance(t);
+                for (sd, col) in sd.iter_mut().zip(&self.columns) {
+                    if let Some(s) = col.sigma {
+                        *sd = (s * s * q).sqrt();
+                    }
+                }
             }
         }
     }
 
-    fn fit_range(&mut self, k: usize, a: usize, b: usize, at: std::ops::Range<usize>) {
+    /// Column `k`'s fit over rows `[a, b)` at row `i` (one row of a window: its row
+    /// of the smoothing matrix), with its σ.
+    fn fit_window_row(&mut self, k: usize, a: usize, b: usize, i: usize) {
         let d = self.design_index(a, b);
         let design = &self.designs[d].2;
         let sigma = self.columns[k].sigma;
         let base = self.base;
         let held = &mut self.held;
-        let sd_at = |t: f64| sigma.map_or(f64::NAN, |s| design.value_variance(t, s).sqrt());
-        let values = (a..b).map(|j| held.value(j - base, k));
-        if at.len() == 1 {
-            // One row of a window: its row of the smoothing matrix.
-            let value = design.fitted_at(at.start - a, values);
-            let r = at.start - base;
-            let sd = sd_at(held.t(r));
-            held.set(r, k, value, sd);
-        } else {
-            // A block: the polynomial once, evaluated at each row.
-            let c = design.fit(values);
-            for i in at {
-                let r = i - base;
-                let t = held.t(r);
-                held.set(r, k, design.eval(&c, t), sd_at(t));
-            }
-        }
+        let value = design.fitted_at(i - a, (a..b).map(|j| held.value(j - base, k)));
+        let r = i - base;
+        let sd = sigma.map_or(f64::NAN, |s| design.value_variance(held.t(r), s).sqrt());
+        held.set(r, k, value, sd);
     }
 }
 
 /// Σⱼ wⱼ·xⱼₖ for every column k of `window` (its rows of `sums.len()` values, one
 /// weight each), each sum from −0.0 in row order as `.sum()` makes it: four columns
-/// at a time in four lanes, the rest one by one.
+/// at a time in four lanes, then two, then one.
 fn weighted_sums(weights: &[f64], window: &[f64], sums: &mut [f64]) {
     let width = sums.len();
     let rows = weights.len().min(window.len() / width.max(1));
+    let (window, weights) = (&window[..rows * width], &weights[..rows]);
     let mut k = 0;
     while k + 4 <= width {
-        let mut acc = [-0.0f64; 4];
-        for (j, &w) in weights[..rows].iter().enumerate() {
-            let at = j * width + k;
-            let x: &[f64; 4] = window[at..at + 4].try_into().expect("four columns");
-            for (a, x) in acc.iter_mut().zip(x) {
-                *a += w * x;
-            }
-        }
-        sums[k..k + 4].copy_from_slice(&acc);
+        lanes::<4>(weights, window, width, k, sums);
         k += 4;
     }
-    for (k, sum) in sums.iter_mut().enumerate().skip(k) {
-        *sum = weights[..rows]
-            .iter()
-            .enumerate()
-            .fold(-0.0, |acc, (j, w)| acc + w * window[j * width + k]);
+    if k + 2 <= width {
+        lanes::<2>(weights, window, width, k, sums);
+        k += 2;
     }
+    if k < width {
+        lanes::<1>(weights, window, width, k, sums);
+    }
+}
+
+/// [`weighted_sums`] of columns `k..k + L`, in L lanes.
+#[inline(always)]
+fn lanes<const L: usize>(
+    weights: &[f64],
+    window: &[f64],
+    width: usize,
+    k: usize,
+    sums: &mut [f64],
+) {
+    let mut acc = [-0.0f64; L];
+    for (row, &w) in window.chunks_exact(width).zip(weights) {
+        let x: &[f64; L] = row[k..k + L].try_into().expect("L columns");
+        for (a, x) in acc.iter_mut().zip(x) {
+            *a += w * x;
+        }
+    }
+    sums[k..k + L].copy_from_slice(&acc);
 }
 
 #[cfg(test)]

@@ -22,6 +22,9 @@ pub(super) struct HeldRows<P> {
     sd: Vec<f64>,
     done: Vec<bool>,
     payload: Vec<Option<P>>,
+    /// A new row's σ and done flags (NaN, false), copied in: cheaper than filling.
+    blank_sd: Vec<f64>,
+    blank_done: Vec<bool>,
 }
 
 impl<P> HeldRows<P> {
@@ -36,18 +39,20 @@ impl<P> HeldRows<P> {
             sd: Vec::new(),
             done: Vec::new(),
             payload: Vec::new(),
+            blank_sd: vec![f64::NAN; width],
+            blank_done: vec![false; width],
         }
     }
 
     /// Appends a row: its time (s), one value per column and the caller's payload; its
-    /// estimates start at 0, their σ at NaN, no column done.
+    /// estimates start as its values, their σ at NaN, no column done.
     pub(super) fn push(&mut self, t: f64, values: &[f64], payload: P) {
         debug_assert_eq!(values.len(), self.width);
         self.t.push(t);
         self.values.extend_from_slice(values);
-        self.est.extend(std::iter::repeat_n(0.0, self.width));
-        self.sd.extend(std::iter::repeat_n(f64::NAN, self.width));
-        self.done.extend(std::iter::repeat_n(false, self.width));
+        self.est.extend_from_slice(values);
+        self.sd.extend_from_slice(&self.blank_sd);
+        self.done.extend_from_slice(&self.blank_done);
         self.payload.push(Some(payload));
     }
 
@@ -70,6 +75,12 @@ impl<P> HeldRows<P> {
     #[inline]
     pub(super) fn t(&self, r: usize) -> f64 {
         self.t[self.front + r]
+    }
+
+    /// The times of rows `from..to`, s.
+    #[inline]
+    pub(super) fn times(&self, from: usize, to: usize) -> &[f64] {
+        &self.t[self.front + from..self.front + to]
     }
 
     /// The values of rows `from..to`, row after row.
@@ -98,6 +109,27 @@ impl<P> HeldRows<P> {
         self.est[at] = est;
         self.sd[at] = sd;
         self.done[at] = true;
+    }
+
+    /// Row `r`'s estimates are its values, with σ `sd` per column: every column done.
+    pub(super) fn settle_as_values(&mut self, r: usize, sd: &[f64]) {
+        let at = (self.front + r) * self.width;
+        let span = at..at + self.width;
+        self.est[span.clone()].copy_from_slice(&self.values[span.clone()]);
+        self.sd[span.clone()].copy_from_slice(sd);
+        self.done[span].fill(true);
+    }
+
+    /// Row `r`'s estimates, their σ and done flags, to set several columns at once.
+    #[inline]
+    pub(super) fn row_mut(&mut self, r: usize) -> (&mut [f64], &mut [f64], &mut [bool]) {
+        let at = (self.front + r) * self.width;
+        let span = at..at + self.width;
+        (
+            &mut self.est[span.clone()],
+            &mut self.sd[span.clone()],
+            &mut self.done[span],
+        )
     }
 
     /// Row `r`'s payload (taken: each row is handed out once), estimates and σ.
@@ -130,7 +162,10 @@ mod tests {
             if k - first >= 40 {
                 let (payload, est, sd) = held.take(0);
                 assert_eq!(payload, first);
-                assert_eq!((est[0], est[1], sd[1]), (0.0, 2.0 * first as f64, 0.5));
+                assert_eq!(
+                    (est[0], est[1], sd[1]),
+                    (first as f64, 2.0 * first as f64, 0.5)
+                );
                 assert!(sd[0].is_nan());
                 held.pop_front();
                 first += 1;

@@ -161,11 +161,24 @@ impl DesignCache {
     /// a block with the same pattern was seen.
     pub fn design(&mut self, t: &[f64], degree: usize) -> Design {
         let (t0, scale, degree) = frame(t, degree);
+        let per_unit = 1.0 / (scale * PATTERN_TOLERANCE);
+        let key_of = |x: &f64| nearest_integer((x - t0) * per_unit);
+        // The newest pattern again (a steady clock's every block), told without
+        // writing the key down.
+        if let Some((key, shape)) = self.entries.back()
+            && key.len() == t.len() + 1
+            && key[0] == degree as i64
+            && key[1..].iter().zip(t).all(|(k, x)| *k == key_of(x))
+        {
+            return Design {
+                t0,
+                scale,
+                shape: Rc::clone(shape),
+            };
+        }
         self.key.clear();
         self.key.push(degree as i64);
-        let per_unit = 1.0 / (scale * PATTERN_TOLERANCE);
-        self.key
-            .extend(t.iter().map(|x| nearest_integer((x - t0) * per_unit)));
+        self.key.extend(t.iter().map(key_of));
         // Newest first: a clock's pattern comes in runs. The keys are distinct, so the
         // order changes only how soon the one match is found.
         if let Some((_, shape)) = self.entries.iter().rev().find(|(k, _)| *k == self.key) {
@@ -240,6 +253,60 @@ impl Design {
         c
     }
 
+    /// The fitted coefficients of several columns at once: `window` holds the values
+    /// at the design's times row after row, `width` to a row; `out[j]` gets column
+    /// `columns[j]`'s, the same sums in the same order as [`fit`](Self::fit) of that
+    /// column alone (so the same bits), in one pass over the rows.
+    pub fn fit_columns(&self, window: &[f64], width: usize, columns: &[usize], out: &mut [Coeffs]) {
+        debug_assert_eq!(columns.len(), out.len());
+        // A fixed number of coefficients for the thesis's degrees, so that the
+        // loops over them unroll; the same operations as the general case.
+        match self.shape.degree + 1 {
+            1 => self.fit_columns_of::<1>(window, width, columns, out),
+            2 => self.fit_columns_of::<2>(window, width, columns, out),
+            3 => self.fit_columns_of::<3>(window, width, columns, out),
+            d => self.fit_columns_of_any(d, window, width, columns, out),
+        }
+    }
+
+    #[inline(always)]
+    fn fit_columns_of<const D: usize>(
+        &self,
+        window: &[f64],
+        width: usize,
+        columns: &[usize],
+        out: &mut [Coeffs],
+    ) {
+        self.fit_columns_of_any(D, window, width, columns, out)
+    }
+
+    #[inline(always)]
+    fn fit_columns_of_any(
+        &self,
+        d: usize,
+        window: &[f64],
+        width: usize,
+        columns: &[usize],
+        out: &mut [Coeffs],
+    ) {
+        out.fill([0.0; MAX_COEFFS]);
+        for (&tau, row) in self.shape.tau.iter().zip(window.chunks_exact(width)) {
+            for (b, &k) in out.iter_mut().zip(columns) {
+                let mut p = row[k];
+                for bj in &mut b[..d] {
+                    *bj += p;
+                    p *= tau;
+                }
+            }
+        }
+        for c in out.iter_mut() {
+            let b = *c;
+            for (ci, row) in c[..d].iter_mut().zip(&self.shape.inv) {
+                *ci = row[..d].iter().zip(&b[..d]).map(|(a, b)| a * b).sum();
+            }
+        }
+    }
+
     /// Row `i` of the smoothing matrix H(HᵀH)⁻¹Hᵀ: the weights that give the fitted
     /// value at the design's `i`-th time from the values at its times.
     pub fn smoothing_row(&self, i: usize) -> &[f64] {
@@ -260,11 +327,28 @@ impl Design {
 
     /// The fitted polynomial at time `t`.
     pub fn eval(&self, coeffs: &Coeffs, t: f64) -> f64 {
-        let tau = (t - self.t0) / self.scale;
-        coeffs[..=self.shape.degree]
-            .iter()
-            .rev()
-            .fold(0.0, |acc, c| acc * tau + c)
+        self.eval_scaled(coeffs, self.scaled(t))
+    }
+
+    /// Time `t` (s) in the design's scaled time τ = (t − t0)/span, in which
+    /// [`eval_scaled`](Self::eval_scaled) takes it (once for several columns).
+    #[inline]
+    pub fn scaled(&self, t: f64) -> f64 {
+        (t - self.t0) / self.scale
+    }
+
+    /// The fitted polynomial at scaled time `tau` ([`scaled`](Self::scaled)): the
+    /// same as [`eval`](Self::eval) at that time.
+    #[inline]
+    pub fn eval_scaled(&self, coeffs: &Coeffs, tau: f64) -> f64 {
+        // Horner's rule; the lengths fixed for the thesis's degrees (see fit_columns).
+        let horner = |c: &[f64]| c.iter().rev().fold(0.0, |acc, c| acc * tau + c);
+        match self.shape.degree {
+            0 => horner(&coeffs[..1]),
+            1 => horner(&coeffs[..2]),
+            2 => horner(&coeffs[..3]),
+            d => horner(&coeffs[..=d]),
+        }
     }
 
     /// CRLB of the fitted value at time `t` for white noise of standard deviation σ:
@@ -320,6 +404,36 @@ mod tests {
         assert_eq!(nearest_integer(2.5), 2);
         assert_eq!(nearest_integer(3.5), 4);
         assert_eq!(nearest_integer(-0.5), 0);
+    }
+
+    #[test]
+    fn columns_fitted_at_once_are_each_column_fitted_alone_to_the_bit() {
+        let t = [0.0, 0.0051, 0.0099, 0.0152, 0.02, 0.0249, 0.03];
+        let width = 5;
+        let window: Vec<f64> = (0..t.len() * width)
+            .map(|i| ((i * 7919) % 101) as f64 / 7.0 - 6.0 + (i as f64 * 0.3).sin())
+            .collect();
+        for degree in 0..4 {
+            let d = Design::new(&t, degree);
+            let columns = [4, 0, 2];
+            let mut out = [[f64::NAN; MAX_COEFFS]; 3];
+            d.fit_columns(&window, width, &columns, &mut out);
+            for (c, &k) in out.iter().zip(&columns) {
+                let alone = d.fit((0..t.len()).map(|j| window[j * width + k]));
+                assert_eq!(
+                    c.map(f64::to_bits),
+                    alone.map(f64::to_bits),
+                    "degree {degree}"
+                );
+                for &ti in &t {
+                    let tau = d.scaled(ti);
+                    assert_eq!(
+                        d.eval_scaled(c, tau).to_bits(),
+                        d.eval(&alone, ti).to_bits()
+                    );
+                }
+            }
+        }
     }
 
     #[test]

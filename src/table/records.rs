@@ -434,9 +434,188 @@ impl RecordPool {
     }
 }
 
+/// Rows' fields waiting in the order they came, for a filter that holds a few rows
+/// while it computes what goes beside them (imu-est's block estimators): every row's
+/// fields back to back in one buffer with a comma between, so that no row allocates
+/// and a run of fields that need no quotes goes out in one copy
+/// ([`QueuedRow::joined`]). The buffer is reused once the queue empties (or, held
+/// long, once most of it has left).
+#[derive(Debug, Default)]
+pub struct FieldQueue {
+    bytes: Vec<u8>,
+    /// Per field, where it ends after its row's start in `bytes`.
+    ends: Vec<u32>,
+    /// Per row: where it starts in `bytes`, its first field in `ends`, and whether no
+    /// field of it needs quotes.
+    rows: Vec<(usize, usize, bool)>,
+    /// Rows before this one have left.
+    front: usize,
+}
+
+/// Rows that have left before a [`FieldQueue`] that never empties moves the rest
+/// down, at the least.
+const QUEUE_RECLAIM_AFTER: usize = 1024;
+
+/// A row at the front of a [`FieldQueue`].
+#[derive(Debug, Clone, Copy)]
+pub struct QueuedRow<'q> {
+    text: &'q [u8],
+    ends: &'q [u32],
+    plain: bool,
+}
+
+impl QueuedRow<'_> {
+    /// The number of fields.
+    pub fn len(&self) -> usize {
+        self.ends.len()
+    }
+
+    /// Whether the row has no fields.
+    pub fn is_empty(&self) -> bool {
+        self.ends.is_empty()
+    }
+
+    /// The bytes of fields `from..from + count` with a comma between each, when none
+    /// of the row's fields needs quotes: what [`TableWriter::joined`](super::TableWriter::joined)
+    /// takes.
+    pub fn joined(&self, from: usize, count: usize) -> Option<&[u8]> {
+        if !self.plain || count == 0 {
+            return None;
+        }
+        let start = match from {
+            0 => 0,
+            f => self.ends[f - 1] as usize + 1,
+        };
+        Some(&self.text[start..self.ends[from + count - 1] as usize])
+    }
+
+    /// Field `i`.
+    pub fn field(&self, i: usize) -> &[u8] {
+        let start = match i {
+            0 => 0,
+            f => self.ends[f - 1] as usize + 1,
+        };
+        &self.text[start..self.ends[i] as usize]
+    }
+}
+
+impl FieldQueue {
+    /// An empty queue.
+    pub fn new() -> FieldQueue {
+        FieldQueue::default()
+    }
+
+    /// Rows waiting.
+    pub fn len(&self) -> usize {
+        self.rows.len() - self.front
+    }
+
+    /// Whether no row waits.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Appends a row made of `fields`.
+    ///
+    /// Panics if one row's fields hold 4 GiB or more.
+    pub fn push<'f>(&mut self, fields: impl Iterator<Item = &'f [u8]>) {
+        let (start, first) = (self.bytes.len(), self.ends.len());
+        let mut plain = true;
+        for (k, field) in fields.enumerate() {
+            if k > 0 {
+                self.bytes.push(b',');
+            }
+            plain &= !super::writer::needs_quotes(field);
+            append_short(&mut self.bytes, field);
+            self.ends
+                .push(u32::try_from(self.bytes.len() - start).expect("a row under 4 GiB"));
+        }
+        self.rows.push((start, first, plain));
+    }
+
+    /// The oldest row waiting.
+    pub fn front(&self) -> Option<QueuedRow<'_>> {
+        let &(start, first, plain) = self.rows.get(self.front)?;
+        let (end, last) = match self.rows.get(self.front + 1) {
+            Some(&(next, next_first, _)) => (next, next_first),
+            None => (self.bytes.len(), self.ends.len()),
+        };
+        Some(QueuedRow {
+            text: &self.bytes[start..end],
+            ends: &self.ends[first..last],
+            plain,
+        })
+    }
+
+    /// Lets the oldest row go.
+    pub fn pop_front(&mut self) {
+        if self.front >= self.rows.len() {
+            return;
+        }
+        self.front += 1;
+        if self.front == self.rows.len() {
+            self.bytes.clear();
+            self.ends.clear();
+            self.rows.clear();
+            self.front = 0;
+        } else if self.front >= QUEUE_RECLAIM_AFTER && 2 * self.front >= self.rows.len() {
+            let (start, first, _) = self.rows[self.front];
+            self.bytes.drain(..start);
+            self.ends.drain(..first);
+            self.rows.drain(..self.front);
+            for row in &mut self.rows {
+                row.0 -= start;
+                row.1 -= first;
+            }
+            self.front = 0;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn queued_rows_come_back_in_order_as_their_fields_and_joined_where_plain() {
+        let mut q = FieldQueue::new();
+        let row = |k: usize| -> Vec<Vec<u8>> {
+            let odd = if k % 7 == 3 { "a,b" } else { "x" };
+            vec![
+                format!("{k}").into_bytes(),
+                odd.as_bytes().to_vec(),
+                Vec::new(),
+                format!("{}", k * k).into_bytes(),
+            ]
+        };
+        let (mut next, mut most) = (0, 0);
+        for k in 0..5000 {
+            let fields = row(k);
+            q.push(fields.iter().map(Vec::as_slice));
+            // Hold up to 40 rows, emptying the queue now and then.
+            let keep = if k % 3000 < 2500 { 40 } else { 0 };
+            while q.len() > keep {
+                let front = q.front().expect("a row waits");
+                let want = row(next);
+                assert_eq!(front.len(), 4);
+                for (i, f) in want.iter().enumerate() {
+                    assert_eq!(front.field(i), f.as_slice(), "row {next} field {i}");
+                }
+                let plain = next % 7 != 3;
+                assert_eq!(front.joined(0, 4).is_some(), plain);
+                if plain {
+                    assert_eq!(front.joined(1, 2), Some(&b"x,"[..]));
+                    assert_eq!(front.joined(0, 4).unwrap(), want.join(&b","[..]).as_slice());
+                }
+                q.pop_front();
+                next += 1;
+            }
+            most = most.max(q.bytes.len());
+        }
+        assert!(q.front().is_some() || next == 5000);
+        // The space of the rows gone is reclaimed: a few thousand rows' bytes at most.
+        assert!(most < 2 * QUEUE_RECLAIM_AFTER * 20, "{most}");
+    }
 
     #[test]
     fn a_pooled_copy_is_the_record() {

@@ -48,7 +48,7 @@ enum Cell {
 /// line break. Eight bytes a step: a passthrough's text fields are most of what a
 /// filter writes, and a byte at a time this test was most of writing them.
 #[inline]
-fn needs_quotes(v: &[u8]) -> bool {
+pub(crate) fn needs_quotes(v: &[u8]) -> bool {
     const ONES: u64 = 0x0101_0101_0101_0101;
     const HIGHS: u64 = 0x8080_8080_8080_8080;
     // The high bit of a byte of x set when there is a zero byte in x (exact as a
