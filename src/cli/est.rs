@@ -425,7 +425,11 @@ impl RowStore for Queued {
     type Row = ();
 
     fn keep(&mut self, r: &TableReader, kept: &[usize]) {
-        self.0.push(kept_fields(r, kept));
+        if r.row_text().is_some() {
+            self.0.push_unquoted(kept_fields(r, kept));
+        } else {
+            self.0.push(kept_fields(r, kept));
+        }
     }
 
     fn write<W: Write>(&self, _row: &(), w: &mut TableWriter<W>, from: usize, count: usize) {
@@ -443,24 +447,46 @@ impl RowStore for Queued {
     }
 }
 
-/// Every row kept in one compact store (the smoothers write nothing before the end).
+/// Every row kept in one compact store (the smoothers write nothing before the end):
+/// as one text where no field needs quotes, written in one piece.
 #[derive(Default)]
-struct Held(Records);
+struct Held {
+    records: Records,
+    /// Fields kept a row.
+    width: usize,
+    joined: Vec<u8>,
+}
 
 impl RowStore for Held {
     type Row = usize;
 
     fn keep(&mut self, r: &TableReader, kept: &[usize]) -> usize {
-        self.0.push_fields(kept_fields(r, kept));
-        self.0.len() - 1
+        self.width = kept.len();
+        if r.row_text().is_some() {
+            self.joined.clear();
+            for (k, field) in kept_fields(r, kept).enumerate() {
+                if k > 0 {
+                    self.joined.push(b',');
+                }
+                self.joined.extend_from_slice(field);
+            }
+            self.records.push_text(&self.joined);
+        } else {
+            self.records.push_fields(kept_fields(r, kept));
+        }
+        self.records.len() - 1
     }
 
     fn write<W: Write>(&self, row: &usize, w: &mut TableWriter<W>, from: usize, count: usize) {
-        self.0
-            .fields(*row)
-            .skip(from)
-            .take(count)
-            .for_each(|f| w.text(f));
+        match self.records.text(*row) {
+            Some(text) if from == 0 && count == self.width => w.joined(text, count),
+            _ => self
+                .records
+                .fields(*row)
+                .skip(from)
+                .take(count)
+                .for_each(|f| w.text(f)),
+        }
     }
 
     fn forget(&mut self, _row: usize) {}
@@ -612,8 +638,7 @@ impl Rows<'_> {
         if !r.read()? {
             return Ok(None);
         }
-        let t = r.time(self.t_col)?;
-        r.f64s(&self.inputs, &mut self.values)?;
+        let t = r.time_and_f64s(self.t_col, &self.inputs, &mut self.values)?;
         if let Some((c, at)) = &self.calib {
             c.correct_values(at, &mut self.values);
         }

@@ -90,6 +90,11 @@ pub struct BlockEstimator<P> {
     read: usize,
     /// Next row to hand out.
     next: usize,
+    /// Rows before this one have every column's estimate.
+    fitted: usize,
+    /// Per column, the first row without its estimate (Savitzky–Golay column by
+    /// column).
+    sg_next: Vec<usize>,
     /// The block models' columns by their n, each group with its open block.
     groups: Vec<Group>,
     /// The fitted coefficients of a group's columns (the block being fitted).
@@ -109,6 +114,8 @@ pub struct BlockEstimator<P> {
 struct Group {
     n: usize,
     columns: Vec<usize>,
+    /// The first of the columns when they are neighbours (all of them, mostly).
+    neighbours: Option<usize>,
     /// The first row of the open block.
     start: usize,
 }
@@ -123,8 +130,15 @@ impl Group {
                 None => groups.push(Group {
                     n: c.n,
                     columns: vec![k],
+                    neighbours: None,
                     start: 0,
                 }),
+            }
+        }
+        for g in &mut groups {
+            let first = g.columns[0];
+            if g.columns.iter().enumerate().all(|(j, &k)| k == first + j) {
+                g.neighbours = Some(first);
             }
         }
         groups
@@ -166,10 +180,12 @@ impl<P> BlockEstimator<P> {
                 .collect(),
             sums: vec![0.0; columns.len()],
             held: HeldRows::new(columns.len()),
+            sg_next: vec![0; columns.len()],
             columns,
             base: 0,
             read: 0,
             next: 0,
+            fitted: 0,
             designs: std::collections::VecDeque::new(),
             cache: DesignCache::default(),
             eof: false,
@@ -197,12 +213,8 @@ impl<P> BlockEstimator<P> {
             LinearModel::Sg(_) => self.columns.iter().map(|c| c.n).max().unwrap_or(1),
             _ => 0,
         };
-        while self.next < self.read {
-            let r = self.next - self.base;
-            if !self.held.done(r).iter().all(|d| *d) {
-                break;
-            }
-            let (payload, est, sd) = self.held.take(r);
+        while self.next < self.fitted {
+            let (payload, est, sd) = self.held.take(self.next - self.base);
             f(payload, est, sd);
             self.next += 1;
             while self.base + keep < self.next {
@@ -216,14 +228,21 @@ impl<P> BlockEstimator<P> {
     fn process(&mut self) {
         match self.model {
             LinearModel::Point => {
-                for i in self.next.max(self.base)..self.read {
+                for i in self.fitted..self.read {
                     self.held.settle_as_values(i - self.base, &self.point_sd);
                 }
+                self.fitted = self.read;
             }
             LinearModel::Const | LinearModel::Line | LinearModel::Quad => {
                 for g in 0..self.groups.len() {
                     self.process_blocks(g);
                 }
+                self.fitted = self
+                    .groups
+                    .iter()
+                    .map(|g| g.start)
+                    .min()
+                    .unwrap_or(self.read);
             }
             LinearModel::Sg(_) => match self.columns.first() {
                 Some(first) if self.columns.iter().all(|c| c.n == first.n) => {
@@ -233,6 +252,7 @@ impl<P> BlockEstimator<P> {
                     for k in 0..self.columns.len() {
                         self.process_sg_column(k);
                     }
+                    self.fitted = self.sg_next.iter().copied().min().unwrap_or(self.read);
                 }
             },
         }
@@ -259,10 +279,17 @@ impl<P> BlockEstimator<P> {
             for r in a - base..b - base {
                 let t = held.t(r);
                 let tau = design.scaled(t);
-                let (est, sd, done) = held.row_mut(r);
-                for (&k, c) in group.columns.iter().zip(coeffs.iter()) {
-                    est[k] = design.eval_scaled(c, tau);
-                    done[k] = true;
+                let (est, sd) = held.row_mut(r);
+                match group.neighbours {
+                    Some(first) => {
+                        let est = &mut est[first..first + coeffs.len()];
+                        design.eval_scaled_all(coeffs, tau, est);
+                    }
+                    None => {
+                        for (&k, c) in group.columns.iter().zip(coeffs.iter()) {
+                            est[k] = design.eval_scaled(c, tau);
+                        }
+                    }
                 }
                 if with_sd {
                     // σ²·q with q = h(t)ᵀ(HᵀH)⁻¹h(t) shared by the columns: the same
@@ -283,14 +310,12 @@ impl<P> BlockEstimator<P> {
     /// window the rows pushed so far complete.
     fn process_sg_column(&mut self, k: usize) {
         let n = self.columns[k].n;
-        for i in self.next..self.read {
-            if self.held.done(i - self.base)[k] {
-                continue;
-            }
+        for i in self.sg_next[k]..self.read {
             let Some((start, end)) = self.sg_window(i, n) else {
                 break;
             };
             self.fit_window_row(k, start, end, i);
+            self.sg_next[k] = i + 1;
         }
     }
 
@@ -336,10 +361,7 @@ impl<P> BlockEstimator<P> {
     /// once for all columns (one design lookup, one pass over the window's rows), the
     /// same sums in the same order as column by column.
     fn process_sg_rows(&mut self, n: usize) {
-        for i in self.next..self.read {
-            if self.held.done(i - self.base).iter().all(|d| *d) {
-                continue;
-            }
+        for i in self.fitted..self.read {
             let Some((start, end)) = self.sg_window(i, n) else {
                 break;
             };
@@ -352,9 +374,8 @@ impl<P> BlockEstimator<P> {
             weighted_sums(design.smoothing_row(i - start), window, sums);
             let r = i - base;
             let t = held.t(r);
-            let (est, sd, done) = held.row_mut(r);
+            let (est, sd) = held.row_mut(r);
             est.copy_from_slice(sums);
-            done.fill(true);
             if self.columns.iter().any(|c| c.sigma.is_some()) {
                 // σ²·q with q = h(t)ᵀ(HᵀH)⁻¹h(t) shared by the columns: the same
                 // product as `value_variance`, once a row. Without σ it stays NaN.
@@ -365,6 +386,7 @@ impl<P> BlockEstimator<P> {
                     }
                 }
             }
+            self.fitted = i + 1;
         }
     }
 

@@ -1,7 +1,8 @@
 //! The rows a streaming estimator holds while their estimates are being formed, kept
-//! row-major in flat buffers: a row's values, estimates, standard deviations and
-//! done flags are `width` consecutive entries of one vector each, so a window's rows
-//! are one contiguous run and taking a row costs no allocation.
+//! row-major in flat buffers: a row's values, estimates and standard deviations are
+//! `width` consecutive entries of one vector each, so a window's rows are one
+//! contiguous run and taking a row costs no allocation. Which rows are estimated is
+//! the estimator's to know.
 //!
 //! Rows leave from the front. The space they leave is reclaimed by one move of the
 //! rows still held once it is at least as large as they are (and at least
@@ -20,11 +21,9 @@ pub(super) struct HeldRows<P> {
     values: Vec<f64>,
     est: Vec<f64>,
     sd: Vec<f64>,
-    done: Vec<bool>,
     payload: Vec<Option<P>>,
-    /// A new row's σ and done flags (NaN, false), copied in: cheaper than filling.
+    /// A new row's σ (NaN), copied in: cheaper than filling.
     blank_sd: Vec<f64>,
-    blank_done: Vec<bool>,
 }
 
 impl<P> HeldRows<P> {
@@ -37,22 +36,19 @@ impl<P> HeldRows<P> {
             values: Vec::new(),
             est: Vec::new(),
             sd: Vec::new(),
-            done: Vec::new(),
             payload: Vec::new(),
             blank_sd: vec![f64::NAN; width],
-            blank_done: vec![false; width],
         }
     }
 
     /// Appends a row: its time (s), one value per column and the caller's payload; its
-    /// estimates start as its values, their σ at NaN, no column done.
+    /// estimates start as its values, their σ at NaN.
     pub(super) fn push(&mut self, t: f64, values: &[f64], payload: P) {
         debug_assert_eq!(values.len(), self.width);
         self.t.push(t);
         self.values.extend_from_slice(values);
         self.est.extend_from_slice(values);
         self.sd.extend_from_slice(&self.blank_sd);
-        self.done.extend_from_slice(&self.blank_done);
         self.payload.push(Some(payload));
     }
 
@@ -66,7 +62,6 @@ impl<P> HeldRows<P> {
             self.values.drain(..entries);
             self.est.drain(..entries);
             self.sd.drain(..entries);
-            self.done.drain(..entries);
             self.front = 0;
         }
     }
@@ -95,41 +90,28 @@ impl<P> HeldRows<P> {
         self.values[(self.front + r) * self.width + k]
     }
 
-    /// Row `r`'s done flags, one per column.
-    #[inline]
-    pub(super) fn done(&self, r: usize) -> &[bool] {
-        let at = (self.front + r) * self.width;
-        &self.done[at..at + self.width]
-    }
-
-    /// Sets row `r`'s estimate in column `k` and its σ, and marks the column done.
+    /// Sets row `r`'s estimate in column `k` and its σ.
     #[inline]
     pub(super) fn set(&mut self, r: usize, k: usize, est: f64, sd: f64) {
         let at = (self.front + r) * self.width + k;
         self.est[at] = est;
         self.sd[at] = sd;
-        self.done[at] = true;
     }
 
-    /// Row `r`'s estimates are its values, with σ `sd` per column: every column done.
+    /// Row `r`'s estimates are its values, with σ `sd` per column.
     pub(super) fn settle_as_values(&mut self, r: usize, sd: &[f64]) {
         let at = (self.front + r) * self.width;
         let span = at..at + self.width;
         self.est[span.clone()].copy_from_slice(&self.values[span.clone()]);
-        self.sd[span.clone()].copy_from_slice(sd);
-        self.done[span].fill(true);
+        self.sd[span].copy_from_slice(sd);
     }
 
-    /// Row `r`'s estimates, their σ and done flags, to set several columns at once.
+    /// Row `r`'s estimates and their σ, to set several columns at once.
     #[inline]
-    pub(super) fn row_mut(&mut self, r: usize) -> (&mut [f64], &mut [f64], &mut [bool]) {
+    pub(super) fn row_mut(&mut self, r: usize) -> (&mut [f64], &mut [f64]) {
         let at = (self.front + r) * self.width;
         let span = at..at + self.width;
-        (
-            &mut self.est[span.clone()],
-            &mut self.sd[span.clone()],
-            &mut self.done[span],
-        )
+        (&mut self.est[span.clone()], &mut self.sd[span])
     }
 
     /// Row `r`'s payload (taken: each row is handed out once), estimates and σ.
@@ -174,7 +156,6 @@ mod tests {
             assert_eq!(held.t(r), k as f64);
             assert_eq!(held.values_of(r, r + 1), &[k as f64, -(k as f64)]);
             assert_eq!(held.value(0, 0), first as f64);
-            assert_eq!(held.done(r), &[false, true]);
         }
         // The space of the rows gone was reclaimed: a few windows' worth is held.
         assert!(held.t.len() < 2 * RECLAIM_AFTER + 41, "{}", held.t.len());

@@ -290,12 +290,27 @@ impl Design {
         out: &mut [Coeffs],
     ) {
         out.fill([0.0; MAX_COEFFS]);
-        for (&tau, row) in self.shape.tau.iter().zip(window.chunks_exact(width)) {
-            for (b, &k) in out.iter_mut().zip(columns) {
-                let mut p = row[k];
-                for bj in &mut b[..d] {
-                    *bj += p;
-                    p *= tau;
+        let add = |b: &mut Coeffs, v: f64, tau: f64| {
+            let mut p = v;
+            for bj in &mut b[..d] {
+                *bj += p;
+                p *= tau;
+            }
+        };
+        let rows = self.shape.tau.iter().zip(window.chunks_exact(width));
+        // Neighbouring columns (all of them, mostly) without the indirection.
+        let first = columns.first().copied().unwrap_or(0);
+        if columns.iter().enumerate().all(|(j, &k)| k == first + j) {
+            for (&tau, row) in rows {
+                let row = &row[first..first + columns.len()];
+                for (b, &v) in out.iter_mut().zip(row) {
+                    add(b, v, tau);
+                }
+            }
+        } else {
+            for (&tau, row) in rows {
+                for (b, &k) in out.iter_mut().zip(columns) {
+                    add(b, row[k], tau);
                 }
             }
         }
@@ -335,6 +350,27 @@ impl Design {
     #[inline]
     pub fn scaled(&self, t: f64) -> f64 {
         (t - self.t0) / self.scale
+    }
+
+    /// The fitted polynomials `coeffs` at scaled time `tau` into `out`, one each:
+    /// [`eval_scaled`](Self::eval_scaled) of each, the degree looked at once.
+    #[inline]
+    pub fn eval_scaled_all(&self, coeffs: &[Coeffs], tau: f64, out: &mut [f64]) {
+        fn horner<const D: usize>(coeffs: &[Coeffs], tau: f64, out: &mut [f64]) {
+            for (o, c) in out.iter_mut().zip(coeffs) {
+                *o = c[..D].iter().rev().fold(0.0, |acc, c| acc * tau + c);
+            }
+        }
+        match self.shape.degree {
+            0 => horner::<1>(coeffs, tau, out),
+            1 => horner::<2>(coeffs, tau, out),
+            2 => horner::<3>(coeffs, tau, out),
+            _ => {
+                for (o, c) in out.iter_mut().zip(coeffs) {
+                    *o = self.eval_scaled(c, tau);
+                }
+            }
+        }
     }
 
     /// The fitted polynomial at scaled time `tau` ([`scaled`](Self::scaled)): the
@@ -431,6 +467,13 @@ mod tests {
                         d.eval_scaled(c, tau).to_bits(),
                         d.eval(&alone, ti).to_bits()
                     );
+                }
+            }
+            for &ti in &t {
+                let mut all = [0.0; 3];
+                d.eval_scaled_all(&out, d.scaled(ti), &mut all);
+                for (v, c) in all.iter().zip(&out) {
+                    assert_eq!(v.to_bits(), d.eval(c, ti).to_bits());
                 }
             }
         }

@@ -456,6 +456,36 @@ impl<'a> TableReader<'a> {
     /// row's stamp (the one rule every tool applies to `t`), or the error names the line.
     pub fn time(&self, idx: usize) -> Result<f64> {
         let t = self.f64(idx)?;
+        self.step_time(idx, t)?;
+        Ok(t)
+    }
+
+    /// [`time`](Self::time) of field `t_idx`, then [`f64s`](Self::f64s) of `idx`
+    /// into `out`: the same results and errors, in one look at the record.
+    pub fn time_and_f64s(&self, t_idx: usize, idx: &[usize], out: &mut [f64]) -> Result<f64> {
+        debug_assert_eq!(idx.len(), out.len());
+        if let Some((block, r)) = self.ahead() {
+            let row = block.numbers_of(r);
+            let t = row.get(t_idx).copied().unwrap_or(f64::NAN);
+            let mut finite = t.is_finite();
+            for (o, &i) in out.iter_mut().zip(idx) {
+                let v = row.get(i).copied().unwrap_or(f64::NAN);
+                finite &= v.is_finite();
+                *o = v;
+            }
+            if finite {
+                self.step_time(t_idx, t)?;
+                return Ok(t);
+            }
+        }
+        let t = self.time(t_idx)?;
+        self.f64s(idx, out)?;
+        Ok(t)
+    }
+
+    /// Checks that `t`, read from field `idx`, comes after the previous row's time
+    /// stamp, and takes it as the latest.
+    fn step_time(&self, idx: usize, t: f64) -> Result<()> {
         if let Some(previous) = self.last_time.get() {
             if t <= previous {
                 return Err(Error::NotIncreasing {
@@ -468,7 +498,7 @@ impl<'a> TableReader<'a> {
             self.gaps.borrow_mut().step(t - previous, t);
         }
         self.last_time.set(Some(t));
-        Ok(t)
+        Ok(())
     }
 
     /// The gaps among the time stamps read by [`time`](Self::time) so far.

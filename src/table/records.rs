@@ -519,13 +519,28 @@ impl FieldQueue {
     ///
     /// Panics if one row's fields hold 4 GiB or more.
     pub fn push<'f>(&mut self, fields: impl Iterator<Item = &'f [u8]>) {
+        self.push_checked(fields, true);
+    }
+
+    /// [`push`](Self::push) of fields known to need no quotes (a record that has a
+    /// [`row_text`](super::TableReader::row_text)): not looked at for them.
+    pub fn push_unquoted<'f>(&mut self, fields: impl Iterator<Item = &'f [u8]>) {
+        self.push_checked(fields, false);
+    }
+
+    #[inline]
+    fn push_checked<'f>(&mut self, fields: impl Iterator<Item = &'f [u8]>, check: bool) {
         let (start, first) = (self.bytes.len(), self.ends.len());
         let mut plain = true;
-        for (k, field) in fields.enumerate() {
-            if k > 0 {
+        for field in fields {
+            if self.ends.len() > first {
                 self.bytes.push(b',');
             }
-            plain &= !super::writer::needs_quotes(field);
+            if check {
+                plain &= !super::writer::needs_quotes(field);
+            } else {
+                debug_assert!(!super::writer::needs_quotes(field), "{field:?}");
+            }
             append_short(&mut self.bytes, field);
             self.ends
                 .push(u32::try_from(self.bytes.len() - start).expect("a row under 4 GiB"));
