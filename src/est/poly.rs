@@ -449,9 +449,9 @@ mod tests {
         let window: Vec<f64> = (0..t.len() * width)
             .map(|i| ((i * 7919) % 101) as f64 / 7.0 - 6.0 + (i as f64 * 0.3).sin())
             .collect();
-        for degree in 0..4 {
+        // Apart and out of order, and neighbours (the path without indirection).
+        for (degree, columns) in (0..4).flat_map(|d| [(d, [4, 0, 2]), (d, [1, 2, 3])]) {
             let d = Design::new(&t, degree);
-            let columns = [4, 0, 2];
             let mut out = [[f64::NAN; MAX_COEFFS]; 3];
             d.fit_columns(&window, width, &columns, &mut out);
             for (c, &k) in out.iter().zip(&columns) {

@@ -779,6 +779,55 @@ mod tests {
         }
     }
 
+    #[test]
+    fn time_and_values_at_once_are_time_then_values() {
+        // Good rows among bad ones: a time that does not increase, a time or a value
+        // not a number or not finite, an empty one; read here and read ahead.
+        let mut text = String::from("a,t,b,c\n");
+        for i in 0..9000 {
+            let t = match i % 97 {
+                5 => "x".to_string(),
+                9 => (i as f64 * 0.005 - 1.0).to_string(),
+                13 => String::new(),
+                _ => (i as f64 * 0.005).to_string(),
+            };
+            let b = match i % 89 {
+                3 => "NaN".to_string(),
+                4 => "1e999".to_string(),
+                7 => String::new(),
+                _ => format!("{}", (i as f64).cos()),
+            };
+            text.push_str(&format!("{i},{t},{b},{}\n", -(i as f64)));
+        }
+        for ahead_after in [None, Some(0), Some(100)] {
+            let mut at_once = open(&text);
+            let mut apart = open(&text);
+            at_once.ahead_after = ahead_after;
+            apart.ahead_after = ahead_after;
+            let (mut ok, mut failed) = (0, 0);
+            while at_once.read().unwrap() {
+                assert!(apart.read().unwrap());
+                let (mut v1, mut v2) = ([0.0; 2], [0.0; 2]);
+                let one = at_once.time_and_f64s(1, &[3, 2], &mut v1);
+                let two = apart
+                    .time(1)
+                    .and_then(|t| apart.f64s(&[3, 2], &mut v2).map(|()| t));
+                match (one, two) {
+                    (Ok(a), Ok(b)) => {
+                        assert_eq!((a.to_bits(), v1), (b.to_bits(), v2));
+                        ok += 1;
+                    }
+                    (Err(a), Err(b)) => {
+                        assert_eq!(a.to_string(), b.to_string());
+                        failed += 1;
+                    }
+                    (a, b) => panic!("{a:?} against {b:?}"),
+                }
+            }
+            assert!(ok > 8000 && failed > 300, "{ok} {failed}");
+        }
+    }
+
     fn open(text: &str) -> TableReader<'_> {
         TableReader::new(text.as_bytes(), &ReadOptions::default()).unwrap()
     }
