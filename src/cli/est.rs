@@ -358,10 +358,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         kept: &kept,
     };
     // A smoother holds every row to the end: their text waits compactly in one
-    // store. The other estimators hold a few rows, in records they give back.
+    // store. The other estimators hold a few rows (the filters their fit window's),
+    // queued in one buffer.
     let result = match linear {
         Some(model) => {
-            // σ gives only the σ columns: without --sd they are not computed.
+            // σ serves only the σ columns: without --sd they are not computed.
             let columns: Vec<Column> = targets
                 .iter()
                 .map(|t| Column {
