@@ -426,7 +426,7 @@ impl RowStore for Queued {
     type Row = ();
 
     fn keep(&mut self, r: &TableReader, kept: &[usize]) {
-        if r.row_text().is_some() {
+        if r.has_row_text() {
             self.0.push_unquoted(kept_fields(r, kept));
         } else {
             self.0.push(kept_fields(r, kept));
@@ -463,7 +463,7 @@ impl RowStore for Held {
 
     fn keep(&mut self, r: &TableReader, kept: &[usize]) -> usize {
         self.width = kept.len();
-        if r.row_text().is_some() {
+        if r.has_row_text() {
             self.joined.clear();
             for (k, field) in kept_fields(r, kept).enumerate() {
                 if k > 0 {

@@ -369,6 +369,12 @@ impl<'a> TableReader<'a> {
         }
     }
 
+    /// Whether the current record has a [`row_text`](Self::row_text), so that none of
+    /// its fields needs quotes (without making the text).
+    pub fn has_row_text(&self) -> bool {
+        self.delimiter == b',' && self.ahead().is_some()
+    }
+
     /// True when every [`row_text`](Self::row_text) is the input's line itself, its line
     /// end left off: the line [`line`](Self::line) says, byte for byte (false for a
     /// whitespace-delimited input, whose text has commas for the whitespace).
@@ -616,6 +622,7 @@ mod tests {
                 assert_eq!(text, &expected[..], "line {}", r.line());
                 with_text.set(with_text.get() + 1);
             }
+            assert_eq!(r.has_row_text(), r.row_text().is_some());
             assert_eq!(fields.len(), r.headers().len());
             for (i, f) in fields.iter().enumerate() {
                 assert_eq!(r.field(i), f.as_bytes());
