@@ -4,21 +4,30 @@
 # Aim: point, const, line, quad and sg at >= 70 % of the passthrough's speed, rts >= 30 %.
 # BASE=DIR: also time DIR/imu-est (a previous release build, e.g. a copy of
 # target/release from an earlier commit) and print its ratio beside the new one.
+# Each model's runs alternate with the passthrough's (and the baseline's), best of
+# $RUNS each: this machine's speed drifts from minute to minute, and a passthrough
+# timed minutes earlier would skew the ratio.
 source "$(dirname "$0")/lib.sh"
 rows=${1:-1000000}
 base=${BASE:-}
 csv=$(static_csv "$rows")
-pass=$(best "$bin/imu-capture" -q --format csv "$csv")
-printf '%-28s %7s %12s %10s %10s\n' task "wall s" "rows/s" "vs pass" "baseline"
-printf '%-28s %7.2f %12.3g %9.0f%%\n' passthrough "$pass" "$(awk -v n="$rows" -v s="$pass" 'BEGIN{print n/s}')" 100
+pass_cmd=("$bin/imu-capture" -q --format csv "$csv")
+# smaller A B : the smaller of two times, either possibly empty.
+smaller() {
+  if [ -z "$1" ] || awk -v a="$2" -v b="$1" 'BEGIN{exit !(a<b)}'; then echo "$2"; else echo "$1"; fi
+}
+printf '%-28s %7s %12s %10s %10s %8s\n' task "wall s" "rows/s" "vs pass" "baseline" "pass s"
 for m in "point" "const -n 5" "line -n 5" "quad -n 5" "sg -n 9" "kalman" "rts"; do
-  # shellcheck disable=SC2086
-  s=$(best "$bin/imu-est" --model $m "$csv")
-  b=""
-  # shellcheck disable=SC2086
-  [ -n "$base" ] && b=$(best "$base/imu-est" --model $m "$csv")
-  awk -v m="$m" -v s="$s" -v p="$pass" -v n="$rows" -v b="$b" 'BEGIN {
+  p="" s="" b=""
+  for _ in $(seq "${RUNS:-3}"); do
+    p=$(smaller "$p" "$(RUNS=1 best "${pass_cmd[@]}")")
+    # shellcheck disable=SC2086
+    s=$(smaller "$s" "$(RUNS=1 best "$bin/imu-est" --model $m "$csv")")
+    # shellcheck disable=SC2086
+    [ -n "$base" ] && b=$(smaller "$b" "$(RUNS=1 best "$base/imu-est" --model $m "$csv")")
+  done
+  awk -v m="$m" -v s="$s" -v p="$p" -v n="$rows" -v b="$b" 'BEGIN {
     printf "%-28s %7.2f %12.3g %9.0f%%", "imu-est --model " m, s, n / s, 100 * p / s
-    if (b != "") printf " %9.0f%%", 100 * p / b
-    printf "\n" }'
+    if (b != "") printf " %9.0f%%", 100 * p / b; else printf " %10s", ""
+    printf " %8.2f\n", p }'
 done
