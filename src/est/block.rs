@@ -28,7 +28,7 @@
 //! ```
 
 use super::held::HeldRows;
-use super::poly::{Coeffs, Design, DesignCache, MAX_COEFFS};
+use super::poly::{Coeffs, Design, DesignCache, MAX_COEFFS, first_of_neighbours};
 
 /// The linear models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -136,10 +136,7 @@ impl Group {
             }
         }
         for g in &mut groups {
-            let first = g.columns[0];
-            if g.columns.iter().enumerate().all(|(j, &k)| k == first + j) {
-                g.neighbours = Some(first);
-            }
+            g.neighbours = first_of_neighbours(&g.columns);
         }
         groups
     }

@@ -126,6 +126,22 @@ impl Shape {
     }
 }
 
+/// Horner's rule: c₀ + τ(c₁ + τ(c₂ + …)), from 0.
+#[inline(always)]
+fn horner(c: &[f64], tau: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, c| acc * tau + c)
+}
+
+/// The first of `columns` when they are neighbours in order (k, k + 1, …).
+pub fn first_of_neighbours(columns: &[usize]) -> Option<usize> {
+    let first = *columns.first()?;
+    columns
+        .iter()
+        .enumerate()
+        .all(|(j, &k)| k == first + j)
+        .then_some(first)
+}
+
 /// Designs by the pattern of their scaled times: blocks whose scaled times agree to
 /// [`PATTERN_TOLERANCE`] share one factorised HᵀH. On a steady clock every block has
 /// the same pattern, so a record's designs are built once instead of once a block.
@@ -262,26 +278,15 @@ impl Design {
         // A fixed number of coefficients for the thesis's degrees, so that the
         // loops over them unroll; the same operations as the general case.
         match self.shape.degree + 1 {
-            1 => self.fit_columns_of::<1>(window, width, columns, out),
-            2 => self.fit_columns_of::<2>(window, width, columns, out),
-            3 => self.fit_columns_of::<3>(window, width, columns, out),
-            d => self.fit_columns_of_any(d, window, width, columns, out),
+            1 => self.fit_columns_of(1, window, width, columns, out),
+            2 => self.fit_columns_of(2, window, width, columns, out),
+            3 => self.fit_columns_of(3, window, width, columns, out),
+            d => self.fit_columns_of(d, window, width, columns, out),
         }
     }
 
     #[inline(always)]
-    fn fit_columns_of<const D: usize>(
-        &self,
-        window: &[f64],
-        width: usize,
-        columns: &[usize],
-        out: &mut [Coeffs],
-    ) {
-        self.fit_columns_of_any(D, window, width, columns, out)
-    }
-
-    #[inline(always)]
-    fn fit_columns_of_any(
+    fn fit_columns_of(
         &self,
         d: usize,
         window: &[f64],
@@ -299,8 +304,7 @@ impl Design {
         };
         let rows = self.shape.tau.iter().zip(window.chunks_exact(width));
         // Neighbouring columns (all of them, mostly) without the indirection.
-        let first = columns.first().copied().unwrap_or(0);
-        if columns.iter().enumerate().all(|(j, &k)| k == first + j) {
+        if let Some(first) = first_of_neighbours(columns) {
             for (&tau, row) in rows {
                 let row = &row[first..first + columns.len()];
                 for (b, &v) in out.iter_mut().zip(row) {
@@ -356,20 +360,16 @@ impl Design {
     /// [`eval_scaled`](Self::eval_scaled) of each, the degree looked at once.
     #[inline]
     pub fn eval_scaled_all(&self, coeffs: &[Coeffs], tau: f64, out: &mut [f64]) {
-        fn horner<const D: usize>(coeffs: &[Coeffs], tau: f64, out: &mut [f64]) {
+        let each = |d: usize, out: &mut [f64]| {
             for (o, c) in out.iter_mut().zip(coeffs) {
-                *o = c[..D].iter().rev().fold(0.0, |acc, c| acc * tau + c);
+                *o = horner(&c[..d], tau);
             }
-        }
+        };
         match self.shape.degree {
-            0 => horner::<1>(coeffs, tau, out),
-            1 => horner::<2>(coeffs, tau, out),
-            2 => horner::<3>(coeffs, tau, out),
-            _ => {
-                for (o, c) in out.iter_mut().zip(coeffs) {
-                    *o = self.eval_scaled(c, tau);
-                }
-            }
+            0 => each(1, out),
+            1 => each(2, out),
+            2 => each(3, out),
+            d => each(d + 1, out),
         }
     }
 
@@ -377,13 +377,12 @@ impl Design {
     /// same as [`eval`](Self::eval) at that time.
     #[inline]
     pub fn eval_scaled(&self, coeffs: &Coeffs, tau: f64) -> f64 {
-        // Horner's rule; the lengths fixed for the thesis's degrees (see fit_columns).
-        let horner = |c: &[f64]| c.iter().rev().fold(0.0, |acc, c| acc * tau + c);
+        // The lengths fixed for the thesis's degrees (see fit_columns).
         match self.shape.degree {
-            0 => horner(&coeffs[..1]),
-            1 => horner(&coeffs[..2]),
-            2 => horner(&coeffs[..3]),
-            d => horner(&coeffs[..=d]),
+            0 => horner(&coeffs[..1], tau),
+            1 => horner(&coeffs[..2], tau),
+            2 => horner(&coeffs[..3], tau),
+            d => horner(&coeffs[..=d], tau),
         }
     }
 

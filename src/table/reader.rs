@@ -419,14 +419,7 @@ impl<'a> TableReader<'a> {
         debug_assert_eq!(idx.len(), out.len());
         if let Some((block, r)) = self.ahead() {
             let row = block.numbers_of(r);
-            // Without a branch a field: the row is finite almost always.
-            let mut finite = true;
-            for (o, &i) in out.iter_mut().zip(idx) {
-                let v = row.get(i).copied().unwrap_or(f64::NAN);
-                finite &= v.is_finite();
-                *o = v;
-            }
-            if finite {
+            if gather_finite(row, idx, out) {
                 return Ok(());
             }
             for (o, &i) in out.iter_mut().zip(idx) {
@@ -473,13 +466,7 @@ impl<'a> TableReader<'a> {
         if let Some((block, r)) = self.ahead() {
             let row = block.numbers_of(r);
             let t = row.get(t_idx).copied().unwrap_or(f64::NAN);
-            let mut finite = t.is_finite();
-            for (o, &i) in out.iter_mut().zip(idx) {
-                let v = row.get(i).copied().unwrap_or(f64::NAN);
-                finite &= v.is_finite();
-                *o = v;
-            }
-            if finite {
+            if gather_finite(row, idx, out) & t.is_finite() {
                 self.step_time(t_idx, t)?;
                 return Ok(t);
             }
@@ -528,6 +515,20 @@ impl<'a> TableReader<'a> {
     pub fn rows(&self) -> u64 {
         self.rows
     }
+}
+
+/// The parsed numbers `row[i]` of the fields `idx` into `out` (NaN past the row's
+/// end); whether all are finite. Without a branch a field: the row is finite almost
+/// always.
+#[inline]
+fn gather_finite(row: &[f64], idx: &[usize], out: &mut [f64]) -> bool {
+    let mut finite = true;
+    for (o, &i) in out.iter_mut().zip(idx) {
+        let v = row.get(i).copied().unwrap_or(f64::NAN);
+        finite &= v.is_finite();
+        *o = v;
+    }
+    finite
 }
 
 fn detect_delimiter(line: &[u8]) -> Delimiter {
