@@ -455,7 +455,6 @@ struct Held {
     records: Records,
     /// Fields kept a row.
     width: usize,
-    joined: Vec<u8>,
 }
 
 impl RowStore for Held {
@@ -464,14 +463,7 @@ impl RowStore for Held {
     fn keep(&mut self, r: &TableReader, kept: &[usize]) -> usize {
         self.width = kept.len();
         if r.has_row_text() {
-            self.joined.clear();
-            for (k, field) in kept_fields(r, kept).enumerate() {
-                if k > 0 {
-                    self.joined.push(b',');
-                }
-                self.joined.extend_from_slice(field);
-            }
-            self.records.push_text(&self.joined);
+            self.records.push_joined(kept_fields(r, kept));
         } else {
             self.records.push_fields(kept_fields(r, kept));
         }
@@ -582,28 +574,34 @@ fn estimate<S: RowStore>(
         kept,
     } = input;
     let mut warned = false;
-    let mut drain = |est: &mut dyn Estimator<S::Row>, store: &mut S| -> Result<()> {
-        let mut result = Ok(());
-        est.drain(&mut |row, e, s| {
-            if result.is_ok() {
-                result = out.row(store, row, e, s);
-            }
-        });
-        result
-    };
     while let Some(t) = rows.next(r)? {
         let row = store.keep(r, kept);
         est.push(t, &rows.values, row);
         warn_unfitted(&est, targets, &mut warned);
-        drain(&mut est, &mut store)?;
+        drain(&mut est, &mut store, out)?;
     }
     est.finish();
     warn_unfitted(&est, targets, &mut warned);
-    drain(&mut est, &mut store)
+    drain(&mut est, &mut store, out)
+}
+
+/// Writes every row `est` has finished; the first error stops the writing.
+fn drain<S: RowStore>(
+    est: &mut impl Estimator<S::Row>,
+    store: &mut S,
+    out: &mut Out,
+) -> Result<()> {
+    let mut result = Ok(());
+    est.drain(|row, e, s| {
+        if result.is_ok() {
+            result = out.row(store, row, e, s);
+        }
+    });
+    result
 }
 
 /// Says once, per column, that its model could not be fitted and it passes through.
-fn warn_unfitted<R>(est: &dyn Estimator<R>, targets: &[Target], warned: &mut bool) {
+fn warn_unfitted<R>(est: &impl Estimator<R>, targets: &[Target], warned: &mut bool) {
     if *warned || est.unfitted().is_empty() {
         return;
     }

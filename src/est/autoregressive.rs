@@ -128,7 +128,7 @@ impl<P> super::Estimator<P> for ArFilter<P> {
         }
     }
 
-    fn drain(&mut self, f: &mut super::Sink<P>) {
+    fn drain(&mut self, mut f: impl FnMut(P, &[f64], &[f64])) {
         let Some(filters) = self.filters.as_mut() else {
             return;
         };
@@ -210,7 +210,7 @@ impl<P> super::Estimator<P> for ArSmoother<P> {
         self.z = Vec::new();
     }
 
-    fn drain(&mut self, f: &mut super::Sink<P>) {
+    fn drain(&mut self, f: impl FnMut(P, &[f64], &[f64])) {
         super::drain_smoothed(&mut self.payloads, &self.smoothed, self.sigmas.len(), f);
     }
 

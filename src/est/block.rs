@@ -151,7 +151,7 @@ impl<P> super::Estimator<P> for BlockEstimator<P> {
         BlockEstimator::finish(self)
     }
 
-    fn drain(&mut self, f: &mut super::Sink<P>) {
+    fn drain(&mut self, f: impl FnMut(P, &[f64], &[f64])) {
         BlockEstimator::drain(self, f)
     }
 }
@@ -176,7 +176,7 @@ impl<P> BlockEstimator<P> {
                 .map(|c| c.sigma.unwrap_or(f64::NAN))
                 .collect(),
             sums: vec![0.0; columns.len()],
-            held: HeldRows::new(columns.len()),
+            held: HeldRows::new(columns.len(), columns.iter().any(|c| c.sigma.is_some())),
             sg_next: vec![0; columns.len()],
             columns,
             base: 0,

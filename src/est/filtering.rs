@@ -143,7 +143,7 @@ impl<P> super::Estimator<P> for KalmanEstimator<P> {
         KalmanEstimator::finish(self)
     }
 
-    fn drain(&mut self, f: &mut super::Sink<P>) {
+    fn drain(&mut self, f: impl FnMut(P, &[f64], &[f64])) {
         KalmanEstimator::drain(self, f)
     }
 }
@@ -196,7 +196,7 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
         });
     }
 
-    fn drain(&mut self, f: &mut super::Sink<P>) {
+    fn drain(&mut self, f: impl FnMut(P, &[f64], &[f64])) {
         super::drain_smoothed(&mut self.payloads, &self.smoothed, self.sigmas.len(), f);
     }
 }

@@ -20,15 +20,18 @@ pub(super) struct HeldRows<P> {
     t: Vec<f64>,
     values: Vec<f64>,
     est: Vec<f64>,
+    /// Empty when no column has a σ: every row's σ is then `blank_sd`.
     sd: Vec<f64>,
+    with_sd: bool,
     payload: Vec<Option<P>>,
     /// A new row's σ (NaN), copied in: cheaper than filling.
     blank_sd: Vec<f64>,
 }
 
 impl<P> HeldRows<P> {
-    /// No rows, each to carry `width` columns.
-    pub(super) fn new(width: usize) -> HeldRows<P> {
+    /// No rows, each to carry `width` columns, with a σ per column when `with_sd`
+    /// (else every σ reads NaN and is not stored).
+    pub(super) fn new(width: usize, with_sd: bool) -> HeldRows<P> {
         HeldRows {
             width,
             front: 0,
@@ -36,6 +39,7 @@ impl<P> HeldRows<P> {
             values: Vec::new(),
             est: Vec::new(),
             sd: Vec::new(),
+            with_sd,
             payload: Vec::new(),
             blank_sd: vec![f64::NAN; width],
         }
@@ -48,7 +52,9 @@ impl<P> HeldRows<P> {
         self.t.push(t);
         self.values.extend_from_slice(values);
         self.est.extend_from_slice(values);
-        self.sd.extend_from_slice(&self.blank_sd);
+        if self.with_sd {
+            self.sd.extend_from_slice(&self.blank_sd);
+        }
         self.payload.push(Some(payload));
     }
 
@@ -61,7 +67,9 @@ impl<P> HeldRows<P> {
             self.payload.drain(..rows);
             self.values.drain(..entries);
             self.est.drain(..entries);
-            self.sd.drain(..entries);
+            if self.with_sd {
+                self.sd.drain(..entries);
+            }
             self.front = 0;
         }
     }
@@ -90,12 +98,14 @@ impl<P> HeldRows<P> {
         self.values[(self.front + r) * self.width + k]
     }
 
-    /// Sets row `r`'s estimate in column `k` and its σ.
+    /// Sets row `r`'s estimate in column `k` and its σ (not kept without σ).
     #[inline]
     pub(super) fn set(&mut self, r: usize, k: usize, est: f64, sd: f64) {
         let at = (self.front + r) * self.width + k;
         self.est[at] = est;
-        self.sd[at] = sd;
+        if self.with_sd {
+            self.sd[at] = sd;
+        }
     }
 
     /// Row `r`'s estimates are its values, with σ `sd` per column.
@@ -103,15 +113,22 @@ impl<P> HeldRows<P> {
         let at = (self.front + r) * self.width;
         let span = at..at + self.width;
         self.est[span.clone()].copy_from_slice(&self.values[span.clone()]);
-        self.sd[span].copy_from_slice(sd);
+        if self.with_sd {
+            self.sd[span].copy_from_slice(sd);
+        }
     }
 
-    /// Row `r`'s estimates and their σ, to set several columns at once.
+    /// Row `r`'s estimates and their σ (empty without σ), to set several columns at
+    /// once.
     #[inline]
     pub(super) fn row_mut(&mut self, r: usize) -> (&mut [f64], &mut [f64]) {
         let at = (self.front + r) * self.width;
         let span = at..at + self.width;
-        (&mut self.est[span.clone()], &mut self.sd[span])
+        let sd = match self.with_sd {
+            true => &mut self.sd[span.clone()],
+            false => &mut [],
+        };
+        (&mut self.est[span], sd)
     }
 
     /// Row `r`'s payload (taken: each row is handed out once), estimates and σ.
@@ -121,11 +138,11 @@ impl<P> HeldRows<P> {
             .take()
             .expect("each row is handed out once");
         let at = row * self.width;
-        (
-            payload,
-            &self.est[at..at + self.width],
-            &self.sd[at..at + self.width],
-        )
+        let sd = match self.with_sd {
+            true => &self.sd[at..at + self.width],
+            false => &self.blank_sd,
+        };
+        (payload, &self.est[at..at + self.width], sd)
     }
 }
 
@@ -135,7 +152,7 @@ mod tests {
 
     #[test]
     fn rows_keep_their_numbers_across_the_reclaiming_of_the_front() {
-        let mut held = HeldRows::new(2);
+        let mut held = HeldRows::new(2, true);
         let mut first = 0;
         for k in 0..10_000usize {
             held.push(k as f64, &[k as f64, -(k as f64)], k);
@@ -159,6 +176,27 @@ mod tests {
         }
         // The space of the rows gone was reclaimed: a few windows' worth is held.
         assert!(held.t.len() < 2 * RECLAIM_AFTER + 41, "{}", held.t.len());
+    }
+
+    #[test]
+    fn without_sd_every_sigma_reads_nan_and_is_not_stored() {
+        let mut held = HeldRows::new(3, false);
+        for k in 0..3000usize {
+            held.push(k as f64, &[1.0, 2.0, 3.0], k);
+            held.set(held_len(k, k.saturating_sub(10).min(k)) - 1, 1, 7.0, 0.5);
+            let (est, sd) = held.row_mut(0);
+            assert!(sd.is_empty());
+            est[0] = -1.0;
+            if k >= 10 {
+                let (payload, est, sd) = held.take(0);
+                assert_eq!(payload, k - 10);
+                assert_eq!(est, &[-1.0, 7.0, 3.0]);
+                assert_eq!(sd.len(), 3);
+                assert!(sd.iter().all(|s| s.is_nan()));
+                held.pop_front();
+            }
+        }
+        assert!(held.sd.is_empty());
     }
 
     fn held_len(k: usize, first: usize) -> usize {

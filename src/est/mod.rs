@@ -24,7 +24,8 @@ pub trait Estimator<P> {
     /// Ends the input.
     fn finish(&mut self);
     /// Hands out every row whose estimates are known: payload, estimates, their σ.
-    fn drain(&mut self, f: &mut Sink<P>);
+    /// Generic, not a trait object's callback: it runs once a row.
+    fn drain(&mut self, f: impl FnMut(P, &[f64], &[f64]));
     /// Columns whose model could not be fitted and which pass through unchanged
     /// (asked once the estimates start coming out; empty for most estimators).
     fn unfitted(&self) -> &[usize] {
@@ -32,16 +33,13 @@ pub trait Estimator<P> {
     }
 }
 
-/// What receives an estimator's rows: the payload, the estimates and their σ.
-pub type Sink<'a, P> = dyn FnMut(P, &[f64], &[f64]) + 'a;
-
 /// Hands out every held row of a smoother: its payload and, per column, the smoothed
 /// (value, standard deviation) at that row. Nothing before the columns are smoothed.
 pub(crate) fn drain_smoothed<P>(
     payloads: &mut Vec<P>,
     smoothed: &[Vec<(f64, f64)>],
     columns: usize,
-    f: &mut Sink<P>,
+    mut f: impl FnMut(P, &[f64], &[f64]),
 ) {
     if smoothed.len() != columns {
         return;

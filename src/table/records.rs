@@ -140,6 +140,20 @@ impl Records {
         c.kinds.push(Kind::Text);
     }
 
+    /// [`push_text`](Self::push_text) of the text `fields` make with a comma between
+    /// each (none holding a comma, quote or line end), without making it first.
+    pub fn push_joined<'f>(&mut self, fields: impl Iterator<Item = &'f [u8]>) {
+        let c = self.open_chunk();
+        for (k, field) in fields.enumerate() {
+            if k > 0 {
+                c.bytes.push(b',');
+            }
+            append_short(&mut c.bytes, field);
+        }
+        c.starts.push((c.bytes.len(), c.ends.len()));
+        c.kinds.push(Kind::Text);
+    }
+
     /// Appends a record left in the input: its text (a
     /// [`TableReader::row_text`](super::TableReader::row_text) that
     /// [`is verbatim`](super::TableReader::text_is_verbatim)) is line `line` of the input
@@ -698,15 +712,17 @@ mod tests {
 
     #[test]
     fn records_kept_as_text_come_back_as_text_and_as_fields() {
+        // Texts given whole and texts joined from their fields (empty ones too) are
+        // the same records.
         let texts: [&[u8]; 4] = [b"0.0,1.5,", b"x", b"", b"-2,a b,3e5"];
         let mut store = Records::new();
         // Text and fields mixed, over more than one chunk.
         for i in 0..CHUNK + 9 {
             let text = texts[i % texts.len()];
-            if i % 3 == 0 {
-                store.push_fields(text.split(|&b| b == b','));
-            } else {
-                store.push_text(text);
+            match i % 3 {
+                0 => store.push_fields(text.split(|&b| b == b',')),
+                1 => store.push_text(text),
+                _ => store.push_joined(text.split(|&b| b == b',')),
             }
         }
         for i in 0..CHUNK + 9 {

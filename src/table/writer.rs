@@ -136,6 +136,10 @@ impl Block {
 
     /// Formats the rows into `text`: the same bytes as the direct path writes.
     fn format(&mut self, digits: &mut zmij::Buffer, precision: Option<usize>) {
+        if precision.is_none() {
+            self.format_shortest(digits);
+            return;
+        }
         let mut cells = self.cells.iter();
         for &width in &self.widths {
             for (k, cell) in cells.by_ref().take(width as usize).enumerate() {
@@ -150,6 +154,31 @@ impl Block {
                 }
             }
             self.text.push(b'\n');
+        }
+    }
+
+    /// [`format`](Self::format) without `--precision`, a row at a time: a comma after
+    /// every cell, the last one turned into the line end (the per-cell bookkeeping of
+    /// the general loop cost about 50 instructions a cell).
+    fn format_shortest(&mut self, digits: &mut zmij::Buffer) {
+        let mut first = 0;
+        for &width in &self.widths {
+            let row = &self.cells[first..first + width as usize];
+            first += width as usize;
+            for cell in row {
+                match *cell {
+                    Cell::Float(v) => write_f64(&mut self.text, digits, v, None),
+                    Cell::Raw(start, len) => append_short(
+                        &mut self.text,
+                        &self.raw[start as usize..(start + len) as usize],
+                    ),
+                }
+                self.text.push(b',');
+            }
+            match self.text.last_mut() {
+                Some(last) if width > 0 => *last = b'\n',
+                _ => self.text.push(b'\n'),
+            }
         }
     }
 }
@@ -654,6 +683,34 @@ mod tests {
             assert_eq!(
                 direct.iter().filter(|&&b| b == b'\n').count(),
                 3 * BLOCK_ROWS + 18
+            );
+        }
+    }
+
+    #[test]
+    fn rows_without_fields_and_long_texts_are_formatted_as_written_directly() {
+        // Empty rows, texts past the short copy's 24 bytes, and floats of every length
+        // (the line end replaces the last comma of a row, or stands alone).
+        for precision in [None, Some(3)] {
+            let write = |pipelined: bool| {
+                let mut w = TableWriter::with_pipeline(Vec::new(), precision, pipelined);
+                for i in 0..2 * BLOCK_ROWS + 3 {
+                    match i % 5 {
+                        0 => {}
+                        1 => w.text(b"a note well past twenty-four bytes, quoted"),
+                        2 => w.joined(b"one,two,three-and-more-than-twenty-four", 3),
+                        _ => w.f64s(&[-(i as f64) * 1.1e-9, 1e16 * i as f64, 0.5]),
+                    }
+                    w.end_row().unwrap();
+                }
+                w.into_inner().unwrap()
+            };
+            let (direct, piped) = (write(false), write(true));
+            assert!(direct == piped, "precision {precision:?}: the bytes differ");
+            assert!(
+                direct.starts_with(b"\n\"a note well"),
+                "{:?}",
+                &direct[..20]
             );
         }
     }
