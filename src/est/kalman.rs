@@ -49,20 +49,20 @@ pub struct Step {
     p: Matrix2<f64>,
 }
 
-fn transition(model: SignalModel, dt: f64, q: f64) -> (Matrix2<f64>, Matrix2<f64>) {
+/// The process noise Q over `dt` (s) for noise density `q`.
+fn process_noise(model: SignalModel, dt: f64, q: f64) -> Matrix2<f64> {
     match model {
-        SignalModel::Rw => (
-            Matrix2::new(1.0, 0.0, 0.0, 0.0),
-            Matrix2::new(q * dt, 0.0, 0.0, 0.0),
-        ),
-        SignalModel::Cv => (
-            Matrix2::new(1.0, dt, 0.0, 1.0),
-            Matrix2::new(dt.powi(3) / 3.0, dt * dt / 2.0, dt * dt / 2.0, dt) * q,
-        ),
+        SignalModel::Rw => Matrix2::new(q * dt, 0.0, 0.0, 0.0),
+        SignalModel::Cv => Matrix2::new(dt.powi(3) / 3.0, dt * dt / 2.0, dt * dt / 2.0, dt) * q,
     }
 }
 
 /// The prediction over `dt` (s) from the filtered `x`, `p`: F x and F P Fᵀ + Q.
+///
+/// Written out for each F: the products by F's zeros and ones are left out, and the
+/// other terms are summed in the order of the general 2×2 products (Σⱼ aᵢⱼ bⱼₖ), so
+/// the bits are those of `f * p * f.transpose() + q` (a product by 1 is exact, and
+/// adding a product by 0 changes nothing). A quarter of the instructions.
 #[inline]
 fn predict(
     model: SignalModel,
@@ -71,8 +71,45 @@ fn predict(
     x: &Vector2<f64>,
     p: &Matrix2<f64>,
 ) -> (Vector2<f64>, Matrix2<f64>) {
-    let (f, q) = transition(model, dt, q);
-    (f * x, f * p * f.transpose() + q)
+    let noise = process_noise(model, dt, q);
+    match model {
+        // F = [[1, 0], [0, 0]].
+        SignalModel::Rw => (
+            Vector2::new(x[0], 0.0),
+            Matrix2::new(p[(0, 0)], 0.0, 0.0, 0.0) + noise,
+        ),
+        // F = [[1, Δt], [0, 1]]: F P = [[p00 + Δt p10, p01 + Δt p11], [p10, p11]].
+        SignalModel::Cv => {
+            let (fp00, fp01) = (p[(0, 0)] + dt * p[(1, 0)], p[(0, 1)] + dt * p[(1, 1)]);
+            let (fp10, fp11) = (p[(1, 0)], p[(1, 1)]);
+            let fpf = Matrix2::new(fp00 + fp01 * dt, fp01, fp10 + fp11 * dt, fp11);
+            (Vector2::new(x[0] + dt * x[1], x[1]), fpf + noise)
+        }
+    }
+}
+
+/// P Fᵀ of the constant-velocity model, for the smoother's gain, written out as
+/// [`predict`] writes F P Fᵀ (the same bits as `p * f.transpose()`).
+#[inline]
+fn cv_times_f_transposed(dt: f64, p: &Matrix2<f64>) -> Matrix2<f64> {
+    Matrix2::new(
+        p[(0, 0)] + p[(0, 1)] * dt,
+        p[(0, 1)],
+        p[(1, 0)] + p[(1, 1)] * dt,
+        p[(1, 1)],
+    )
+}
+
+/// The Joseph form (I − K H) P (I − K H)ᵀ + K R Kᵀ with H = [1, 0], written out as
+/// [`predict`] writes its products (the same bits as the general 2×2 products).
+#[inline]
+fn joseph(p: &Matrix2<f64>, k: &Vector2<f64>, r: f64) -> Matrix2<f64> {
+    // I − K H = [[1 − k0, 0], [−k1, 1]].
+    let (a, b) = (1.0 - k[0], -k[1]);
+    let (ip00, ip01) = (a * p[(0, 0)], a * p[(0, 1)]);
+    let (ip10, ip11) = (b * p[(0, 0)] + p[(1, 0)], b * p[(0, 1)] + p[(1, 1)]);
+    let ipi = Matrix2::new(ip00 * a, ip00 * b + ip01, ip10 * a, ip10 * b + ip11);
+    ipi + k * k.transpose() * r
 }
 
 impl Filter {
@@ -133,9 +170,8 @@ impl Filter {
             self.neg2_log_likelihood += s.ln() + nu * nu / s;
         }
         self.x = x_pred + k * nu;
-        let i_kh = Matrix2::new(1.0 - k[0], 0.0, -k[1], 1.0);
         // Joseph form keeps P symmetric and positive.
-        self.p = i_kh * p_pred * i_kh.transpose() + k * k.transpose() * self.r;
+        self.p = joseph(&p_pred, &k, self.r);
         let est = Estimate {
             value: self.x[0],
             variance: self.p[(0, 0)],
@@ -172,7 +208,6 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
     };
     for k in (0..n - 1).rev() {
         let next = &steps[k + 1];
-        let (f, _) = transition(model, next.dt, q);
         let (x_pred, pp) = predict(model, next.dt, q, &steps[k].x, &steps[k].p);
         let g = if model == SignalModel::Rw {
             let d = pp[(0, 0)];
@@ -183,7 +218,8 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
                 0.0,
             )
         } else {
-            steps[k].p * f.transpose() * pp.try_inverse().unwrap_or_else(Matrix2::zeros)
+            cv_times_f_transposed(next.dt, &steps[k].p)
+                * pp.try_inverse().unwrap_or_else(Matrix2::zeros)
         };
         xs = steps[k].x + g * (xs - x_pred);
         ps = steps[k].p + g * (ps - pp) * g.transpose();
@@ -196,7 +232,10 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
 }
 
 /// Process noise q maximising the innovation likelihood of `z` at times `t` for
-/// measurement variance `r` (golden-section search on log q over twenty decades).
+/// measurement variance `r`: Brent's search on log q over twenty decades, to 10⁻³ in
+/// log q. Each evaluation is one filter pass: 14 where the golden section alone took
+/// 25, when the maximum is inside the bracket; when it is at the bracket's end (a
+/// record with nothing to track, a still sensor) about as many as the golden section.
 pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
     let dt = crate::sensor::mean_interval(t).unwrap_or(1.0);
     let center = match model {
@@ -210,29 +249,83 @@ pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
         }
         f.neg2_log_likelihood
     };
-    let (mut a, mut b) = ((center * 1e-14).ln(), (center * 1e6).ln());
-    let phi = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut c, mut d) = (b - phi * (b - a), a + phi * (b - a));
-    let (mut fc, mut fd) = (cost(c), cost(d));
-    for _ in 0..60 {
-        if fc < fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - phi * (b - a);
-            fc = cost(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + phi * (b - a);
-            fd = cost(d);
-        }
-        if b - a < 1e-3 {
+    let (lq, _) = minimise(cost, (center * 1e-14).ln(), (center * 1e6).ln(), 2.5e-4);
+    lq.exp()
+}
+
+/// The minimum of `f` on `[a, b]` by Brent's method (Brent 1973, *Algorithms for
+/// Minimization without Derivatives*, ch. 5): a parabola through the three best points
+/// where it falls inside the bracket and shrinks the step fast enough, else a
+/// golden-section step. Stops when the bracket is within about 4·`tol` (absolute);
+/// returns the best point and the number of evaluations of `f`.
+fn minimise(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, usize) {
+    const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
+    const MAX_EVALUATIONS: usize = 100;
+    let (mut a, mut b) = (a.min(b), a.max(b));
+    let mut x = a + GOLDEN * (b - a);
+    let mut fx = f(x);
+    let (mut w, mut fw, mut v, mut fv) = (x, fx, x, fx);
+    // The last step and the one before.
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    let mut evaluations = 1;
+    while evaluations < MAX_EVALUATIONS {
+        let m = 0.5 * (a + b);
+        if (x - m).abs() <= 2.0 * tol - 0.5 * (b - a) {
             break;
         }
+        let mut parabolic = false;
+        if e.abs() > tol {
+            let r = (x - w) * (fx - fv);
+            let q = (x - v) * (fx - fw);
+            let (mut p, mut q) = ((x - v) * q - (x - w) * r, 2.0 * (q - r));
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            let before = e;
+            e = d;
+            if p.abs() < (0.5 * q * before).abs() && p > q * (a - x) && p < q * (b - x) {
+                d = p / q;
+                let u = x + d;
+                if u - a < 2.0 * tol || b - u < 2.0 * tol {
+                    d = tol.copysign(m - x);
+                }
+                parabolic = true;
+            }
+        }
+        if !parabolic {
+            e = if x >= m { a - x } else { b - x };
+            d = GOLDEN * e;
+        }
+        let u = if d.abs() >= tol {
+            x + d
+        } else {
+            x + tol.copysign(d)
+        };
+        let fu = f(u);
+        evaluations += 1;
+        if fu <= fx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
     }
-    (0.5 * (a + b)).exp()
+    (x, evaluations)
 }
 
 /// Per-sample white-noise variance of a smooth signal from its second differences:
@@ -249,6 +342,122 @@ pub fn noise_variance_from_data(z: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The golden-section search fit_q used before: the reference Brent's must match.
+    fn golden_section(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, usize) {
+        let phi = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut c, mut d) = (b - phi * (b - a), a + phi * (b - a));
+        let (mut fc, mut fd) = (f(c), f(d));
+        let mut evaluations = 2;
+        while b - a >= 1e-3 {
+            if fc < fd {
+                (b, d, fd) = (d, c, fc);
+                c = b - phi * (b - a);
+                fc = f(c);
+            } else {
+                (a, c, fc) = (c, d, fd);
+                d = a + phi * (b - a);
+                fd = f(d);
+            }
+            evaluations += 1;
+        }
+        (0.5 * (a + b), evaluations)
+    }
+
+    #[test]
+    fn brent_finds_the_likelihood_maximum_of_the_golden_section_in_fewer_passes() {
+        use rand::SeedableRng;
+        use rand_distr::{Distribution, Normal};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+        let noise = Normal::new(0.0, 1.0).unwrap();
+        for (model, q_true) in [(SignalModel::Cv, 50.0f64), (SignalModel::Rw, 0.2)] {
+            let (dt, r): (f64, f64) = (0.005, 1e-2);
+            let (mut x, mut rate) = (0.0, 0.0);
+            let (mut t, mut z) = (Vec::new(), Vec::new());
+            for k in 0..8000 {
+                match model {
+                    SignalModel::Cv => {
+                        rate += (q_true * dt).sqrt() * noise.sample(&mut rng);
+                        x += rate * dt;
+                    }
+                    SignalModel::Rw => x += (q_true * dt).sqrt() * noise.sample(&mut rng),
+                }
+                t.push(k as f64 * dt);
+                z.push(x + r.sqrt() * noise.sample(&mut rng));
+            }
+            let cost = |lq: f64| {
+                let mut f = Filter::new(model, lq.exp(), r);
+                for (&ti, &zi) in t.iter().zip(&z) {
+                    f.update(ti, zi);
+                }
+                f.neg2_log_likelihood
+            };
+            let center = match model {
+                SignalModel::Rw => r / dt,
+                SignalModel::Cv => r / dt.powi(3),
+            };
+            let (a, b) = ((center * 1e-14).ln(), (center * 1e6).ln());
+            let (brent, passes) = minimise(cost, a, b, 2.5e-4);
+            let (golden, golden_passes) = golden_section(cost, a, b);
+            // Both to within 10⁻³ of the maximum in log q, in three fifths of the passes
+            // or fewer (14 against 25 here).
+            assert!(
+                (brent - golden).abs() < 1.5e-3,
+                "{model:?}: {brent} against {golden}"
+            );
+            assert!(
+                5 * passes <= 3 * golden_passes,
+                "{passes} against {golden_passes}"
+            );
+            assert!((brent - fit_q(model, &t, &z, r).ln()).abs() < 1e-12);
+            // And the maximum is near the q simulated (8000 samples: within a factor 2).
+            assert!(
+                (brent - q_true.ln()).abs() < 2f64.ln(),
+                "{model:?}: q {}",
+                brent.exp()
+            );
+        }
+    }
+
+    #[test]
+    fn brent_stops_within_its_tolerance_of_a_known_minimum() {
+        for (shift, width) in [(3.0, 1.0), (-7.5, 0.01), (0.2, 40.0)] {
+            let f = |x: f64| ((x - shift) / width).powi(2) + 0.1 * ((x - shift) / width).powi(4);
+            let (x, evaluations) = minimise(f, -20.0, 26.0, 2.5e-4);
+            assert!((x - shift).abs() < 1e-3, "{x} against {shift}");
+            assert!(evaluations < 40, "{evaluations}");
+        }
+    }
+
+    #[test]
+    fn the_written_out_products_are_the_general_products_to_the_bit() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(23);
+        for _ in 0..20_000 {
+            let mut v = || rng.random_range(-1.0..1.0) * 10f64.powi(rng.random_range(-9..4));
+            let p = Matrix2::new(v(), v(), v(), v());
+            let (x, k) = (Vector2::new(v(), v()), Vector2::new(v(), v()));
+            let (dt, q, r) = (v().abs(), v().abs(), v().abs());
+            let f = Matrix2::new(1.0, dt, 0.0, 1.0);
+            let (x_cv, p_cv) = predict(SignalModel::Cv, dt, q, &x, &p);
+            assert_eq!(x_cv, f * x);
+            assert_eq!(
+                p_cv,
+                f * p * f.transpose() + process_noise(SignalModel::Cv, dt, q)
+            );
+            assert_eq!(cv_times_f_transposed(dt, &p), p * f.transpose());
+            let f = Matrix2::new(1.0, 0.0, 0.0, 0.0);
+            let (x_rw, p_rw) = predict(SignalModel::Rw, dt, q, &x, &p);
+            assert_eq!(x_rw, f * Vector2::new(x[0], 0.0));
+            assert_eq!(
+                p_rw,
+                f * p * f.transpose() + process_noise(SignalModel::Rw, dt, q)
+            );
+            let i_kh = Matrix2::new(1.0 - k[0], 0.0, -k[1], 1.0);
+            let general = i_kh * p * i_kh.transpose() + k * k.transpose() * r;
+            assert_eq!(joseph(&p, &k, r), general);
+        }
+    }
 
     #[test]
     fn an_unscored_filter_gives_the_same_estimates_without_the_likelihood() {
