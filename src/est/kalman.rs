@@ -233,9 +233,9 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
 
 /// Process noise q maximising the innovation likelihood of `z` at times `t` for
 /// measurement variance `r`: Brent's search on log q over twenty decades, to 10⁻³ in
-/// log q. Each evaluation is one filter pass: 14 where the golden section alone took
-/// 25, when the maximum is inside the bracket; when it is at the bracket's end (a
-/// record with nothing to track, a still sensor) about as many as the golden section.
+/// log q. Each evaluation is one filter pass: 16 where the golden section alone took
+/// 25 when the maximum is inside the bracket, 2 when it is at the lower end (a still
+/// sensor) where the golden section took 25 as well.
 pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
     let dt = crate::sensor::mean_interval(t).unwrap_or(1.0);
     let center = match model {
@@ -249,16 +249,29 @@ pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
         }
         f.neg2_log_likelihood
     };
-    let (lq, _) = minimise(cost, (center * 1e-14).ln(), (center * 1e6).ln(), 2.5e-4);
+    let (a, b) = ((center * 1e-14).ln(), (center * 1e6).ln());
+    // On a still record the likelihood is highest at the bracket's lower end (q → 0):
+    // two passes find it there (the likelihood is unimodal in log q), where a search
+    // would take two dozen to close in on the end.
+    const TOL: f64 = 2.5e-4;
+    let edge = 4.0 * TOL;
+    if cost(a) <= cost(a + edge) {
+        return (a + 0.5 * edge).exp();
+    }
+    // −2 log-likelihoods within 10⁻⁶ are the same fit (a likelihood ratio of 1 to
+    // seven digits): where the best three points agree that closely the search has
+    // reached a plateau and stops.
+    let (lq, _) = minimise(cost, a, b, TOL, 1e-6);
     lq.exp()
 }
 
 /// The minimum of `f` on `[a, b]` by Brent's method (Brent 1973, *Algorithms for
 /// Minimization without Derivatives*, ch. 5): a parabola through the three best points
 /// where it falls inside the bracket and shrinks the step fast enough, else a
-/// golden-section step. Stops when the bracket is within about 4·`tol` (absolute);
-/// returns the best point and the number of evaluations of `f`.
-fn minimise(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, usize) {
+/// golden-section step. Stops when the bracket is within about 4·`tol` (absolute), or
+/// when the three best points differ by `flat` or less in `f` (a plateau); returns the
+/// best point and the number of evaluations of `f`.
+fn minimise(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64, flat: f64) -> (f64, usize) {
     const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
     const MAX_EVALUATIONS: usize = 100;
     let (mut a, mut b) = (a.min(b), a.max(b));
@@ -271,6 +284,10 @@ fn minimise(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> (f64, usize) {
     while evaluations < MAX_EVALUATIONS {
         let m = 0.5 * (a + b);
         if (x - m).abs() <= 2.0 * tol - 0.5 * (b - a) {
+            break;
+        }
+        let three = x != w && w != v && x != v;
+        if three && fx.max(fw).max(fv) - fx.min(fw).min(fv) <= flat {
             break;
         }
         let mut parabolic = false;
@@ -397,10 +414,10 @@ mod tests {
                 SignalModel::Cv => r / dt.powi(3),
             };
             let (a, b) = ((center * 1e-14).ln(), (center * 1e6).ln());
-            let (brent, passes) = minimise(cost, a, b, 2.5e-4);
+            let (brent, passes) = minimise(cost, a, b, 2.5e-4, 1e-6);
             let (golden, golden_passes) = golden_section(cost, a, b);
             // Both to within 10⁻³ of the maximum in log q, in three fifths of the passes
-            // or fewer (14 against 25 here).
+            // or fewer (14 against 25 here, and fit_q's 2 at the lower end first).
             assert!(
                 (brent - golden).abs() < 1.5e-3,
                 "{model:?}: {brent} against {golden}"
@@ -410,6 +427,30 @@ mod tests {
                 "{passes} against {golden_passes}"
             );
             assert!((brent - fit_q(model, &t, &z, r).ln()).abs() < 1e-12);
+            // A still record: the maximum at the lower end or on the plateau before it
+            // (q → 0), the golden section's likelihood to 10⁻⁴.
+            let still: Vec<f64> = (0..8000)
+                .map(|_| r.sqrt() * noise.sample(&mut rng))
+                .collect();
+            let cost = |lq: f64| {
+                let mut f = Filter::new(model, lq.exp(), r);
+                for (&ti, &zi) in t.iter().zip(&still) {
+                    f.update(ti, zi);
+                }
+                f.neg2_log_likelihood
+            };
+            let (golden, _) = golden_section(cost, a, b);
+            let fitted = fit_q(model, &t, &still, r).ln();
+            let (lost, least) = (cost(fitted) - cost(golden), cost(golden));
+            assert!(
+                lost.abs() < 1e-4,
+                "{model:?}: {fitted} against {golden}: {lost}"
+            );
+            assert!(cost(0.5 * (a + b)) - least > 1.0, "{model:?}: no plateau");
+            assert!(
+                fitted - center.ln() < -8.0 * 10f64.ln(),
+                "{model:?}: q {fitted}"
+            );
             // And the maximum is near the q simulated (8000 samples: within a factor 2).
             assert!(
                 (brent - q_true.ln()).abs() < 2f64.ln(),
@@ -423,7 +464,7 @@ mod tests {
     fn brent_stops_within_its_tolerance_of_a_known_minimum() {
         for (shift, width) in [(3.0, 1.0), (-7.5, 0.01), (0.2, 40.0)] {
             let f = |x: f64| ((x - shift) / width).powi(2) + 0.1 * ((x - shift) / width).powi(4);
-            let (x, evaluations) = minimise(f, -20.0, 26.0, 2.5e-4);
+            let (x, evaluations) = minimise(f, -20.0, 26.0, 2.5e-4, 0.0);
             assert!((x - shift).abs() < 1e-3, "{x} against {shift}");
             assert!(evaluations < 40, "{evaluations}");
         }
