@@ -183,7 +183,7 @@ mod tests {
         let mut held = HeldRows::new(3, false);
         for k in 0..3000usize {
             held.push(k as f64, &[1.0, 2.0, 3.0], k);
-            held.set(held_len(k, k.saturating_sub(10).min(k)) - 1, 1, 7.0, 0.5);
+            held.set(held_len(k, k.saturating_sub(10)) - 1, 1, 7.0, 0.5);
             let (est, sd) = held.row_mut(0);
             assert!(sd.is_empty());
             est[0] = -1.0;

@@ -62,7 +62,7 @@ fn process_noise(model: SignalModel, dt: f64, q: f64) -> Matrix2<f64> {
 /// Written out for each F: the products by F's zeros and ones are left out, and the
 /// other terms are summed in the order of the general 2×2 products (Σⱼ aᵢⱼ bⱼₖ), so
 /// the bits are those of `f * p * f.transpose() + q` (a product by 1 is exact, and
-/// adding a product by 0 changes nothing). A quarter of the instructions.
+/// adding a product by 0 changes nothing).
 #[inline]
 fn predict(
     model: SignalModel,
@@ -233,9 +233,9 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
 
 /// Process noise q maximising the innovation likelihood of `z` at times `t` for
 /// measurement variance `r`: Brent's search on log q over twenty decades, to 10⁻³ in
-/// log q. Each evaluation is one filter pass: 16 where the golden section alone took
-/// 25 when the maximum is inside the bracket, 2 when it is at the lower end (a still
-/// sensor) where the golden section took 25 as well.
+/// log q ([`search_log_q`]). Each evaluation is one filter pass: 16 where the golden
+/// section alone took 25 when the maximum is inside the bracket, 4 when it is at the
+/// lower end (a still sensor), where the golden section took 25 as well.
 pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
     let dt = crate::sensor::mean_interval(t).unwrap_or(1.0);
     let center = match model {
@@ -249,21 +249,34 @@ pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
         }
         f.neg2_log_likelihood
     };
-    let (a, b) = ((center * 1e-14).ln(), (center * 1e6).ln());
-    // On a still record the likelihood is highest at the bracket's lower end (q → 0):
-    // two passes find it there (the likelihood is unimodal in log q), where a search
-    // would take two dozen to close in on the end.
+    search_log_q(cost, (center * 1e-14).ln(), (center * 1e6).ln()).exp()
+}
+
+/// The log q in `[a, b]` minimising `cost` (−2 log-likelihood), to 10⁻³.
+///
+/// On a still record the likelihood is highest at the lower end (q → 0): where it falls
+/// from the end, the end is the answer, in four passes instead of the two dozen a
+/// search takes to close in on it. The local-level model's likelihood can also have a
+/// maximum at q = 0 beside a higher one inside (the pile-up of Shephard & Harvey 1990,
+/// J. Time Ser. Anal. 11): the golden section's first two points look for it first.
+fn search_log_q(cost: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
     const TOL: f64 = 2.5e-4;
     let edge = 4.0 * TOL;
-    if cost(a) <= cost(a + edge) {
-        return (a + 0.5 * edge).exp();
+    let at_end = cost(a);
+    if at_end <= cost(a + edge) {
+        let inside = [a + GOLDEN * (b - a), b - GOLDEN * (b - a)];
+        if inside.iter().all(|&x| cost(x) >= at_end) {
+            return a + 0.5 * edge;
+        }
     }
     // −2 log-likelihoods within 10⁻⁶ are the same fit (a likelihood ratio of 1 to
     // seven digits): where the best three points agree that closely the search has
     // reached a plateau and stops.
-    let (lq, _) = minimise(cost, a, b, TOL, 1e-6);
-    lq.exp()
+    minimise(cost, a, b, TOL, 1e-6).0
 }
+
+/// (3 − √5)/2: the golden section's step, as a share of the bracket.
+const GOLDEN: f64 = 0.381_966_011_250_105_1;
 
 /// The minimum of `f` on `[a, b]` by Brent's method (Brent 1973, *Algorithms for
 /// Minimization without Derivatives*, ch. 5): a parabola through the three best points
@@ -272,7 +285,6 @@ pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
 /// when the three best points differ by `flat` or less in `f` (a plateau); returns the
 /// best point and the number of evaluations of `f`.
 fn minimise(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64, flat: f64) -> (f64, usize) {
-    const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
     const MAX_EVALUATIONS: usize = 100;
     let (mut a, mut b) = (a.min(b), a.max(b));
     let mut x = a + GOLDEN * (b - a);
@@ -458,6 +470,20 @@ mod tests {
                 brent.exp()
             );
         }
+    }
+
+    #[test]
+    fn a_higher_maximum_inside_is_found_beside_one_at_the_lower_end() {
+        // −2 log L rising from the lower end, then falling to a deeper, broad minimum
+        // at 4 (six units wide in log q, as likelihoods over decades of q are).
+        let piled_up = |x: f64| (x + 20.0).min(1.0) - 3.0 * (-((x - 4.0) / 6.0).powi(2)).exp();
+        assert!(piled_up(-20.0) < piled_up(-19.99));
+        let found = search_log_q(piled_up, -20.0, 26.0);
+        assert!((found - 4.0).abs() < 1e-3, "{found}");
+        // Without one inside, the end.
+        let rising = |x: f64| (x + 20.0).min(1.0);
+        let found = search_log_q(rising, -20.0, 26.0);
+        assert!((found + 20.0).abs() < 1e-3, "{found}");
     }
 
     #[test]
