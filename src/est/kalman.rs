@@ -232,10 +232,7 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
 }
 
 /// Process noise q maximising the innovation likelihood of `z` at times `t` for
-/// measurement variance `r`: Brent's search on log q over twenty decades, to 10⁻³ in
-/// log q ([`search_log_q`]). Each evaluation is one filter pass: 16 where the golden
-/// section alone took 25 when the maximum is inside the bracket, 4 when it is at the
-/// lower end (a still sensor), where the golden section took 25 as well.
+/// measurement variance `r` (golden-section search on log q over twenty decades).
 pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
     let dt = crate::sensor::mean_interval(t).unwrap_or(1.0);
     let center = match model {
@@ -249,112 +246,29 @@ pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
         }
         f.neg2_log_likelihood
     };
-    search_log_q(cost, (center * 1e-14).ln(), (center * 1e6).ln()).exp()
-}
-
-/// The log q in `[a, b]` minimising `cost` (−2 log-likelihood), to 10⁻³.
-///
-/// On a still record the likelihood is highest at the lower end (q → 0): where it falls
-/// from the end, the end is the answer, in four passes instead of the two dozen a
-/// search takes to close in on it. The local-level model's likelihood can also have a
-/// maximum at q = 0 beside a higher one inside (the pile-up of Shephard & Harvey 1990,
-/// J. Time Ser. Anal. 11): the golden section's first two points look for it first.
-fn search_log_q(cost: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    const TOL: f64 = 2.5e-4;
-    let edge = 4.0 * TOL;
-    let at_end = cost(a);
-    if at_end <= cost(a + edge) {
-        let inside = [a + GOLDEN * (b - a), b - GOLDEN * (b - a)];
-        if inside.iter().all(|&x| cost(x) >= at_end) {
-            return a + 0.5 * edge;
+    let (mut a, mut b) = ((center * 1e-14).ln(), (center * 1e6).ln());
+    let phi = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut c, mut d) = (b - phi * (b - a), a + phi * (b - a));
+    let (mut fc, mut fd) = (cost(c), cost(d));
+    for _ in 0..60 {
+        if fc < fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - phi * (b - a);
+            fc = cost(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + phi * (b - a);
+            fd = cost(d);
         }
-    }
-    // −2 log-likelihoods within 10⁻⁶ are the same fit (a likelihood ratio of 1 to
-    // seven digits): where the best three points agree that closely the search has
-    // reached a plateau and stops.
-    minimise(cost, a, b, TOL, 1e-6).0
-}
-
-/// (3 − √5)/2: the golden section's step, as a share of the bracket.
-const GOLDEN: f64 = 0.381_966_011_250_105_1;
-
-/// The minimum of `f` on `[a, b]` by Brent's method (Brent 1973, *Algorithms for
-/// Minimization without Derivatives*, ch. 5): a parabola through the three best points
-/// where it falls inside the bracket and shrinks the step fast enough, else a
-/// golden-section step. Stops when the bracket is within about 4·`tol` (absolute), or
-/// when the three best points differ by `flat` or less in `f` (a plateau); returns the
-/// best point and the number of evaluations of `f`.
-fn minimise(f: impl Fn(f64) -> f64, a: f64, b: f64, tol: f64, flat: f64) -> (f64, usize) {
-    const MAX_EVALUATIONS: usize = 100;
-    let (mut a, mut b) = (a.min(b), a.max(b));
-    let mut x = a + GOLDEN * (b - a);
-    let mut fx = f(x);
-    let (mut w, mut fw, mut v, mut fv) = (x, fx, x, fx);
-    // The last step and the one before.
-    let (mut d, mut e) = (0.0f64, 0.0f64);
-    let mut evaluations = 1;
-    while evaluations < MAX_EVALUATIONS {
-        let m = 0.5 * (a + b);
-        if (x - m).abs() <= 2.0 * tol - 0.5 * (b - a) {
+        if b - a < 1e-3 {
             break;
         }
-        let three = x != w && w != v && x != v;
-        if three && fx.max(fw).max(fv) - fx.min(fw).min(fv) <= flat {
-            break;
-        }
-        let mut parabolic = false;
-        if e.abs() > tol {
-            let r = (x - w) * (fx - fv);
-            let q = (x - v) * (fx - fw);
-            let (mut p, mut q) = ((x - v) * q - (x - w) * r, 2.0 * (q - r));
-            if q > 0.0 {
-                p = -p;
-            } else {
-                q = -q;
-            }
-            let before = e;
-            e = d;
-            if p.abs() < (0.5 * q * before).abs() && p > q * (a - x) && p < q * (b - x) {
-                d = p / q;
-                let u = x + d;
-                if u - a < 2.0 * tol || b - u < 2.0 * tol {
-                    d = tol.copysign(m - x);
-                }
-                parabolic = true;
-            }
-        }
-        if !parabolic {
-            e = if x >= m { a - x } else { b - x };
-            d = GOLDEN * e;
-        }
-        let u = if d.abs() >= tol {
-            x + d
-        } else {
-            x + tol.copysign(d)
-        };
-        let fu = f(u);
-        evaluations += 1;
-        if fu <= fx {
-            if u >= x {
-                a = x;
-            } else {
-                b = x;
-            }
-            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
-        } else {
-            if u < x {
-                a = u;
-            } else {
-                b = u;
-            }
-            if fu <= fw || w == x {
-                (v, fv, w, fw) = (w, fw, u, fu);
-            } else if fu <= fv || v == x || v == w {
-                (v, fv) = (u, fu);
-            }
-        }
     }
-    (x, evaluations)
+    (0.5 * (a + b)).exp()
 }
 
 /// Per-sample white-noise variance of a smooth signal from its second differences:
@@ -371,130 +285,6 @@ pub fn noise_variance_from_data(z: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The golden-section search fit_q used before: the reference Brent's must match.
-    fn golden_section(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, usize) {
-        let phi = 0.5 * (5f64.sqrt() - 1.0);
-        let (mut c, mut d) = (b - phi * (b - a), a + phi * (b - a));
-        let (mut fc, mut fd) = (f(c), f(d));
-        let mut evaluations = 2;
-        while b - a >= 1e-3 {
-            if fc < fd {
-                (b, d, fd) = (d, c, fc);
-                c = b - phi * (b - a);
-                fc = f(c);
-            } else {
-                (a, c, fc) = (c, d, fd);
-                d = a + phi * (b - a);
-                fd = f(d);
-            }
-            evaluations += 1;
-        }
-        (0.5 * (a + b), evaluations)
-    }
-
-    #[test]
-    fn brent_finds_the_likelihood_maximum_of_the_golden_section_in_fewer_passes() {
-        use rand::SeedableRng;
-        use rand_distr::{Distribution, Normal};
-        let mut rng = rand::rngs::StdRng::seed_from_u64(5);
-        let noise = Normal::new(0.0, 1.0).unwrap();
-        for (model, q_true) in [(SignalModel::Cv, 50.0f64), (SignalModel::Rw, 0.2)] {
-            let (dt, r): (f64, f64) = (0.005, 1e-2);
-            let (mut x, mut rate) = (0.0, 0.0);
-            let (mut t, mut z) = (Vec::new(), Vec::new());
-            for k in 0..8000 {
-                match model {
-                    SignalModel::Cv => {
-                        rate += (q_true * dt).sqrt() * noise.sample(&mut rng);
-                        x += rate * dt;
-                    }
-                    SignalModel::Rw => x += (q_true * dt).sqrt() * noise.sample(&mut rng),
-                }
-                t.push(k as f64 * dt);
-                z.push(x + r.sqrt() * noise.sample(&mut rng));
-            }
-            let cost = |lq: f64| {
-                let mut f = Filter::new(model, lq.exp(), r);
-                for (&ti, &zi) in t.iter().zip(&z) {
-                    f.update(ti, zi);
-                }
-                f.neg2_log_likelihood
-            };
-            let center = match model {
-                SignalModel::Rw => r / dt,
-                SignalModel::Cv => r / dt.powi(3),
-            };
-            let (a, b) = ((center * 1e-14).ln(), (center * 1e6).ln());
-            let (brent, passes) = minimise(cost, a, b, 2.5e-4, 1e-6);
-            let (golden, golden_passes) = golden_section(cost, a, b);
-            // Both to within 10⁻³ of the maximum in log q, in three fifths of the passes
-            // or fewer (14 against 25 here, and fit_q's 2 at the lower end first).
-            assert!(
-                (brent - golden).abs() < 1.5e-3,
-                "{model:?}: {brent} against {golden}"
-            );
-            assert!(
-                5 * passes <= 3 * golden_passes,
-                "{passes} against {golden_passes}"
-            );
-            assert!((brent - fit_q(model, &t, &z, r).ln()).abs() < 1e-12);
-            // A still record: the maximum at the lower end or on the plateau before it
-            // (q → 0), the golden section's likelihood to 10⁻⁴.
-            let still: Vec<f64> = (0..8000)
-                .map(|_| r.sqrt() * noise.sample(&mut rng))
-                .collect();
-            let cost = |lq: f64| {
-                let mut f = Filter::new(model, lq.exp(), r);
-                for (&ti, &zi) in t.iter().zip(&still) {
-                    f.update(ti, zi);
-                }
-                f.neg2_log_likelihood
-            };
-            let (golden, _) = golden_section(cost, a, b);
-            let fitted = fit_q(model, &t, &still, r).ln();
-            let (lost, least) = (cost(fitted) - cost(golden), cost(golden));
-            assert!(
-                lost.abs() < 1e-4,
-                "{model:?}: {fitted} against {golden}: {lost}"
-            );
-            assert!(cost(0.5 * (a + b)) - least > 1.0, "{model:?}: no plateau");
-            assert!(
-                fitted - center.ln() < -8.0 * 10f64.ln(),
-                "{model:?}: q {fitted}"
-            );
-            // And the maximum is near the q simulated (8000 samples: within a factor 2).
-            assert!(
-                (brent - q_true.ln()).abs() < 2f64.ln(),
-                "{model:?}: q {}",
-                brent.exp()
-            );
-        }
-    }
-
-    #[test]
-    fn a_higher_maximum_inside_is_found_beside_one_at_the_lower_end() {
-        // −2 log L rising from the lower end, then falling to a deeper, broad minimum
-        // at 4 (six units wide in log q, as likelihoods over decades of q are).
-        let piled_up = |x: f64| (x + 20.0).min(1.0) - 3.0 * (-((x - 4.0) / 6.0).powi(2)).exp();
-        assert!(piled_up(-20.0) < piled_up(-19.99));
-        let found = search_log_q(piled_up, -20.0, 26.0);
-        assert!((found - 4.0).abs() < 1e-3, "{found}");
-        // Without one inside, the end.
-        let rising = |x: f64| (x + 20.0).min(1.0);
-        let found = search_log_q(rising, -20.0, 26.0);
-        assert!((found + 20.0).abs() < 1e-3, "{found}");
-    }
-
-    #[test]
-    fn brent_stops_within_its_tolerance_of_a_known_minimum() {
-        for (shift, width) in [(3.0, 1.0), (-7.5, 0.01), (0.2, 40.0)] {
-            let f = |x: f64| ((x - shift) / width).powi(2) + 0.1 * ((x - shift) / width).powi(4);
-            let (x, evaluations) = minimise(f, -20.0, 26.0, 2.5e-4, 0.0);
-            assert!((x - shift).abs() < 1e-3, "{x} against {shift}");
-            assert!(evaluations < 40, "{evaluations}");
-        }
-    }
 
     #[test]
     fn the_written_out_products_are_the_general_products_to_the_bit() {
