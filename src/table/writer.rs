@@ -134,40 +134,18 @@ impl Block {
         self.open = 0;
     }
 
-    /// Formats the rows into `text`: the same bytes as the direct path writes.
+    /// Formats the rows into `text`: the same bytes as the direct path writes. A row
+    /// at a time, a comma after every cell and the last one turned into the line end
+    /// (the per-cell bookkeeping of a loop that asked whether a comma was due cost
+    /// about 50 instructions a cell).
     fn format(&mut self, digits: &mut zmij::Buffer, precision: Option<usize>) {
-        if precision.is_none() {
-            self.format_shortest(digits);
-            return;
-        }
-        let mut cells = self.cells.iter();
-        for &width in &self.widths {
-            for (k, cell) in cells.by_ref().take(width as usize).enumerate() {
-                if k > 0 {
-                    self.text.push(b',');
-                }
-                match *cell {
-                    Cell::Float(v) => write_f64(&mut self.text, digits, v, precision),
-                    Cell::Raw(start, len) => self
-                        .text
-                        .extend_from_slice(&self.raw[start as usize..(start + len) as usize]),
-                }
-            }
-            self.text.push(b'\n');
-        }
-    }
-
-    /// [`format`](Self::format) without `--precision`, a row at a time: a comma after
-    /// every cell, the last one turned into the line end (the per-cell bookkeeping of
-    /// the general loop cost about 50 instructions a cell).
-    fn format_shortest(&mut self, digits: &mut zmij::Buffer) {
         let mut first = 0;
         for &width in &self.widths {
             let row = &self.cells[first..first + width as usize];
             first += width as usize;
             for cell in row {
                 match *cell {
-                    Cell::Float(v) => write_f64(&mut self.text, digits, v, None),
+                    Cell::Float(v) => write_f64(&mut self.text, digits, v, precision),
                     Cell::Raw(start, len) => append_short(
                         &mut self.text,
                         &self.raw[start as usize..(start + len) as usize],
