@@ -403,23 +403,27 @@ impl<P> BlockEstimator<P> {
 }
 
 /// Σⱼ wⱼ·xⱼₖ for every column k of `window` (its rows of `sums.len()` values, one
-/// weight each), each sum from −0.0 in row order as `.sum()` makes it: four columns
-/// at a time in four lanes, then two, then one.
+/// weight each), each sum from −0.0 in row order as `.sum()` makes it: eight columns
+/// at a time in eight lanes, then the rest in one pass (a record's six columns in
+/// one pass over the window, not a pass of four and one of two).
 fn weighted_sums(weights: &[f64], window: &[f64], sums: &mut [f64]) {
     let width = sums.len();
     let rows = weights.len().min(window.len() / width.max(1));
     let (window, weights) = (&window[..rows * width], &weights[..rows]);
     let mut k = 0;
-    while k + 4 <= width {
-        lanes::<4>(weights, window, width, k, sums);
-        k += 4;
+    while k + 8 <= width {
+        lanes::<8>(weights, window, width, k, sums);
+        k += 8;
     }
-    if k + 2 <= width {
-        lanes::<2>(weights, window, width, k, sums);
-        k += 2;
-    }
-    if k < width {
-        lanes::<1>(weights, window, width, k, sums);
+    match width - k {
+        0 => {}
+        1 => lanes::<1>(weights, window, width, k, sums),
+        2 => lanes::<2>(weights, window, width, k, sums),
+        3 => lanes::<3>(weights, window, width, k, sums),
+        4 => lanes::<4>(weights, window, width, k, sums),
+        5 => lanes::<5>(weights, window, width, k, sums),
+        6 => lanes::<6>(weights, window, width, k, sums),
+        _ => lanes::<7>(weights, window, width, k, sums),
     }
 }
 
@@ -467,7 +471,7 @@ mod tests {
 
     #[test]
     fn the_lanes_sum_each_column_as_a_plain_sum_does() {
-        for width in 1..11 {
+        for width in 1..20 {
             let rows = 9;
             let window: Vec<f64> = (0..rows * width)
                 .map(|i| ((i * 7919) % 101) as f64 / 7.0 - 6.0)

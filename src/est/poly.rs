@@ -149,6 +149,8 @@ pub fn first_of_neighbours(columns: &[usize]) -> Option<usize> {
 pub struct DesignCache {
     entries: VecDeque<(Vec<i64>, Rc<Shape>)>,
     key: Vec<i64>,
+    /// The newest entry's key past its degree, as floats (see [`DesignCache::design`]).
+    newest: Vec<f64>,
 }
 
 /// Scaled times closer than this are one pattern (a fraction of the block's span: on
@@ -156,17 +158,36 @@ pub struct DesignCache {
 /// near 10⁴ s).
 pub const PATTERN_TOLERANCE: f64 = 1e-9;
 
-/// `v` rounded to the nearest integer (ties to even), for |v| < 2⁵¹ by adding and
-/// taking away 1.5·2⁵² (the addition rounds in hardware; `f64::round` is a software
-/// routine on baseline x86-64, a fifth of a block's key); beyond, truncated.
+/// 1.5·2⁵²: adding and taking it away rounds |v| < 2⁵¹ to the nearest integer (ties
+/// to even), in hardware (`f64::round` is a software routine on baseline x86-64, a
+/// fifth of a block's key).
+const SHIFT: f64 = 6_755_399_441_055_744.0;
+
+/// Below 2⁵¹ in magnitude, [`SHIFT`] rounds exactly.
+const SHIFT_EXACT: f64 = 2_251_799_813_685_248.0;
+
+/// `v` rounded to the nearest integer (ties to even) for |v| < 2⁵¹; beyond, truncated.
 #[inline]
 fn nearest_integer(v: f64) -> i64 {
-    const SHIFT: f64 = 6_755_399_441_055_744.0;
-    if v.abs() < 2_251_799_813_685_248.0 {
+    if v.abs() < SHIFT_EXACT {
         ((v + SHIFT) - SHIFT) as i64
     } else {
         v as i64
     }
+}
+
+/// Whether every `(x − t0)·per_unit` of `t` rounds to its key in `keys`, each below
+/// 2⁵¹ in magnitude: then it is [`nearest_integer`]'s key, exactly (a key that far
+/// from any float misses, and so does a time scaled past 2⁵¹, for the exact look).
+/// No early exit and no conversion to integers, so the loop runs two lanes at a time:
+/// a sliding window (Savitzky–Golay) asks once a row.
+#[inline]
+fn same_keys(keys: &[f64], t: &[f64], t0: f64, per_unit: f64) -> bool {
+    keys.len() == t.len()
+        && keys.iter().zip(t).fold(true, |same, (&k, &x)| {
+            let v = (x - t0) * per_unit;
+            same & (v.abs() < SHIFT_EXACT) & ((v + SHIFT) - SHIFT == k)
+        })
 }
 
 /// Patterns a [`DesignCache`] keeps.
@@ -182,9 +203,8 @@ impl DesignCache {
         // The newest pattern again (a steady clock's every block), told without
         // writing the key down.
         if let Some((key, shape)) = self.entries.back()
-            && key.len() == t.len() + 1
             && key[0] == degree as i64
-            && key[1..].iter().zip(t).all(|(k, x)| *k == key_of(x))
+            && same_keys(&self.newest, t, t0, per_unit)
         {
             return Design {
                 t0,
@@ -222,6 +242,8 @@ impl DesignCache {
             (self.key.clone(), Rc::new(Shape::new(tau, degree)))
         });
         let shape = Rc::clone(&entry.1);
+        self.newest.clear();
+        self.newest.extend(entry.0[1..].iter().map(|&k| k as f64));
         self.entries.push_back(entry);
         Design { t0, scale, shape }
     }
@@ -439,6 +461,66 @@ mod tests {
         assert_eq!(nearest_integer(2.5), 2);
         assert_eq!(nearest_integer(3.5), 4);
         assert_eq!(nearest_integer(-0.5), 0);
+    }
+
+    #[test]
+    fn the_float_look_at_keys_matches_only_where_the_integer_keys_do() {
+        // Scaled times near ties, near 2⁵¹ and past it, NaN and infinite, against keys
+        // that are theirs, one off, or past 2⁵³: `same_keys` says the same as comparing
+        // `nearest_integer`'s keys, or misses (then the exact look finds the entry).
+        let mut state = 11u64;
+        let mut next = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1);
+            state >> 11
+        };
+        let values = [
+            0.0,
+            0.5,
+            1.5,
+            -2.5,
+            0.49999999999999994,
+            1e9 - 0.5,
+            SHIFT_EXACT - 1.0,
+            SHIFT_EXACT,
+            -SHIFT_EXACT,
+            3e15,
+            1e19,
+            f64::NAN,
+            f64::INFINITY,
+        ];
+        let (mut matched, mut cases) = (0, 0);
+        for _ in 0..20_000 {
+            let n = 1 + (next() % 4) as usize;
+            let v: Vec<f64> = (0..n)
+                .map(|_| match next() % 3 {
+                    0 => values[(next() % values.len() as u64) as usize],
+                    1 => (next() % 2_000_000_000) as f64 * 0.5 - 5e8,
+                    _ => (next() as f64 / (1u64 << 53) as f64 - 0.5) * 1e10,
+                })
+                .collect();
+            let keys: Vec<i64> = v
+                .iter()
+                .map(|&x| {
+                    let k = nearest_integer(x);
+                    match next() % 6 {
+                        0 => k.wrapping_add(1),
+                        1 => k.wrapping_add(1 << 54),
+                        _ => k,
+                    }
+                })
+                .collect();
+            let as_floats: Vec<f64> = keys.iter().map(|&k| k as f64).collect();
+            // t0 = 0 and one unit a second: the scaled times are the times.
+            let fast = same_keys(&as_floats, &v, 0.0, 1.0);
+            let exact = keys.iter().zip(&v).all(|(&k, &x)| k == nearest_integer(x));
+            assert!(!fast || exact, "{v:?} {keys:?}");
+            let representable = v.iter().all(|x| x.abs() < SHIFT_EXACT);
+            assert_eq!(fast, exact && representable, "{v:?} {keys:?}");
+            matched += usize::from(fast);
+            cases += 1;
+        }
+        assert!(matched > cases / 10, "{matched} of {cases}");
+        assert!(!same_keys(&[0.0, 1.0], &[0.0], 0.0, 1.0));
     }
 
     #[test]
