@@ -108,6 +108,9 @@ fn order(s: &str) -> std::result::Result<ArOrder, String> {
 /// process noise is `--q`, else fitted by maximum likelihood on the innovations: over
 /// the first `--fit-window` seconds for `kalman` (which then streams), over the first
 /// 32768 samples for `rts` (which holds the whole series in memory and smooths it all).
+/// Where that stretch is still, q cannot be told from 0 (likelihood-ratio test at 5 %)
+/// and a filter fitted there lags the motion that follows: a warning names those
+/// columns; give `--q`, or a `--fit-window` that spans motion.
 ///
 /// AR: s_t = Σ φ_i s_{t−i} + e_t (+ Σ θ_j e_{t−j} with `--ma-order`) per sample — a
 /// steady rate is assumed — in Harvey's state space, the exact likelihood by the Kalman
@@ -356,6 +359,11 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
         rows,
         targets: &targets,
         kept: &kept,
+        to_set_q: if smooth {
+            "set --q"
+        } else {
+            "set --q, or a --fit-window that spans motion"
+        },
     };
     // A smoother holds every row to the end: their text waits compactly in one
     // store. The other estimators hold a few rows (the filters their fit window's),
@@ -558,6 +566,8 @@ struct Input<'i, 'r> {
     targets: &'i [Target],
     /// The columns written as they came, in order.
     kept: &'i [usize],
+    /// How else to set a filter's q (for the warning that the fit could not tell it).
+    to_set_q: &'static str,
 }
 
 /// Runs `est` over the input, its rows waiting in `store`.
@@ -572,17 +582,48 @@ fn estimate<S: RowStore>(
         rows,
         targets,
         kept,
+        to_set_q,
     } = input;
-    let mut warned = false;
+    let (mut warned, mut told) = (false, false);
     while let Some(t) = rows.next(r)? {
         let row = store.keep(r, kept);
         est.push(t, &rows.values, row);
         warn_unfitted(&est, targets, &mut warned);
+        warn_unidentified(&est, targets, to_set_q, &mut told);
         drain(&mut est, &mut store, out)?;
     }
     est.finish();
     warn_unfitted(&est, targets, &mut warned);
+    warn_unidentified(&est, targets, to_set_q, &mut told);
     drain(&mut est, &mut store, out)
+}
+
+/// Says once that the fitted q of some columns could not be told from 0 (the data
+/// it was fitted on are still or steady): their estimates will lag any later motion,
+/// which the fit had no sight of; `to_set_q` says what to do.
+fn warn_unidentified<R>(
+    est: &impl Estimator<R>,
+    targets: &[Target],
+    to_set_q: &str,
+    told: &mut bool,
+) {
+    if *told || est.unidentified().is_empty() {
+        return;
+    }
+    *told = true;
+    let names: Vec<&str> = est
+        .unidentified()
+        .iter()
+        .map(|&k| targets[k].output_name.as_str())
+        .collect();
+    super::warn(
+        NAME,
+        &format!(
+            "{}: q fitted on the first {:.1} s cannot be told from 0 (still there?): the estimates will lag any later motion; {to_set_q}",
+            names.join(", "),
+            est.fitted_on(),
+        ),
+    );
 }
 
 /// Writes every row `est` has finished; the first error stops the writing.

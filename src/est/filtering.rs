@@ -36,15 +36,35 @@ pub struct Setup {
     pub fit_window: f64,
 }
 
+/// One column's filter parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColumnFit {
+    /// Measurement variance, units².
+    pub var: f64,
+    /// Process noise (rw: units²/s; cv: units²/s³).
+    pub q: f64,
+    /// False when q was fitted and the data did not tell it apart from 0
+    /// ([`kalman::QFit::identified`]).
+    pub identified: bool,
+}
+
 /// The measurement variance and process noise of one column fitted on `z` at times `t`.
-pub fn fit_column(setup: &Setup, sigma: Option<f64>, t: &[f64], z: &[f64]) -> (f64, f64) {
+pub fn fit_column(setup: &Setup, sigma: Option<f64>, t: &[f64], z: &[f64]) -> ColumnFit {
     let var = sigma
         .map_or_else(|| kalman::noise_variance_from_data(z), |s| s * s)
         .max(1e-30);
-    let q = setup
-        .q
-        .unwrap_or_else(|| kalman::fit_q(setup.signal, t, z, var));
-    (var, q)
+    let fit = match setup.q {
+        Some(q) => kalman::QFit {
+            q,
+            identified: true,
+        },
+        None => kalman::fit_q(setup.signal, t, z, var),
+    };
+    ColumnFit {
+        var,
+        q: fit.q,
+        identified: fit.identified,
+    }
 }
 
 struct Held<P> {
@@ -63,6 +83,10 @@ pub struct KalmanEstimator<P> {
     spare: Vec<Vec<f64>>,
     est: Vec<f64>,
     sd: Vec<f64>,
+    /// Columns whose fitted q the fit window did not tell apart from 0.
+    unidentified: Vec<usize>,
+    /// Seconds of record the filters were fitted on.
+    fitted_on: f64,
 }
 
 impl<P> KalmanEstimator<P> {
@@ -76,6 +100,8 @@ impl<P> KalmanEstimator<P> {
             spare: Vec::new(),
             est: vec![0.0; sigmas.len()],
             sd: vec![0.0; sigmas.len()],
+            unidentified: Vec::new(),
+            fitted_on: 0.0,
         }
     }
 
@@ -105,14 +131,25 @@ impl<P> KalmanEstimator<P> {
         }
     }
 
+    /// Seconds of record the filters were fitted on (0 before they are).
+    pub fn fitted_on(&self) -> f64 {
+        self.fitted_on
+    }
+
+    /// Fits the filters on the rows held.
     fn fit(&mut self) {
         let t: Vec<f64> = self.held.iter().map(|h| h.t).collect();
-        let filters = (0..self.sigmas.len())
+        let fits: Vec<ColumnFit> = (0..self.sigmas.len())
             .map(|k| {
                 let z: Vec<f64> = self.held.iter().map(|h| h.values[k]).collect();
-                let (var, q) = fit_column(&self.setup, self.sigmas[k], &t, &z);
-                Filter::new(self.setup.signal, q, var).unscored()
+                fit_column(&self.setup, self.sigmas[k], &t, &z)
             })
+            .collect();
+        self.unidentified = unidentified(&fits);
+        self.fitted_on = t[t.len() - 1] - t[0];
+        let filters = fits
+            .iter()
+            .map(|f| Filter::new(self.setup.signal, f.q, f.var).unscored())
             .collect();
         self.filters = Some(filters);
     }
@@ -146,6 +183,19 @@ impl<P> super::Estimator<P> for KalmanEstimator<P> {
     fn drain(&mut self, f: impl FnMut(P, &[f64], &[f64])) {
         KalmanEstimator::drain(self, f)
     }
+
+    fn unidentified(&self) -> &[usize] {
+        &self.unidentified
+    }
+
+    fn fitted_on(&self) -> f64 {
+        self.fitted_on
+    }
+}
+
+/// The columns of `fits` whose q is not told apart from 0.
+fn unidentified(fits: &[ColumnFit]) -> Vec<usize> {
+    (0..fits.len()).filter(|&k| !fits[k].identified).collect()
 }
 
 /// The RTS smoother per column over the whole record: it holds every row, and hands
@@ -157,6 +207,8 @@ pub struct RtsEstimator<P> {
     z: Vec<Vec<f64>>,
     payloads: Vec<P>,
     smoothed: Vec<Vec<(f64, f64)>>,
+    /// Columns whose fitted q the record's start did not tell apart from 0.
+    unidentified: Vec<usize>,
 }
 
 impl<P> RtsEstimator<P> {
@@ -169,6 +221,7 @@ impl<P> RtsEstimator<P> {
             z: vec![Vec::new(); sigmas.len()],
             payloads: Vec::new(),
             smoothed: Vec::new(),
+            unidentified: Vec::new(),
         }
     }
 }
@@ -191,13 +244,30 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
             .map(|(s, z)| (*s, z.as_slice()))
             .collect();
         let (setup, t) = (&self.setup, &self.t);
-        self.smoothed = crate::threads::map_halves_with(&columns, Vec::new, |steps, (s, z)| {
-            smooth_column_with(steps, setup, *s, t, z)
-        });
+        let (fits, smoothed): (Vec<ColumnFit>, _) =
+            crate::threads::map_halves_with(&columns, Vec::new, |steps, (s, z)| {
+                smooth_column_with(steps, setup, *s, t, z)
+            })
+            .into_iter()
+            .unzip();
+        self.unidentified = unidentified(&fits);
+        self.smoothed = smoothed;
     }
 
     fn drain(&mut self, f: impl FnMut(P, &[f64], &[f64])) {
         super::drain_smoothed(&mut self.payloads, &self.smoothed, self.sigmas.len(), f);
+    }
+
+    fn unidentified(&self) -> &[usize] {
+        &self.unidentified
+    }
+
+    fn fitted_on(&self) -> f64 {
+        let head = self.t.len().min(super::FIT_SAMPLES);
+        match head {
+            0 => 0.0,
+            _ => self.t[head - 1] - self.t[0],
+        }
     }
 }
 
@@ -205,25 +275,27 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
 /// value and its standard deviation; σ and q fitted on the first
 /// [`FIT_SAMPLES`](super::FIT_SAMPLES).
 pub fn smooth_column(setup: &Setup, sigma: Option<f64>, t: &[f64], z: &[f64]) -> Vec<(f64, f64)> {
-    smooth_column_with(&mut Vec::new(), setup, sigma, t, z)
+    smooth_column_with(&mut Vec::new(), setup, sigma, t, z).1
 }
 
 /// [`smooth_column`] keeping the forward steps in `steps` (cleared first), whose
-/// memory the next column reuses instead of asking the system for fresh pages.
+/// memory the next column reuses instead of asking the system for fresh pages; with
+/// the parameters it fitted.
 fn smooth_column_with(
     steps: &mut Vec<Step>,
     setup: &Setup,
     sigma: Option<f64>,
     t: &[f64],
     z: &[f64],
-) -> Vec<(f64, f64)> {
+) -> (ColumnFit, Vec<(f64, f64)>) {
     let head = t.len().min(super::FIT_SAMPLES);
-    let (var, q) = fit_column(setup, sigma, &t[..head], &z[..head]);
-    let mut filter = Filter::new(setup.signal, q, var).unscored();
+    let fit = fit_column(setup, sigma, &t[..head], &z[..head]);
+    let mut filter = Filter::new(setup.signal, fit.q, fit.var).unscored();
     steps.clear();
     steps.extend(t.iter().zip(z).map(|(&ti, &zi)| filter.update(ti, zi).1));
-    kalman::smooth(setup.signal, q, steps)
+    let smoothed = kalman::smooth(setup.signal, fit.q, steps)
         .into_iter()
         .map(|e| (e.value, e.variance.sqrt()))
-        .collect()
+        .collect();
+    (fit, smoothed)
 }

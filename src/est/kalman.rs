@@ -231,9 +231,26 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
     out
 }
 
+/// Process noise fitted by [`fit_q`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QFit {
+    /// The q maximising the innovation likelihood (rw: units²/s; cv: units²/s³).
+    pub q: f64,
+    /// Whether the data tell it apart from the lowest q searched (10⁻¹⁴ of the
+    /// scale r/Δt or r/Δt³, in effect 0): false for a still or steady signal, on
+    /// which a filter with the fitted q holds its estimate and lags later motion.
+    pub identified: bool,
+}
+
+/// Critical value of the likelihood-ratio test of q = 0 at 5 %. q = 0 lies on the
+/// boundary of q's range, so the statistic is an equal mixture of χ²₀ and χ²₁ (Self &
+/// Liang 1987, JASA 82:605, case 5), whose 95 % point is χ²₁'s 90 % point.
+pub const Q_ZERO_CRITICAL: f64 = 2.705543454095404;
+
 /// Process noise q maximising the innovation likelihood of `z` at times `t` for
-/// measurement variance `r` (golden-section search on log q over twenty decades).
-pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
+/// measurement variance `r` (golden-section search on log q over twenty decades), and
+/// whether it is told apart from the lowest q searched ([`Q_ZERO_CRITICAL`]).
+pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> QFit {
     let dt = crate::sensor::mean_interval(t).unwrap_or(1.0);
     let center = match model {
         SignalModel::Rw => r / dt,
@@ -268,7 +285,11 @@ pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> f64 {
             break;
         }
     }
-    (0.5 * (a + b)).exp()
+    let lowest = cost((center * 1e-14).ln());
+    QFit {
+        q: (0.5 * (a + b)).exp(),
+        identified: lowest - fc.min(fd) > Q_ZERO_CRITICAL,
+    }
 }
 
 /// Per-sample white-noise variance of a smooth signal from its second differences:
@@ -346,5 +367,51 @@ mod tests {
         }
         // And the last smoothed state is the filtered one.
         assert_eq!(out[199].value, steps[199].x[0]);
+    }
+
+    #[test]
+    fn q_is_told_from_zero_at_the_tests_level_and_not_on_a_constant() {
+        // Monte Carlo, 2000 samples at 100 Hz, σ = 0.1 known, 200 seeds a case.
+        // A constant in white noise: q = 0 is true, so the test at 5 % tells it apart
+        // in about 5 % of the records (the boundary mixture's level; the search's
+        // floor and its last bracket make it a little less): at most 10 %, 3.2
+        // binomial SD above 5 %. A random walk whose spread over the record is about
+        // σ (rw, q·Δt = r/2000) and a constant velocity driven by q·Δt³ = r/10⁷ (cv):
+        // told apart in at least 95 % of the records.
+        use rand::SeedableRng;
+        use rand_distr::{Distribution, Normal};
+        let (n, dt, sigma) = (2000, 0.01, 0.1);
+        let r = sigma * sigma;
+        let t: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
+        let unit = Normal::new(0.0, 1.0).unwrap();
+        let share_identified = |model: SignalModel, drive: f64| {
+            let mut identified = 0;
+            for seed in 0..200u64 {
+                let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+                let (mut x, mut v) = (1.0, 0.0);
+                let z: Vec<f64> = (0..n)
+                    .map(|_| {
+                        match model {
+                            SignalModel::Rw => x += drive.sqrt() * unit.sample(&mut rng),
+                            SignalModel::Cv => {
+                                v += drive.sqrt() / dt * unit.sample(&mut rng);
+                                x += v * dt;
+                            }
+                        }
+                        x + sigma * unit.sample(&mut rng)
+                    })
+                    .collect();
+                identified += usize::from(fit_q(model, &t, &z, r).identified);
+            }
+            identified as f64 / 200.0
+        };
+        for model in [SignalModel::Rw, SignalModel::Cv] {
+            let still = share_identified(model, 0.0);
+            assert!(still <= 0.10, "{model:?} constant: {still}");
+        }
+        let walk = share_identified(SignalModel::Rw, r / 2000.0);
+        assert!(walk >= 0.95, "random walk: {walk}");
+        let rate = share_identified(SignalModel::Cv, r / 1e7);
+        assert!(rate >= 0.95, "constant velocity: {rate}");
     }
 }

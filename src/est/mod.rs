@@ -31,6 +31,16 @@ pub trait Estimator<P> {
     fn unfitted(&self) -> &[usize] {
         &[]
     }
+    /// Columns whose fitted process noise the data it was fitted on did not tell apart
+    /// from 0 (a still start): their estimates barely follow later motion (asked once
+    /// the estimates start coming out; empty for most estimators).
+    fn unidentified(&self) -> &[usize] {
+        &[]
+    }
+    /// Seconds of record the process noise was fitted on (0 where nothing is fitted).
+    fn fitted_on(&self) -> f64 {
+        0.0
+    }
 }
 
 /// Hands out every held row of a smoother: its payload and, per column, the smoothed

@@ -411,3 +411,68 @@ fn an_ar_model_that_cannot_be_fitted_says_so_and_passes_the_column_through() {
         assert!(err.contains("ax: too few samples"), "{err}");
     }
 }
+
+#[test]
+fn a_q_the_fit_cannot_tell_from_zero_is_said_in_one_line_naming_its_columns() {
+    // A level figure-eight after a 20 s rest. kalman fits on its first 10 s, all
+    // still: every axis's q is told from 0 in only a few per cent of such windows, so
+    // the warning names most of the six, and the estimates lag the motion (ax off the
+    // truth by several times the raw reading's error). A 40 s window spans the
+    // motion: the moving axes (ax, ay, gz) are told and not named, and the estimates
+    // are better than the raw readings. With --q nothing is fitted and nothing said.
+    let truth = common::TempPath::new("est-untold", "truth.csv");
+    let sim = common::run(
+        env!("CARGO_BIN_EXE_imu-sim"),
+        &[
+            "figure8",
+            "--rest",
+            "20",
+            "--truth",
+            truth.to_str().unwrap(),
+        ],
+        None,
+    );
+    let (_, truth) = parse(&std::fs::read(&truth).unwrap());
+    let (_, raw) = parse(&sim);
+    // Root mean square error of column `c` (ax: 1 in both tables, 12 in the truth's)
+    // over the motion, 22-40 s.
+    let moving_rms = |rows: &[Vec<f64>]| {
+        let e: Vec<f64> = rows
+            .iter()
+            .zip(&truth)
+            .filter(|(r, _)| r[0] > 22.0 && r[0] < 40.0)
+            .map(|(r, t)| (r[1] - t[12]).powi(2))
+            .collect();
+        (e.iter().sum::<f64>() / e.len() as f64).sqrt()
+    };
+    let raw_rms = moving_rms(&raw);
+    let named = |args: &[&str]| {
+        let o = common::output(env!("CARGO_BIN_EXE_imu-est"), args, &sim);
+        assert!(o.status.success());
+        let err = String::from_utf8_lossy(&o.stderr).to_string();
+        assert!(err.lines().count() <= 1, "{err}");
+        let names: Vec<String> = err
+            .lines()
+            .filter_map(|l| l.strip_prefix("imu-est: warning: "))
+            .flat_map(|l| l.split(':').next().unwrap().split(", ").map(String::from))
+            .collect();
+        if !names.is_empty() {
+            assert!(err.contains("cannot be told from 0"), "{err}");
+        }
+        (names, moving_rms(&parse(&o.stdout).1))
+    };
+    let (still, still_rms) = named(&["--model", "kalman"]);
+    assert!(still.len() >= 5, "{still:?}");
+    assert!(still_rms > 3.0 * raw_rms, "{still_rms} vs raw {raw_rms}");
+    for args in [
+        &["--model", "kalman", "--fit-window", "40"][..],
+        &["--model", "rts"],
+    ] {
+        let (names, rms) = named(args);
+        for moving in ["ax", "ay", "gz"] {
+            assert!(!names.iter().any(|n| n == moving), "{args:?}: {names:?}");
+        }
+        assert!(rms < raw_rms, "{args:?}: {rms} vs raw {raw_rms}");
+    }
+    assert!(named(&["--model", "kalman", "--q", "1e-3"]).0.is_empty());
+}
