@@ -244,7 +244,7 @@ pub struct QFit {
 
 /// Critical value of the likelihood-ratio test of q = 0 at 5 %. q = 0 lies on the
 /// boundary of q's range, so the statistic is an equal mixture of χ²₀ and χ²₁ (Self &
-/// Liang 1987, JASA 82:605, case 5), whose 95 % point is χ²₁'s 90 % point.
+/// Liang 1987, JASA 82:605), whose 95 % point is χ²₁'s 90 % point.
 pub const Q_ZERO_CRITICAL: f64 = 2.705543454095404;
 
 /// Process noise q maximising the innovation likelihood of `z` at times `t` for
