@@ -611,19 +611,23 @@ fn warn_unidentified<R>(
         return;
     }
     *told = true;
-    let names: Vec<&str> = est
-        .unidentified()
-        .iter()
-        .map(|&k| targets[k].output_name.as_str())
-        .collect();
     super::warn(
         NAME,
         &format!(
             "{}: q fitted on the first {:.1} s cannot be told from 0 (still there?): the estimates will lag any later motion; {to_set_q}",
-            names.join(", "),
+            output_names(targets, est.unidentified()),
             est.fitted_on(),
         ),
     );
+}
+
+/// The output names of the targets `columns`, comma-separated.
+fn output_names(targets: &[Target], columns: &[usize]) -> String {
+    let names: Vec<&str> = columns
+        .iter()
+        .map(|&k| targets[k].output_name.as_str())
+        .collect();
+    names.join(", ")
 }
 
 /// Writes every row `est` has finished; the first error stops the writing.
@@ -646,21 +650,14 @@ fn warn_unfitted<R>(est: &impl Estimator<R>, targets: &[Target], warned: &mut bo
     if *warned || est.unfitted().is_empty() {
         return;
     }
-    let names: Vec<&str> = est
-        .unfitted()
-        .iter()
-        .map(|&k| targets[k].output_name.as_str())
-        .collect();
-    if !names.is_empty() {
-        *warned = true;
-        super::warn(
-            NAME,
-            &format!(
-                "{}: too few samples (10 at least) or no variance for an AR fit: passed through unchanged",
-                names.join(", ")
-            ),
-        );
-    }
+    *warned = true;
+    super::warn(
+        NAME,
+        &format!(
+            "{}: too few samples (10 at least) or no variance for an AR fit: passed through unchanged",
+            output_names(targets, est.unfitted())
+        ),
+    );
 }
 
 /// Reads the rows: time checked to increase, the targets' values, calibrated.
