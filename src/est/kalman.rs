@@ -263,7 +263,9 @@ pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> QFit {
         }
         f.neg2_log_likelihood
     };
-    let (mut a, mut b) = ((center * 1e-14).ln(), (center * 1e6).ln());
+    // The search's floor, log q: in effect q = 0, and what the fitted q is tested against.
+    let floor = (center * 1e-14).ln();
+    let (mut a, mut b) = (floor, (center * 1e6).ln());
     let phi = 0.5 * (5f64.sqrt() - 1.0);
     let (mut c, mut d) = (b - phi * (b - a), a + phi * (b - a));
     let (mut fc, mut fd) = (cost(c), cost(d));
@@ -285,10 +287,9 @@ pub fn fit_q(model: SignalModel, t: &[f64], z: &[f64], r: f64) -> QFit {
             break;
         }
     }
-    let lowest = cost((center * 1e-14).ln());
     QFit {
         q: (0.5 * (a + b)).exp(),
-        identified: lowest - fc.min(fd) > Q_ZERO_CRITICAL,
+        identified: cost(floor) - fc.min(fd) > Q_ZERO_CRITICAL,
     }
 }
 
