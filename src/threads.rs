@@ -1,7 +1,11 @@
 //! Whether a tool may put work on a second thread: the machine has a second core and
 //! `IMUKIT_THREADS=1` does not ask for one thread (the outputs are the same bytes
 //! either way; the variable is there to check that, and for machines shared with
-//! other jobs).
+//! other jobs). And the helper thread that cuts and parses the tables read and
+//! formats the tables written, beside the tool's own thread.
+
+use std::sync::OnceLock;
+use std::sync::mpsc::{Sender, TryRecvError};
 
 /// True when work may go to a second thread.
 pub fn second_core() -> bool {
@@ -50,6 +54,67 @@ pub fn map_halves_with<T: Sync, S, R: Send>(
     done.unwrap_or_else(|| all_here(items))
 }
 
+/// Work for the [helper](help) thread. It is told whether the helper sat idle
+/// before it came (a reader's cutting jobs take more of the parsing then).
+pub(crate) type Job = Box<dyn FnOnce(bool) + Send>;
+
+/// The helper thread's queue: `None` when there is no second core (or
+/// `IMUKIT_THREADS=1`) or the thread could not start.
+static HELPER: OnceLock<Option<Sender<Job>>> = OnceLock::new();
+
+/// The queue, the helper started on first use.
+fn helper() -> Option<&'static Sender<Job>> {
+    HELPER
+        .get_or_init(|| {
+            if !second_core() {
+                return None;
+            }
+            let (queue, jobs) = std::sync::mpsc::channel::<Job>();
+            std::thread::Builder::new()
+                .name("imukit-help".into())
+                .spawn(move || {
+                    loop {
+                        let (job, idle) = match jobs.try_recv() {
+                            Ok(job) => (job, false),
+                            Err(TryRecvError::Disconnected) => break,
+                            Err(TryRecvError::Empty) => match jobs.recv() {
+                                Ok(job) => (job, true),
+                                Err(_) => break,
+                            },
+                        };
+                        // A job that panics (a bug) takes nothing else down with it:
+                        // the readers' and writers' jobs catch their own panics and
+                        // send their blocks back marked, and this keeps the helper
+                        // for the jobs after it.
+                        let _ =
+                            std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job(idle)));
+                    }
+                })
+                .ok()?;
+            Some(queue)
+        })
+        .as_ref()
+}
+
+/// True when [`help`] has a thread to run jobs on.
+pub(crate) fn helper_ready() -> bool {
+    helper().is_some()
+}
+
+/// Runs `job` on the helper thread, after the jobs handed over before it: one thread
+/// for the whole process, which cuts and parses every reader's chunks and formats
+/// every writer's blocks, in the order they come, while the tool works on the
+/// calling thread. With a thread for reading and one for formatting, a tool with
+/// work of its own kept three busy threads on a two-core machine, and the time the
+/// kernel spent sharing the cores out between them cost it about a sixth of its run
+/// (10⁶ rows of `imu-est --model line`, thirty interleaved runs: median 0.50 s, and
+/// 0.42 s with the one helper). A job must not wait for anything a later job does,
+/// nor for the thread that handed it over. False,
+/// and the job dropped unrun, when there is no helper: ask [`helper_ready`] first.
+pub(crate) fn help(job: Job) -> bool {
+    helper().is_some_and(|queue| queue.send(job).is_ok())
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -80,6 +145,26 @@ mod tests {
             (1..=7).collect()
         };
         assert_eq!(counts, want);
+    }
+
+    #[test]
+    fn the_helper_runs_jobs_in_order_and_outlives_one_that_panics() {
+        if !super::helper_ready() {
+            return;
+        }
+        let (tx, rx) = std::sync::mpsc::channel();
+        for i in 0..200 {
+            let tx = tx.clone();
+            let job = Box::new(move |_idle| {
+                assert!(i != 57, "job 57 fails");
+                tx.send(i).unwrap();
+            });
+            assert!(super::help(job));
+        }
+        drop(tx);
+        let got: Vec<i32> = rx.iter().collect();
+        let want: Vec<i32> = (0..200).filter(|&i| i != 57).collect();
+        assert_eq!(got, want);
     }
 
     #[test]

@@ -1,7 +1,8 @@
-//! Reading ahead: a table's records cut and their numbers parsed on a second thread,
-//! a block at a time, while the tool works on the block before. When the tool has
-//! little to do a row (a passthrough), the thread hands blocks over partly parsed and
-//! the tool's thread parses the rest, so that the parsing is shared.
+//! Reading ahead: a table's records cut and their numbers parsed on the helper thread
+//! ([`crate::threads::help`]), a block at a time, while the tool works on the block
+//! before. When the tool has little to do a row (a passthrough), the helper hands
+//! blocks over partly parsed and the tool's thread parses the rest, so that the
+//! parsing is shared.
 //!
 //! The calling thread keeps the source: it reads chunks that end at a line end and
 //! hands them over. A chunk holding a quote is not handed over; from there on the
@@ -9,10 +10,10 @@
 //! lines. Records, lines, errors and their order are those of the [`Splitter`].
 
 use std::io::Read;
-use std::sync::Arc;
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, RecvError, SyncSender, TryRecvError, sync_channel};
-use std::thread::JoinHandle;
+use std::sync::{Arc, Mutex, PoisonError};
 
 use super::number::parse_f64;
 use super::shortest::parse_vouched;
@@ -26,15 +27,15 @@ pub(super) const CHUNK: usize = 1 << 17;
 /// pipe's 64 KiB.
 const SHORT: usize = CHUNK / 8;
 
-/// How far the share of a block's numbers parsed on the reading thread moves from
+/// How far the share of a block's numbers parsed on the helper moves from
 /// one block to the next: from all to none in twenty blocks.
 const SHARE_STEP: f64 = 0.05;
 
-/// Chunks with the cutting thread at once (512 KiB). The calling thread hands chunks
-/// over only between blocks, so with two the cutting thread ran dry while the caller
-/// worked on a block and the caller then waited for the next: on a 10⁶-row
-/// passthrough the caller waited a fifth of the run for blocks, the cutting thread a
-/// third for chunks (with four: under 4 % and about 15 %).
+/// Chunks with the helper at once (512 KiB). The calling thread hands chunks over
+/// only between blocks, so with two the cutting ran dry while the caller worked on a
+/// block and the caller then waited for the next: on a 10⁶-row passthrough the
+/// caller waited a fifth of the run for blocks, the cutting a third for chunks (with
+/// four: under 4 % and about 15 %).
 const IN_FLIGHT: usize = 4;
 
 /// The records of one chunk: field bounds and every field parsed as a number.
@@ -295,15 +296,67 @@ impl Cutting<'_> {
     }
 }
 
+/// What one reader's cutting jobs carry from one chunk to the next, on the helper
+/// thread ([`crate::threads::help`]). The helper runs a reader's jobs one after
+/// another in the order they were handed over, so the blocks come back in order and
+/// the lock is never waited for.
+struct Cutter {
+    delimiter: u8,
+    /// The share of each block's numbers parsed on the helper; the calling thread
+    /// parses the rest. It falls while the calling thread waits for blocks and rises
+    /// while the helper waits for work, so that a tool with little to do a row takes
+    /// half the parsing, and one with much to do (a filter) leaves all of it there.
+    share: f64,
+    /// A chunk's records could not all be cut: the chunks after it are not cut.
+    failed: bool,
+    /// Where the input is after the last chunk cut.
+    at: Position,
+    /// The blocks back to the calling thread.
+    outbox: SyncSender<Block>,
+}
+
+impl Cutter {
+    /// Cuts and parses `block` (the job [`ReadAhead::hand_over`] hands over) and
+    /// sends it back; `idle`: the helper had nothing to do before it; `waited`: set
+    /// by the calling thread when it had to wait for a block.
+    fn cut(cutter: &Mutex<Cutter>, waited: &AtomicBool, mut block: Block, idle: bool) {
+        // A panic is caught below, so the lock cannot be poisoned by this job.
+        let mut guard = cutter.lock().unwrap_or_else(PoisonError::into_inner);
+        let c = &mut *guard;
+        let behind = waited.swap(false, Ordering::Relaxed);
+        if behind && !idle {
+            c.share = (c.share - SHARE_STEP).max(0.0);
+        } else if idle && !behind {
+            c.share = (c.share + SHARE_STEP).min(1.0);
+        }
+        if !c.failed {
+            let cut = catch_unwind(AssertUnwindSafe(|| {
+                block.cut(c.delimiter, &mut c.at);
+                block.parse(c.share);
+            }));
+            if cut.is_err() {
+                // A bug: the block's records are not to be trusted, and the calling
+                // thread must not wait for a block that never comes.
+                block.clear();
+                block.error = Some(SplitError::Io(std::io::Error::other(
+                    "cutting the records failed",
+                )));
+            }
+            c.failed = block.error.is_some();
+        }
+        // Only a calling thread that is gone does not take it.
+        let _ = c.outbox.send(block);
+    }
+}
+
 /// The calling thread's end: the source, and the chunks out and back.
 pub struct ReadAhead<'a> {
     source: Box<dyn Read + 'a>,
     delimiter: u8,
-    to_cut: Option<SyncSender<Block>>,
+    cutter: Arc<Mutex<Cutter>>,
     cut: Receiver<Block>,
-    /// Set when this end had to wait for a block (the thread clears it).
+    /// Set when this end had to wait for a block (the helper clears it).
     waited: Arc<AtomicBool>,
-    worker: Option<JoinHandle<()>>,
     in_flight: usize,
     /// Bytes after the last chunk's last line end.
     tail: Vec<u8>,
@@ -325,64 +378,31 @@ pub struct ReadAhead<'a> {
 }
 
 impl<'a> ReadAhead<'a> {
-    /// Goes on from a splitter's parts ([`Splitter::into_parts`]) with a cutting
-    /// thread; the parts back if the thread cannot start.
+    /// Goes on from a splitter's parts ([`Splitter::into_parts`]) with the helper
+    /// thread cutting; the parts back if there is no helper.
     #[allow(clippy::type_complexity)]
     pub fn start(
         parts: (Vec<u8>, Box<dyn Read + 'a>, bool, Position),
         delimiter: u8,
     ) -> Result<Self, (Vec<u8>, Box<dyn Read + 'a>, bool, Position)> {
-        let (to_cut, inbox) = sync_channel::<Block>(IN_FLIGHT);
-        let waited = Arc::new(AtomicBool::new(false));
-        let calling_thread_waited = Arc::clone(&waited);
-        let (outbox, cut) = sync_channel::<Block>(IN_FLIGHT);
-        let mut at = parts.3;
-        let worker = std::thread::Builder::new()
-            .name("imukit-read".into())
-            .spawn(move || {
-                let mut failed = false;
-                // The share of each block's numbers parsed here; the calling thread
-                // parses the rest. It falls while the calling thread waits for
-                // blocks and rises while this one waits for chunks, so that a tool
-                // with little to do a row takes half the parsing, and one with much
-                // to do (a filter) leaves all of it here.
-                let mut share = 1.0f64;
-                loop {
-                    let (mut block, starved) = match inbox.try_recv() {
-                        Ok(block) => (block, false),
-                        Err(TryRecvError::Disconnected) => break,
-                        Err(TryRecvError::Empty) => match inbox.recv() {
-                            Ok(block) => (block, true),
-                            Err(_) => break,
-                        },
-                    };
-                    let behind = calling_thread_waited.swap(false, Ordering::Relaxed);
-                    if behind && !starved {
-                        share = (share - SHARE_STEP).max(0.0);
-                    } else if starved && !behind {
-                        share = (share + SHARE_STEP).min(1.0);
-                    }
-                    if !failed {
-                        block.cut(delimiter, &mut at);
-                        failed = block.error.is_some();
-                        block.parse(share);
-                    }
-                    if outbox.send(block).is_err() {
-                        break;
-                    }
-                }
-            });
-        let Ok(worker) = worker else {
+        if !crate::threads::helper_ready() {
             return Err(parts);
-        };
+        }
+        let (outbox, cut) = sync_channel::<Block>(IN_FLIGHT);
+        let cutter = Arc::new(Mutex::new(Cutter {
+            delimiter,
+            share: 1.0,
+            failed: false,
+            at: parts.3,
+            outbox,
+        }));
         let (leftover, source, eof, at) = parts;
         Ok(ReadAhead {
             source,
             delimiter,
-            to_cut: Some(to_cut),
+            cutter,
             cut,
-            waited,
-            worker: Some(worker),
+            waited: Arc::new(AtomicBool::new(false)),
             in_flight: 0,
             tail: leftover,
             eof,
@@ -409,7 +429,7 @@ impl<'a> ReadAhead<'a> {
         self.mark_shortest = on;
     }
 
-    /// The next block of records, or `None` when the thread has no more: then
+    /// The next block of records, or `None` when the helper has no more: then
     /// [`finish`](Self::finish) gives what is left.
     pub fn next_block(&mut self) -> Option<Block> {
         while self.in_flight < IN_FLIGHT && !(self.in_flight > 0 && self.short) && self.hand_over()
@@ -427,16 +447,16 @@ impl<'a> ReadAhead<'a> {
             }
         };
         let Ok(mut block) = got else {
-            // Only a panic ends the thread early: its chunks are lost, so the rest
-            // must not read as if they had been cut.
-            self.failed = Some(std::io::Error::other("the reading thread stopped"));
+            // Cannot be while this end holds the cutter and its sender; were the
+            // chunks lost, the rest must not read as if they had been cut.
+            self.failed = Some(std::io::Error::other("the helper thread stopped"));
             self.in_flight = 0;
             return None;
         };
         self.in_flight -= 1;
         self.at = block.at;
         if !block.parsed() {
-            // The thread's next chunk first, so that it cuts while this one parses.
+            // The helper's next chunk first, so that it cuts while this one parses.
             while self.in_flight < IN_FLIGHT && !self.short && self.hand_over() {}
             block.parse(1.0);
         }
@@ -506,19 +526,20 @@ impl<'a> ReadAhead<'a> {
         block.valid = cut;
         block.unparsed = self.unparsed;
         block.mark_shortest = self.mark_shortest;
-        let Some(to_cut) = &self.to_cut else {
+        let (cutter, waited) = (Arc::clone(&self.cutter), Arc::clone(&self.waited));
+        let job = Box::new(move |idle| Cutter::cut(&cutter, &waited, block, idle));
+        if !crate::threads::help(job) {
+            // The helper is gone (a bug): the chunk went with the job.
+            self.failed = Some(std::io::Error::other("the helper thread stopped"));
             return false;
-        };
-        // The thread ends only when this end closes the channel.
-        let sent = to_cut.send(block).is_ok();
-        self.in_flight += usize::from(sent);
-        sent
+        }
+        self.in_flight += 1;
+        true
     }
 
     /// The rest of the input for a splitter on the calling thread (after
     /// [`next_block`](Self::next_block) gave `None`), or the read error that ended it.
     pub fn finish(mut self) -> Result<Splitter<'a>, SplitError> {
-        self.stop();
         if let Some(e) = self.failed.take() {
             return Err(SplitError::Io(e));
         }
@@ -534,20 +555,6 @@ impl<'a> ReadAhead<'a> {
             self.delimiter,
             self.at,
         ))
-    }
-
-    fn stop(&mut self) {
-        // Closing the channel ends the thread's loop.
-        self.to_cut = None;
-        if let Some(worker) = self.worker.take() {
-            let _ = worker.join();
-        }
-    }
-}
-
-impl Drop for ReadAhead<'_> {
-    fn drop(&mut self) {
-        self.stop();
     }
 }
 

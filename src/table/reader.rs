@@ -35,8 +35,8 @@ pub struct ReadOptions {
     pub keep_comments: bool,
 }
 
-/// Records read before the rest are cut and parsed on a second thread: a small table
-/// is read without starting one.
+/// Records read before the rest are cut and parsed on the helper thread: a small table
+/// is read without handing it any.
 const AHEAD_AFTER: u64 = 4096;
 
 /// Where the records come from.
@@ -46,7 +46,7 @@ const AHEAD_AFTER: u64 = 4096;
 enum Rows<'a> {
     /// Cut here, one at a time, into `TableReader::record`.
     Here(Splitter<'a>),
-    /// Cut and parsed on a second thread: the current block and the next record's
+    /// Cut and parsed on the helper thread: the current block and the next record's
     /// index in it.
     Ahead {
         ahead: ReadAhead<'a>,
@@ -61,7 +61,7 @@ enum Rows<'a> {
 ///
 /// Header names are trimmed and a leading `#` is removed from the first one. Past
 /// the first few thousand records, and where [`crate::threads::second_core`] allows,
-/// the records are cut and parsed on a second thread ahead of the caller; the
+/// the records are cut and parsed on the helper thread ahead of the caller; the
 /// records, values and errors are the same.
 pub struct TableReader<'a> {
     rows_from: Rows<'a>,
@@ -74,7 +74,7 @@ pub struct TableReader<'a> {
     /// Columns (bit i: column i) the tool does not read as numbers, left unparsed
     /// when read ahead (see [`parse_only`](Self::parse_only)).
     unparsed: u64,
-    /// Whether the reading thread notes the fields whose text is the writer's own
+    /// Whether the helper thread notes the fields whose text is the writer's own
     /// (see [`note_shortest`](Self::note_shortest)).
     mark_shortest: bool,
     headers: Vec<String>,
@@ -241,7 +241,7 @@ impl<'a> TableReader<'a> {
         }
     }
 
-    /// Goes on cutting and parsing on a second thread (if it starts).
+    /// Goes on cutting and parsing on the helper thread (if there is one).
     fn read_ahead(&mut self) {
         let Rows::Here(split) = std::mem::replace(&mut self.rows_from, Rows::Stopped) else {
             return;
@@ -283,7 +283,7 @@ impl<'a> TableReader<'a> {
     }
 
     /// Says that the tool writes some fields' values unchanged, through
-    /// [`shortest`](Self::shortest): when read ahead, the reading thread then notes
+    /// [`shortest`](Self::shortest): when read ahead, the helper then notes
     /// which fields' texts are what the writer writes for their value.
     pub fn note_shortest(&mut self) {
         self.mark_shortest = true;
@@ -296,7 +296,7 @@ impl<'a> TableReader<'a> {
     /// (see [`crate::table::shortest`]): a tool writing that value unchanged copies the
     /// text with [`TableWriter::shortest`](super::TableWriter::shortest) instead of
     /// formatting it. Read ahead after [`note_shortest`](Self::note_shortest), the
-    /// reading thread has looked; otherwise this looks now.
+    /// helper has looked; otherwise this looks now.
     #[inline]
     pub fn shortest(&self, idx: usize) -> Option<Shortest<'_>> {
         match self.ahead() {
@@ -309,7 +309,7 @@ impl<'a> TableReader<'a> {
 
     /// The current record's [`row_text`](Self::row_text) when every one of its fields
     /// is [`shortest`](Self::shortest): the row the writer would write for its values,
-    /// in one slice. `None` when the reading thread has not looked.
+    /// in one slice. `None` when the helper has not looked.
     #[inline]
     pub fn shortest_row(&self) -> Option<&[u8]> {
         let (block, r) = self.ahead()?;
@@ -735,7 +735,7 @@ mod tests {
 
     #[test]
     fn reading_ahead_reads_what_reading_here_reads() {
-        // Many chunks of rows, with what the second thread must hand back: blank
+        // Many chunks of rows, with what the helper must hand back: blank
         // lines, CRLF and lone CR line ends, text, then a quote (the rest is cut
         // here), or a ragged row.
         let mut body = String::from("# comment\nt,ax,note\n");
@@ -783,6 +783,42 @@ mod tests {
                     ahead.0 == here.0,
                     "read ahead after {after}: the records differ"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn readers_on_several_threads_share_the_helper_and_keep_their_records() {
+        // Each reader's chunks come back to it, in order, while the others' go
+        // through the same helper.
+        let texts: Vec<String> = (0..4)
+            .map(|k| {
+                let mut body = format!("t,v{k}\n");
+                for i in 0..40_000 {
+                    body.push_str(&format!(
+                        "{},{}\n",
+                        i as f64 * 0.005,
+                        (i * (k + 1)) as f64 / 7.0
+                    ));
+                }
+                body
+            })
+            .collect();
+        let ahead: Vec<_> = std::thread::scope(|scope| {
+            let readers: Vec<_> = texts
+                .iter()
+                .map(|text| scope.spawn(|| everything(text.as_bytes(), Some(0))))
+                .collect();
+            readers.into_iter().map(|r| r.join().unwrap()).collect()
+        });
+        for (k, (text, got)) in texts.iter().zip(&ahead).enumerate() {
+            let here = everything(text.as_bytes(), None);
+            assert_eq!(here.0.len(), 40_000);
+            assert!(got.0 == here.0, "reader {k}: the records differ");
+            assert_eq!(got.1, here.1);
+            if crate::threads::helper_ready() {
+                // All of them read ahead.
+                assert_eq!(got.2, 40_000, "reader {k}");
             }
         }
     }

@@ -41,7 +41,7 @@ impl<'a> Shortest<'a> {
         }
     }
 
-    /// One known to be, by [`is_shortest`] on the reading thread.
+    /// One known to be, by [`is_shortest`] on the helper thread.
     #[inline]
     pub(crate) fn known(text: &'a [u8], value: f64) -> Self {
         debug_assert!(is_shortest(text, value));

@@ -1,11 +1,12 @@
 //! Streaming CSV writer with shortest round-trip float formatting, pipelined: the
-//! rows' values are collected in blocks and formatted on a second thread where the
-//! machine has one, so that a tool's parsing and work overlap its formatting.
+//! rows' values are collected in blocks and formatted on the helper thread
+//! ([`crate::threads::help`]) where the machine has a second core, so that a tool's
+//! parsing and work overlap its formatting.
 
 use std::collections::VecDeque;
 use std::io::Write;
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::mpsc::{Receiver, SyncSender, TryRecvError, sync_channel};
-use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use super::number::{append_short, write_f64};
@@ -16,10 +17,10 @@ use crate::error::{Error, Result};
 /// holds nothing more, and 30 decimals cover the smallest values the tools write.
 pub const MAX_PRECISION: usize = 30;
 
-/// Rows a block carries to the formatting thread.
+/// Rows a block carries to the helper thread.
 const BLOCK_ROWS: usize = 1024;
 
-/// Blocks with the formatting thread at once.
+/// Blocks with the helper at once.
 const IN_FLIGHT: usize = 2;
 
 /// The longest a row waits in the writer before it is written and flushed, checked
@@ -35,7 +36,7 @@ const FLUSH_POLL_ROWS: u64 = 16;
 /// filled, the memory held is five blocks whatever the table's length.
 const QUEUED: usize = 4;
 
-/// One field, as the formatting thread receives it.
+/// One field, as the helper receives it.
 #[derive(Clone, Copy)]
 enum Cell {
     /// A float, formatted there.
@@ -72,7 +73,7 @@ pub(crate) fn needs_quotes(v: &[u8]) -> bool {
     !chunks.remainder().is_empty() && special(u64::from_le_bytes(*last))
 }
 
-/// Rows on their way to the formatting thread, and their text on the way back.
+/// Rows on their way to the helper thread, and their text on the way back.
 #[derive(Default)]
 struct Block {
     cells: Vec<Cell>,
@@ -82,10 +83,13 @@ struct Block {
     open: u32,
     raw: Vec<u8>,
     text: Vec<u8>,
+    /// Formatting it on the helper thread failed (a bug): `text` is not to be written.
+    lost: bool,
 }
 
 impl Block {
     fn clear(&mut self) {
+        self.lost = false;
         self.cells.clear();
         self.widths.clear();
         self.open = 0;
@@ -163,20 +167,20 @@ impl Block {
 
 /// A block handed over and not yet written, in row order.
 enum Pending {
-    /// With the formatting thread: it comes back through `formatted`, in order.
+    /// With the helper: it comes back through `formatted`, in order.
     Away,
-    /// Formatted here while the thread had its hands full.
+    /// Formatted here while the helper had its hands full.
     Here(Block),
 }
 
-/// The formatting thread and the blocks between it and the writer.
+/// The blocks between the helper thread and the writer.
 ///
-/// When the thread already holds `IN_FLIGHT` blocks, the next one is formatted on the
-/// calling thread instead of waiting, so a tool that reads faster than one thread can
-/// format shares the formatting between both cores; the blocks are written in order
-/// either way.
+/// When the helper already holds `IN_FLIGHT` of them, the next one is formatted on
+/// the calling thread instead of waiting, so a tool that reads faster than the helper
+/// can format (or whose reader keeps the helper busy) shares the formatting between
+/// both cores; the blocks are written in order either way.
 struct Pipeline {
-    to_format: Option<SyncSender<Block>>,
+    outbox: SyncSender<Block>,
     formatted: Receiver<Block>,
     queue: VecDeque<Pending>,
     in_flight: usize,
@@ -184,32 +188,18 @@ struct Pipeline {
     spare: Vec<Block>,
     precision: Option<usize>,
     digits: zmij::Buffer,
-    worker: Option<JoinHandle<()>>,
 }
 
 impl Pipeline {
-    /// A formatting thread, or `None` on a single core, when `IMUKIT_THREADS=1` asks
-    /// for one thread, or when the thread cannot be started.
+    /// Formatting on the helper thread, or `None` on a single core, when
+    /// `IMUKIT_THREADS=1` asks for one thread, or when the helper cannot start.
     fn start(precision: Option<usize>) -> Option<Pipeline> {
-        if !crate::threads::second_core() {
+        if !crate::threads::helper_ready() {
             return None;
         }
-        let (to_format, inbox) = sync_channel::<Block>(IN_FLIGHT);
         let (outbox, formatted) = sync_channel::<Block>(IN_FLIGHT);
-        let worker = std::thread::Builder::new()
-            .name("imukit-format".into())
-            .spawn(move || {
-                let mut digits = zmij::Buffer::new();
-                for mut block in inbox {
-                    block.format(&mut digits, precision);
-                    if outbox.send(block).is_err() {
-                        break;
-                    }
-                }
-            })
-            .ok()?;
         Some(Pipeline {
-            to_format: Some(to_format),
+            outbox,
             formatted,
             queue: VecDeque::with_capacity(QUEUED + 1),
             in_flight: 0,
@@ -217,11 +207,10 @@ impl Pipeline {
             spare: Vec::new(),
             precision,
             digits: zmij::Buffer::new(),
-            worker: Some(worker),
         })
     }
 
-    /// Writes the oldest pending block if it is formatted (waiting for the thread's
+    /// Writes the oldest pending block if it is formatted (waiting for the helper's
     /// when `wait`), keeping its buffers; whether one was written.
     fn write_front(&mut self, out: &mut dyn Write, wait: bool) -> Result<bool> {
         let mut block = match self.queue.front_mut() {
@@ -237,6 +226,9 @@ impl Pipeline {
         if let Some(Pending::Away) = self.queue.pop_front() {
             self.in_flight -= 1;
         }
+        if block.lost {
+            return Err(lost());
+        }
         let r = out.write_all(&block.text);
         block.clear();
         self.spare.push(block);
@@ -244,8 +236,8 @@ impl Pipeline {
         Ok(true)
     }
 
-    /// Passes the block being filled on: to the thread, or formatted here when the
-    /// thread holds `IN_FLIGHT` already; then writes what is ready, waiting only when
+    /// Passes the block being filled on: to the helper, or formatted here when the
+    /// helper holds `IN_FLIGHT` already; then writes what is ready, waiting only when
     /// `QUEUED` blocks are pending.
     fn dispatch(&mut self, out: &mut dyn Write) -> Result<()> {
         if self.filling.widths.is_empty() {
@@ -255,8 +247,20 @@ impl Pipeline {
         let next = self.spare.pop().unwrap_or_default();
         let mut block = std::mem::replace(&mut self.filling, next);
         if self.in_flight < IN_FLIGHT {
-            let sender = self.to_format.as_ref().ok_or_else(lost)?;
-            sender.send(block).map_err(|_| lost())?;
+            let (outbox, precision) = (self.outbox.clone(), self.precision);
+            let job = Box::new(move |_idle| {
+                let formatted = catch_unwind(AssertUnwindSafe(|| {
+                    block.format(&mut zmij::Buffer::new(), precision);
+                }));
+                // A bug: the text is not to be written, and the writer must not wait
+                // for a block that never comes.
+                block.lost = formatted.is_err();
+                // Only a writer that is gone does not take it.
+                let _ = outbox.send(block);
+            });
+            if !crate::threads::help(job) {
+                return Err(lost());
+            }
             self.in_flight += 1;
             self.queue.push_back(Pending::Away);
         } else {
@@ -277,31 +281,21 @@ impl Pipeline {
     }
 }
 
-impl Drop for Pipeline {
-    fn drop(&mut self) {
-        // Closing the channel ends the thread's loop.
-        self.to_format = None;
-        if let Some(worker) = self.worker.take() {
-            let _ = worker.join();
-        }
-    }
-}
-
-/// The formatting thread is gone (it cannot fail short of a panic).
+/// The helper thread is gone or failed a block (it cannot, short of a bug).
 fn lost() -> Error {
     Error::io(
         "writing output",
-        std::io::Error::other("the formatting thread stopped"),
+        std::io::Error::other("formatting on the helper thread failed"),
     )
 }
 
 /// Writes a CSV table one row at a time.
 ///
 /// Nothing is allocated per row. With a second core the rows' values go to a
-/// formatting thread in blocks of `BLOCK_ROWS` (bounded: five blocks in memory) and
+/// helper thread in blocks of `BLOCK_ROWS` (bounded: five blocks in memory) and
 /// come back as text in order, the same bytes as formatting them here, which happens
 /// on one core or with `IMUKIT_THREADS=1` (and for a block now and then when the
-/// thread is busy). [`flush`](Self::flush) writes everything
+/// helper is busy). [`flush`](Self::flush) writes everything
 /// out (live capture flushes every row), and a row never waits much longer than
 /// 100 ms for it, so that the rows of a live recording flow through a pipeline of
 /// tools as they come; dropping the writer writes what is pending, so that the rows
@@ -331,7 +325,7 @@ impl<W: Write> TableWriter<W> {
     }
 
     /// The same, formatting on the calling thread (`pipelined` false) or, where
-    /// there is a second core, on a thread of its own.
+    /// there is a second core, on the helper thread.
     pub fn with_pipeline(out: W, precision: Option<usize>, pipelined: bool) -> Self {
         let precision = precision.map(|p| p.min(MAX_PRECISION));
         TableWriter {
@@ -662,6 +656,20 @@ mod tests {
                 direct.iter().filter(|&&b| b == b'\n').count(),
                 3 * BLOCK_ROWS + 18
             );
+        }
+    }
+
+    #[test]
+    fn writers_on_several_threads_share_the_helper_and_keep_their_bytes() {
+        let (direct, _) = table(false, None);
+        let piped: Vec<Vec<u8>> = std::thread::scope(|scope| {
+            let writers: Vec<_> = (0..4)
+                .map(|_| scope.spawn(|| table(true, None).0))
+                .collect();
+            writers.into_iter().map(|w| w.join().unwrap()).collect()
+        });
+        for (k, p) in piped.iter().enumerate() {
+            assert!(*p == direct, "writer {k}: the bytes differ");
         }
     }
 
