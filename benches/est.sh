@@ -12,10 +12,6 @@ rows=${1:-1000000}
 base=${BASE:-}
 csv=$(static_csv "$rows")
 pass_cmd=("$bin/imu-capture" -q --format csv "$csv")
-# smaller A B : the smaller of two times, either possibly empty.
-smaller() {
-  if [ -z "$1" ] || awk -v a="$2" -v b="$1" 'BEGIN{exit !(a<b)}'; then echo "$2"; else echo "$1"; fi
-}
 printf '%-28s %7s %12s %10s %10s %8s\n' task "wall s" "rows/s" "vs pass" "baseline" "pass s"
 for m in "point" "const -n 5" "line -n 5" "quad -n 5" "sg -n 9" "kalman" "rts"; do
   p="" s="" b=""

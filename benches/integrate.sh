@@ -3,8 +3,10 @@
 # plain strapdown, the filter, and filter + smoother, with wall time and peak memory,
 # beside the canonical passthrough (imu-capture reading and writing the same file).
 # Aims: --zupt --smooth within 3x of the passthrough's time, --sd within 5x, in less
-# memory than the input text and the states. Best of five: the ratios are what the
-# issue checks, and one slow run of the passthrough would flatter them.
+# memory than the input text and the states. Each mode's runs alternate with the
+# passthrough's, best of five each: the ratios are what the issue checks, this
+# machine's speed drifts from minute to minute, and a passthrough timed minutes
+# earlier would skew them.
 source "$(dirname "$0")/lib.sh"
 RUNS=${RUNS:-5}
 rows=${1:-720000}
@@ -18,15 +20,19 @@ peak() {
   /usr/bin/time -o "$dir/mem.out" -f '%M' "$@" > /dev/null 2>&1
   awk '{ printf "%.0f", $1 / 1024 }' "$dir/mem.out"
 }
-pass=$(best "$bin/imu-capture" -q --format csv "$csv")
-printf "passthrough                       %6.2f s %6s MB\n" "$pass" "$(peak "$bin/imu-capture" -q --format csv "$csv")"
+pass_cmd=("$bin/imu-capture" -q --format csv "$csv")
+printf "passthrough (peak)                         %6s MB\n" "$(peak "${pass_cmd[@]}")"
 for mode in "" "--zupt" "--zupt --smooth" "--zupt --smooth --sd"; do
-  # shellcheck disable=SC2086
-  s=$(best "$bin/imu-integrate" $mode "$csv")
+  p="" s=""
+  for _ in $(seq "$RUNS"); do
+    p=$(smaller "$p" "$(RUNS=1 best "${pass_cmd[@]}")")
+    # shellcheck disable=SC2086
+    s=$(smaller "$s" "$(RUNS=1 best "$bin/imu-integrate" $mode "$csv")")
+  done
   # shellcheck disable=SC2086
   m=$(peak "$bin/imu-integrate" $mode "$csv")
-  awk -v d="imu-integrate $mode" -v s="$s" -v p="$pass" -v m="$m" \
-    'BEGIN { printf "%-33s %6.2f s %6s MB  %5.1fx the passthrough\n", d, s, m, s / p }'
+  awk -v d="imu-integrate $mode" -v s="$s" -v p="$p" -v m="$m" \
+    'BEGIN { printf "%-33s %6.2f s %6s MB  %5.1fx the passthrough (%.2f s)\n", d, s, m, s / p, p }'
 done
 # The filter and smoother alone, in memory (no table I/O), for where the time goes.
 cargo build --release --quiet --example zupt_rate

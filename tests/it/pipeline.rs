@@ -157,7 +157,7 @@ fn a_live_stream_flows_through_without_waiting_for_a_block() {
 
 #[test]
 fn a_passthrough_copies_a_number_only_where_formatting_it_writes_the_same() {
-    // Enough rows to be read ahead, where the reading thread marks the texts that
+    // Enough rows to be read ahead, where the helper marks the texts that
     // are the writer's own; the others (padded, too long, exponents, a plus sign,
     // blanks, integers ending in zero) must come out as the writer formats them.
     use imukit::table::{parse_f64, write_f64};

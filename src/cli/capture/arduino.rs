@@ -29,7 +29,7 @@ impl<'w> ArduinoRows<'w> {
         output: &'w mut dyn Write,
         flush_each_row: bool,
     ) -> Result<Self> {
-        // A live stream writes row by row: a formatting thread would only add a
+        // A live stream writes row by row: the helper thread would only add a
         // hand-over to every row.
         let mut writer = TableWriter::with_pipeline(output, args.precision, !flush_each_row);
         let names: Vec<String> = std::iter::once(schema::T.to_string())

@@ -102,7 +102,7 @@ impl<'w> Sink<'w> {
             None => Some(line.to_vec()),
         };
         Ok(Sink::Csv(Box::new(CsvRows {
-            // Row by row, flushed: a formatting thread would only add a hand-over.
+            // Row by row, flushed: the helper thread would only add a hand-over.
             writer: TableWriter::with_pipeline(output, args.precision, false),
             header,
             args: args.clone(),
