@@ -156,7 +156,10 @@ mod tests {
         for i in 0..200 {
             let tx = tx.clone();
             let job = Box::new(move |_idle| {
-                assert!(i != 57, "job 57 fails");
+                assert!(
+                    i != 57,
+                    "job 57 panics on purpose: the helper must outlive it"
+                );
                 tx.send(i).unwrap();
             });
             assert!(super::help(job));
