@@ -607,27 +607,31 @@ fn warn_unidentified<R>(
     to_set_q: &str,
     told: &mut bool,
 ) {
-    if *told || est.unidentified().is_empty() {
-        return;
-    }
-    *told = true;
-    super::warn(
-        NAME,
-        &format!(
-            "{}: q fitted on the first {:.1} s cannot be told from 0 (still there?): the estimates will lag any later motion; {to_set_q}",
-            output_names(targets, est.unidentified()),
+    warn_columns_once(told, targets, est.unidentified(), |names| {
+        format!(
+            "{names}: q fitted on the first {:.1} s cannot be told from 0 (still there?): the estimates will lag any later motion; {to_set_q}",
             est.fitted_on(),
-        ),
-    );
+        )
+    });
 }
 
-/// The output names of the targets `columns`, comma-separated.
-fn output_names(targets: &[Target], columns: &[usize]) -> String {
+/// Warns once (`said` keeps track) about `columns`, when there are any: `message`
+/// gets their output names, comma-separated.
+fn warn_columns_once(
+    said: &mut bool,
+    targets: &[Target],
+    columns: &[usize],
+    message: impl FnOnce(String) -> String,
+) {
+    if *said || columns.is_empty() {
+        return;
+    }
+    *said = true;
     let names: Vec<&str> = columns
         .iter()
         .map(|&k| targets[k].output_name.as_str())
         .collect();
-    names.join(", ")
+    super::warn(NAME, &message(names.join(", ")));
 }
 
 /// Writes every row `est` has finished; the first error stops the writing.
@@ -647,17 +651,11 @@ fn drain<S: RowStore>(
 
 /// Says once, per column, that its model could not be fitted and it passes through.
 fn warn_unfitted<R>(est: &impl Estimator<R>, targets: &[Target], warned: &mut bool) {
-    if *warned || est.unfitted().is_empty() {
-        return;
-    }
-    *warned = true;
-    super::warn(
-        NAME,
-        &format!(
-            "{}: too few samples (10 at least) or no variance for an AR fit: passed through unchanged",
-            output_names(targets, est.unfitted())
-        ),
-    );
+    warn_columns_once(warned, targets, est.unfitted(), |names| {
+        format!(
+            "{names}: too few samples (10 at least) or no variance for an AR fit: passed through unchanged"
+        )
+    });
 }
 
 /// Reads the rows: time checked to increase, the targets' values, calibrated.
