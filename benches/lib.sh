@@ -34,3 +34,30 @@ static_csv() {
 smaller() {
   if [ -z "$1" ] || awk -v a="$2" -v b="$1" 'BEGIN{exit !(a<b)}'; then echo "$2"; else echo "$1"; fi
 }
+
+# baseline_bin : the folder of the build to time beside this one, or nothing. BASE=DIR
+# names a folder holding an earlier release build's binaries; BASE_REV=REV (a commit
+# or tag) builds that revision once, from `git archive`, into bench-data/base-REV/bin
+# (the build shares bench-data/base-target, so a second revision rebuilds only
+# imukit). Messages go to stderr; a build that fails stops the script.
+baseline_bin() {
+  if [ -n "${BASE:-}" ]; then
+    echo "$BASE"
+    return
+  fi
+  [ -n "${BASE_REV:-}" ] || return 0
+  local rev
+  rev=$(git rev-parse --short "${BASE_REV}^{commit}")
+  local tree="$dir/base-$rev"
+  if [ ! -x "$tree/bin/imu-capture" ]; then
+    echo "building the baseline $BASE_REV ($rev) into $tree/bin ..." >&2
+    rm -rf "$tree" && mkdir -p "$tree/src" "$tree/bin"
+    git archive "$rev" | tar -x -C "$tree/src"
+    (cd "$tree/src" && CARGO_TARGET_DIR="$PWD/../../base-target" \
+      cargo build --release --quiet --locked --bins) >&2
+    find "$dir/base-target/release" -maxdepth 1 -type f -name 'imu*' -perm -u+x \
+      -exec cp {} "$tree/bin/" \;
+    rm -rf "$tree/src"
+  fi
+  echo "$tree/bin"
+}
