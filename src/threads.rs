@@ -28,14 +28,27 @@ pub fn map_halves_with<T: Sync, S, R: Send>(
     scratch: impl Fn() -> S + Sync,
     f: impl Fn(&mut S, &T) -> R + Sync,
 ) -> Vec<R> {
-    let all_here = |items: &[T]| {
+    let mut refs: Vec<&T> = items.iter().collect();
+    map_halves_mut_with(&mut refs, scratch, |s, item| f(s, item))
+}
+
+/// [`map_halves_with`] where `f` may change its item (a column smoothed in place, say).
+pub fn map_halves_mut_with<T: Send, S, R: Send>(
+    items: &mut [T],
+    scratch: impl Fn() -> S + Sync,
+    f: impl Fn(&mut S, &mut T) -> R + Sync,
+) -> Vec<R> {
+    let all_here = |items: &mut [T]| {
         let mut s = scratch();
-        items.iter().map(|item| f(&mut s, item)).collect::<Vec<R>>()
+        items
+            .iter_mut()
+            .map(|item| f(&mut s, item))
+            .collect::<Vec<R>>()
     };
     if items.len() < 2 || !second_core() {
         return all_here(items);
     }
-    let (first, second) = items.split_at(items.len().div_ceil(2));
+    let (first, second) = items.split_at_mut(items.len().div_ceil(2));
     let all_here = &all_here;
     let done = std::thread::scope(|scope| {
         let worker = std::thread::Builder::new()
@@ -51,6 +64,7 @@ pub fn map_halves_with<T: Sync, S, R: Send>(
         );
         Some(out)
     });
+    // Without the thread nothing was done yet: all of it here.
     done.unwrap_or_else(|| all_here(items))
 }
 
@@ -176,6 +190,26 @@ mod tests {
             let items: Vec<usize> = (0..n).collect();
             let squares = super::map_halves(&items, |x| x * x);
             assert_eq!(squares, items.iter().map(|x| x * x).collect::<Vec<_>>());
+        }
+    }
+
+    #[test]
+    fn each_half_changes_its_own_items() {
+        for n in 0..9 {
+            let mut items: Vec<Vec<usize>> = (0..n).map(|k| vec![k; 1000]).collect();
+            let sums = super::map_halves_mut_with(
+                &mut items,
+                || 0,
+                |calls, v| {
+                    *calls += 1;
+                    v.iter_mut().for_each(|x| *x *= 3);
+                    v.iter().sum::<usize>()
+                },
+            );
+            assert_eq!(sums, (0..n).map(|k| 3000 * k).collect::<Vec<_>>());
+            for (k, v) in items.iter().enumerate() {
+                assert!(v.iter().all(|&x| x == 3 * k), "{n} {k}");
+            }
         }
     }
 }

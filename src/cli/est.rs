@@ -390,7 +390,7 @@ pub fn run(args: &Args, input: &mut dyn Read, output: &mut dyn Write) -> Result<
             estimate(est, Queued::default(), &mut input, &mut out)
         }
         None if smooth => {
-            let est = RtsEstimator::new(setup, &sigmas);
+            let est = RtsEstimator::new(setup, &sigmas, args.sd);
             estimate(est, Held::default(), &mut input, &mut out)
         }
         None => {

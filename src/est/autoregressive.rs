@@ -211,7 +211,11 @@ impl<P> super::Estimator<P> for ArSmoother<P> {
     }
 
     fn drain(&mut self, f: impl FnMut(P, &[f64], &[f64])) {
-        super::drain_smoothed(&mut self.payloads, &self.smoothed, self.sigmas.len(), f);
+        let (smoothed, columns) = (&self.smoothed, self.sigmas.len());
+        // Nothing before the columns are smoothed.
+        if smoothed.len() == columns {
+            super::drain_smoothed(&mut self.payloads, columns, f, |c, i| smoothed[c][i]);
+        }
     }
 
     fn unfitted(&self) -> &[usize] {

@@ -199,31 +199,49 @@ fn unidentified(fits: &[ColumnFit]) -> Vec<usize> {
 }
 
 /// The RTS smoother per column over the whole record: it holds every row, and hands
-/// them out after [`finish`](super::Estimator::finish).
+/// them out after [`finish`](super::Estimator::finish). Memory: the times, the values
+/// and the forward steps (56 bytes a sample, one record's worth per thread); each
+/// column's smoothed values take the place of its measured ones, and the σ get their
+/// own only when asked for.
 pub struct RtsEstimator<P> {
     setup: Setup,
     sigmas: Vec<Option<f64>>,
+    variances: bool,
     t: Vec<f64>,
+    /// Per column, its measured values; once finished, its smoothed ones.
     z: Vec<Vec<f64>>,
+    /// Per column, the smoothed σ (empty without `variances`).
+    sd: Vec<Vec<f64>>,
     payloads: Vec<P>,
-    smoothed: Vec<Vec<(f64, f64)>>,
+    finished: bool,
     /// Columns whose fitted q the record's start did not tell apart from 0.
     unidentified: Vec<usize>,
 }
 
 impl<P> RtsEstimator<P> {
-    /// A smoother per column, with its σ per sample when known.
-    pub fn new(setup: Setup, sigmas: &[Option<f64>]) -> RtsEstimator<P> {
+    /// A smoother per column, with its σ per sample when known; `variances`: also the
+    /// smoothed σ (the `--sd` columns; NaN without).
+    pub fn new(setup: Setup, sigmas: &[Option<f64>], variances: bool) -> RtsEstimator<P> {
         RtsEstimator {
             setup,
             sigmas: sigmas.to_vec(),
+            variances,
             t: Vec::new(),
             z: vec![Vec::new(); sigmas.len()],
+            sd: Vec::new(),
             payloads: Vec::new(),
-            smoothed: Vec::new(),
+            finished: false,
             unidentified: Vec::new(),
         }
     }
+}
+
+/// One column as [`RtsEstimator::finish`] smooths it: its σ, and its values, measured
+/// in and smoothed out.
+struct Column {
+    sigma: Option<f64>,
+    values: Vec<f64>,
+    sd: Vec<f64>,
 }
 
 impl<P> super::Estimator<P> for RtsEstimator<P> {
@@ -236,26 +254,40 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
     }
 
     fn finish(&mut self) {
-        // The columns are independent: half of them on a second thread.
-        let columns: Vec<(Option<f64>, &[f64])> = self
+        let mut columns: Vec<Column> = self
             .sigmas
             .iter()
-            .zip(&self.z)
-            .map(|(s, z)| (*s, z.as_slice()))
-            .collect();
-        let (setup, t) = (&self.setup, &self.t);
-        let (fits, smoothed): (Vec<ColumnFit>, _) =
-            crate::threads::map_halves_with(&columns, Vec::new, |steps, (s, z)| {
-                smooth_column_with(steps, setup, *s, t, z)
+            .zip(std::mem::take(&mut self.z))
+            .map(|(&sigma, values)| Column {
+                sigma,
+                values,
+                sd: Vec::new(),
             })
-            .into_iter()
-            .unzip();
+            .collect();
+        let (setup, t, variances) = (&self.setup, &self.t, self.variances);
+        // The columns are independent: half of them on a second thread.
+        let fits = crate::threads::map_halves_mut_with(&mut columns, Vec::new, |steps, c| {
+            let sd = variances.then_some(&mut c.sd);
+            smooth_column_in_place(steps, setup, c.sigma, t, &mut c.values, sd)
+        });
         self.unidentified = unidentified(&fits);
-        self.smoothed = smoothed;
+        for c in columns {
+            self.z.push(c.values);
+            if variances {
+                self.sd.push(c.sd);
+            }
+        }
+        self.finished = true;
     }
 
     fn drain(&mut self, f: impl FnMut(P, &[f64], &[f64])) {
-        super::drain_smoothed(&mut self.payloads, &self.smoothed, self.sigmas.len(), f);
+        if !self.finished {
+            return;
+        }
+        let (z, sd) = (&self.z, &self.sd);
+        super::drain_smoothed(&mut self.payloads, z.len(), f, |c, i| {
+            (z[c][i], sd.get(c).map_or(f64::NAN, |s| s[i]))
+        });
     }
 
     fn unidentified(&self) -> &[usize] {
@@ -275,27 +307,43 @@ impl<P> super::Estimator<P> for RtsEstimator<P> {
 /// value and its standard deviation; σ and q fitted on the first
 /// [`FIT_SAMPLES`](super::FIT_SAMPLES).
 pub fn smooth_column(setup: &Setup, sigma: Option<f64>, t: &[f64], z: &[f64]) -> Vec<(f64, f64)> {
-    smooth_column_with(&mut Vec::new(), setup, sigma, t, z).1
+    let mut values = z.to_vec();
+    let mut sd = Vec::new();
+    smooth_column_in_place(&mut Vec::new(), setup, sigma, t, &mut values, Some(&mut sd));
+    values.into_iter().zip(sd).collect()
 }
 
-/// [`smooth_column`] keeping the forward steps in `steps` (cleared first), whose
-/// memory the next column reuses instead of asking the system for fresh pages; with
-/// the parameters it fitted.
-fn smooth_column_with(
+/// [`smooth_column`] over `z` in place: the smoothed values replace the measured
+/// ones, and their σ go to `sd` (resized to match) when it is given. The forward
+/// steps go to `steps` (cleared first), whose memory the next column reuses instead of
+/// asking the system for fresh pages. Returns the parameters it fitted.
+fn smooth_column_in_place(
     steps: &mut Vec<Step>,
     setup: &Setup,
     sigma: Option<f64>,
     t: &[f64],
-    z: &[f64],
-) -> (ColumnFit, Vec<(f64, f64)>) {
+    z: &mut [f64],
+    sd: Option<&mut Vec<f64>>,
+) -> ColumnFit {
     let head = t.len().min(super::FIT_SAMPLES);
     let fit = fit_column(setup, sigma, &t[..head], &z[..head]);
     let mut filter = Filter::new(setup.signal, fit.q, fit.var).unscored();
     steps.clear();
-    steps.extend(t.iter().zip(z).map(|(&ti, &zi)| filter.update(ti, zi).1));
-    let smoothed = kalman::smooth(setup.signal, fit.q, steps)
-        .into_iter()
-        .map(|e| (e.value, e.variance.sqrt()))
-        .collect();
-    (fit, smoothed)
+    steps.extend(
+        t.iter()
+            .zip(z.iter())
+            .map(|(&ti, &zi)| filter.update(ti, zi).1),
+    );
+    match sd {
+        Some(sd) => {
+            sd.clear();
+            sd.resize(z.len(), 0.0);
+            kalman::smooth_each(setup.signal, fit.q, steps, true, |k, e| {
+                z[k] = e.value;
+                sd[k] = e.variance.sqrt();
+            });
+        }
+        None => kalman::smooth_each(setup.signal, fit.q, steps, false, |k, e| z[k] = e.value),
+    }
+    fit
 }

@@ -189,23 +189,42 @@ impl Filter {
 
 /// Rauch–Tung–Striebel smoothing of forward `steps` (Rauch, Tung & Striebel 1965).
 pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
-    let n = steps.len();
     let mut out = vec![
         Estimate {
             value: 0.0,
             variance: 0.0
         };
-        n
+        steps.len()
     ];
+    smooth_each(model, q, steps, true, |k, e| out[k] = e);
+    out
+}
+
+/// [`smooth`], handing each sample's estimate to `put(k, estimate)`, last first, instead
+/// of collecting them (the caller writes them where it wants them: over the record's
+/// own values, say). Without `variances` the smoothed covariance is not formed and
+/// each variance is NaN; the values are the same bits either way (they never read it).
+pub fn smooth_each(
+    model: SignalModel,
+    q: f64,
+    steps: &[Step],
+    variances: bool,
+    mut put: impl FnMut(usize, Estimate),
+) {
+    let n = steps.len();
     if n == 0 {
-        return out;
+        return;
     }
     let mut xs = steps[n - 1].x;
     let mut ps = steps[n - 1].p;
-    out[n - 1] = Estimate {
-        value: xs[0],
-        variance: ps[(0, 0)],
-    };
+    let variance = |ps: &Matrix2<f64>| if variances { ps[(0, 0)] } else { f64::NAN };
+    put(
+        n - 1,
+        Estimate {
+            value: xs[0],
+            variance: variance(&ps),
+        },
+    );
     for k in (0..n - 1).rev() {
         let next = &steps[k + 1];
         let (x_pred, pp) = predict(model, next.dt, q, &steps[k].x, &steps[k].p);
@@ -222,13 +241,17 @@ pub fn smooth(model: SignalModel, q: f64, steps: &[Step]) -> Vec<Estimate> {
                 * pp.try_inverse().unwrap_or_else(Matrix2::zeros)
         };
         xs = steps[k].x + g * (xs - x_pred);
-        ps = steps[k].p + g * (ps - pp) * g.transpose();
-        out[k] = Estimate {
-            value: xs[0],
-            variance: ps[(0, 0)],
-        };
+        if variances {
+            ps = steps[k].p + g * (ps - pp) * g.transpose();
+        }
+        put(
+            k,
+            Estimate {
+                value: xs[0],
+                variance: variance(&ps),
+            },
+        );
     }
-    out
 }
 
 /// Process noise fitted by [`fit_q`].
@@ -352,6 +375,28 @@ mod tests {
             }
             assert!(scored.neg2_log_likelihood != 0.0);
             assert_eq!(unscored.neg2_log_likelihood, 0.0);
+        }
+    }
+
+    #[test]
+    fn smoothing_without_variances_gives_the_same_values() {
+        for model in [SignalModel::Rw, SignalModel::Cv] {
+            let mut f = Filter::new(model, 1e-3, 0.01).unscored();
+            let steps: Vec<Step> = (0..2000)
+                .map(|k| {
+                    let t = k as f64 * 0.005 + if k % 7 == 0 { 1e-4 } else { 0.0 };
+                    f.update(t, (t * 3.0).sin() + if k % 2 == 0 { 0.1 } else { -0.1 })
+                        .1
+                })
+                .collect();
+            let with = smooth(model, 1e-3, &steps);
+            let mut seen = vec![false; steps.len()];
+            smooth_each(model, 1e-3, &steps, false, |k, e| {
+                assert_eq!(e.value.to_bits(), with[k].value.to_bits(), "{model:?} {k}");
+                assert!(e.variance.is_nan() && with[k].variance > 0.0);
+                seen[k] = true;
+            });
+            assert!(seen.iter().all(|&s| s));
         }
     }
 

@@ -43,21 +43,19 @@ pub trait Estimator<P> {
     }
 }
 
-/// Hands out every held row of a smoother: its payload and, per column, the smoothed
-/// (value, standard deviation) at that row. Nothing before the columns are smoothed.
+/// Hands out every held row of a smoother: its payload and, per column c of
+/// `columns`, the smoothed (value, standard deviation) `at(c, i)` of row i. The
+/// caller calls it once the columns are smoothed.
 pub(crate) fn drain_smoothed<P>(
     payloads: &mut Vec<P>,
-    smoothed: &[Vec<(f64, f64)>],
     columns: usize,
     mut f: impl FnMut(P, &[f64], &[f64]),
+    at: impl Fn(usize, usize) -> (f64, f64),
 ) {
-    if smoothed.len() != columns {
-        return;
-    }
     let (mut est, mut sd) = (vec![0.0; columns], vec![0.0; columns]);
     for (i, p) in std::mem::take(payloads).into_iter().enumerate() {
         for c in 0..columns {
-            (est[c], sd[c]) = smoothed[c][i];
+            (est[c], sd[c]) = at(c, i);
         }
         f(p, &est, &sd);
     }
