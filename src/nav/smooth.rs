@@ -24,7 +24,7 @@
 use std::ops::Range;
 use std::sync::mpsc::{Receiver, Sender, channel};
 
-use nalgebra::Vector3;
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use super::eskf::{Mat15, N, Nominal, ScalarUpdate, Transition, Vec15, idx, times_vector};
 use super::strapdown::State;
@@ -127,7 +127,7 @@ impl Rerun {
         self.covs.clear();
         self.log.clear();
         let mut t = block.checkpoint.clone();
-        for k in 0..block.samples.len() {
+        for k in 0..block.slots.len() {
             let s = block.sample(k);
             let from = self.log.len();
             let step = t.step_logged(&s, Some(&mut self.log));
@@ -233,19 +233,54 @@ fn smooth_in_blocks(
 /// A block of the record with the filter as it was at the block's first sample.
 struct Block {
     checkpoint: Tracker,
-    samples: Vec<Kept>,
+    /// The samples; once re-run, the smoothed states.
+    slots: Vec<Slot>,
     /// Each sample's attitude when one of them has one; else empty.
     attitudes: Vec<Option<GivenAttitude>>,
 }
 
-/// A sample as a block keeps it: 64 bytes, without the 56 of room for an attitude
-/// that few records have (an hour at 200 Hz: 40 MB less).
+/// One sample of a block as pushed (t, f, w and still as 1 or 0: 64 bytes of its 80,
+/// without the 56 of room for an attitude that few records have), and once the
+/// block is re-run, its smoothed state (q, v, p) instead. The output takes the
+/// samples' memory, not its own beside them: an hour at 200 Hz peaks 40 MB lower and
+/// asks the system for that many fewer fresh pages (in the lane threads' own
+/// allocator arenas, the samples' freed blocks were not reused). Both are stored
+/// and read back to the bit.
 #[derive(Debug, Clone, Copy)]
-struct Kept {
-    t: f64,
-    f: Vector3<f64>,
-    w: Vector3<f64>,
-    still: bool,
+struct Slot([f64; 10]);
+
+impl Slot {
+    fn sample(s: &Sample) -> Slot {
+        let (f, w) = (&s.f, &s.w);
+        let still = if s.still { 1.0 } else { 0.0 };
+        Slot([s.t, f[0], f[1], f[2], w[0], w[1], w[2], still, 0.0, 0.0])
+    }
+
+    /// The sample, given its attitude.
+    fn to_sample(self, attitude: Option<GivenAttitude>) -> Sample {
+        let [t, fx, fy, fz, wx, wy, wz, still, ..] = self.0;
+        Sample {
+            t,
+            f: Vector3::new(fx, fy, fz),
+            w: Vector3::new(wx, wy, wz),
+            still: still == 1.0,
+            attitude,
+        }
+    }
+
+    fn state(x: &State) -> Slot {
+        let (q, v, p) = (&x.q.coords, &x.v, &x.p);
+        Slot([q[0], q[1], q[2], q[3], v[0], v[1], v[2], p[0], p[1], p[2]])
+    }
+
+    fn to_state(self) -> State {
+        let [qi, qj, qk, qw, vx, vy, vz, px, py, pz] = self.0;
+        State {
+            q: UnitQuaternion::new_unchecked(Quaternion::new(qw, qi, qj, qk)),
+            v: Vector3::new(vx, vy, vz),
+            p: Vector3::new(px, py, pz),
+        }
+    }
 }
 
 impl Block {
@@ -257,29 +292,14 @@ impl Block {
         };
         Block {
             checkpoint,
-            samples: samples
-                .iter()
-                .map(|s| Kept {
-                    t: s.t,
-                    f: s.f,
-                    w: s.w,
-                    still: s.still,
-                })
-                .collect(),
+            slots: samples.iter().map(Slot::sample).collect(),
             attitudes,
         }
     }
 
-    /// Sample `k` as it was pushed.
+    /// Sample `k` as it was pushed (before the block is swept).
     fn sample(&self, k: usize) -> Sample {
-        let Kept { t, f, w, still } = self.samples[k];
-        Sample {
-            t,
-            f,
-            w,
-            still,
-            attitude: self.attitudes.get(k).copied().flatten(),
-        }
+        self.slots[k].to_sample(self.attitudes.get(k).copied().flatten())
     }
 }
 
@@ -328,8 +348,8 @@ impl Smoother {
     }
 
     /// The backward pass: the smoothed record; `covariance` also smooths P (for the σ).
-    /// Each block's samples are let go once it is re-run, so the output takes their
-    /// place instead of adding to them.
+    /// Each block's smoothed states take the place of its samples once it is re-run,
+    /// instead of adding to them.
     ///
     /// With a second core the blocks alternate between two threads: each re-runs its
     /// next block while the other sweeps, then sweeps it itself (its records still in
@@ -396,10 +416,10 @@ fn lane(
     let mut done = Vec::new();
     while let Some((i, b)) = blocks.pop() {
         run.fill(&b);
-        drop(b);
+        let Block { slots, .. } = b;
         // The sender keeps its end until it has passed the adjoint on.
         let Ok(mut adjoint) = inbox.recv() else { break };
-        done.push((i, sweep(&run, &mut adjoint)));
+        done.push((i, sweep(&run, &mut adjoint, slots)));
         // The other lane may be done: then nobody needs the adjoint.
         let _ = outbox.send(adjoint);
     }
@@ -407,20 +427,18 @@ fn lane(
 }
 
 /// Smooths one re-run block backwards from `adjoint` (the state after the block),
-/// leaving in it the state before the block.
-fn sweep(run: &Rerun, adjoint: &mut Adjoint) -> SmoothedBlock {
+/// leaving in it the state before the block. The block's smoothed states go over its
+/// samples in `slots` (the re-run has read them all).
+fn sweep(run: &Rerun, adjoint: &mut Adjoint, mut slots: Vec<Slot>) -> SmoothedBlock {
     let n = run.records.len();
-    let mut out = SmoothedBlock {
-        states: vec![State::at_rest(nalgebra::UnitQuaternion::identity()); n],
-        sd: vec![[0.0; 6]; if adjoint.big.is_some() { n } else { 0 }],
-    };
+    let mut sd_out = vec![[0.0; 6]; if adjoint.big.is_some() { n } else { 0 }];
     for (k, r) in run.records.iter().enumerate().rev() {
         let (error, sd) = adjoint.smoothed(KeptRows(&run.covs[k * N..(k + 1) * N]));
         let mut x = r.x;
         x.inject(&error);
-        out.states[k] = x.nav;
+        slots[k] = Slot::state(&x.nav);
         if let Some(sd) = sd {
-            out.sd[k] = sd;
+            sd_out[k] = sd;
         }
         for u in run.log[r.updates.clone()].iter().rev() {
             adjoint.undo_update(u);
@@ -429,13 +447,17 @@ fn sweep(run: &Rerun, adjoint: &mut Adjoint) -> SmoothedBlock {
             adjoint.undo_transition(tr);
         }
     }
-    out
+    SmoothedBlock {
+        states: slots,
+        sd: sd_out,
+    }
 }
 
 /// One block's smoothed states, and their σ when the covariance was smoothed.
 #[derive(Debug, Clone, Default)]
 struct SmoothedBlock {
-    states: Vec<State>,
+    /// The states, as [`Slot::state`] keeps them.
+    states: Vec<Slot>,
     /// Empty without the covariance.
     sd: Vec<[f64; 6]>,
 }
@@ -447,7 +469,10 @@ impl SmoothedBlock {
         self.states
             .iter()
             .zip(sd.chain(none))
-            .map(|(&nav, sd)| Smoothed { nav, sd })
+            .map(|(slot, sd)| Smoothed {
+                nav: slot.to_state(),
+                sd,
+            })
     }
 }
 
@@ -619,7 +644,28 @@ mod tests {
             let back: Vec<Sample> = (0..pushed.len()).map(|k| block.sample(k)).collect();
             assert_eq!(back, pushed);
         }
-        assert_eq!(std::mem::size_of::<Kept>(), 64);
+        assert_eq!(std::mem::size_of::<Slot>(), 80);
+    }
+
+    #[test]
+    fn a_slot_gives_back_its_state_to_the_bit() {
+        let bits = |x: &State| {
+            let (q, v, p) = (x.q.coords, x.v, x.p);
+            q.iter()
+                .chain(&v)
+                .chain(&p)
+                .map(|c| c.to_bits())
+                .collect::<Vec<_>>()
+        };
+        for k in 0..100 {
+            let a = k as f64 * 0.37;
+            let x = State {
+                q: UnitQuaternion::from_euler_angles(a.sin(), -0.2 * a, a.cos() * 3.0),
+                v: Vector3::new(-0.0, 1e-300 * a, -a / 7.0),
+                p: Vector3::new(a.exp(), f64::MIN_POSITIVE, -1e10 / (a + 1.0)),
+            };
+            assert_eq!(bits(&Slot::state(&x).to_state()), bits(&x), "{k}");
+        }
     }
 
     #[test]
