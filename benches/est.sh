@@ -7,8 +7,8 @@
 # rounds and print its wall time and ratio beside the new ones (the old ratio, as
 # that build measured it).
 # Each model's runs alternate with the passthrough's (and the baseline's), best of
-# $RUNS each: this machine's speed drifts from minute to minute, and a passthrough
-# timed minutes earlier would skew the ratio.
+# $RUNS (five unless set) each: this machine's speed drifts from minute to minute,
+# and a passthrough timed minutes earlier would skew the ratio.
 source "$(dirname "$0")/lib.sh"
 rows=${1:-1000000}
 base=$(baseline_bin)
@@ -20,7 +20,7 @@ printf '%-28s %7s %12s %8s %8s %10s %9s\n' task "wall s" "rows/s" "vs pass" "pas
   "base s" "base vs"
 for m in "point" "const -n 5" "line -n 5" "quad -n 5" "sg -n 9" "kalman" "rts"; do
   p="" s="" b="" bp=""
-  for _ in $(seq "${RUNS:-3}"); do
+  for _ in $(seq "${RUNS:-5}"); do
     p=$(smaller "$p" "$(RUNS=1 best "${pass_cmd[@]}")")
     # shellcheck disable=SC2086
     s=$(smaller "$s" "$(RUNS=1 best "$bin/imu-est" --model $m "$csv")")
