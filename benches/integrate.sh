@@ -42,7 +42,7 @@ for mode in "" "--zupt" "--zupt --smooth" "--zupt --smooth --sd"; do
   m=$(peak "$bin/imu-integrate" $mode "$csv")
   awk -v d="imu-integrate $mode" -v s="$s" -v p="$p" -v m="$m" -v b="$b" -v bp="$bp" 'BEGIN {
     printf "%-33s %6.2f s %6s MB  %5.1fx the passthrough (%.2f s)", d, s, m, s / p, p
-    if (b != "") printf "  baseline %.2f s, %.1fx its own", b, b / bp
+    if (b != "") printf "  baseline %.2f s: %.1fx, %.1fx its own", b, b / p, b / bp
     printf "\n" }'
 done
 # The filter and smoother alone, in memory (no table I/O), for where the time goes.
