@@ -13,9 +13,13 @@ RUNS=${RUNS:-5}
 rows=${1:-720000}
 csv="$dir/walk-labelled-$rows.csv"
 if [ ! -s "$csv" ]; then
-  "$bin/imu-sim" walk --steps "$((rows / 212 + 10))" --sensor mpu9250-calibrated \
+  # About 200 samples a stride at 200 Hz, after a two-second rest: enough strides
+  # for $rows rows, cut there.
+  "$bin/imu-sim" walk --steps "$((rows / 200 + 10))" --sensor mpu9250-calibrated \
     | head -n "$((rows + 1))" | "$bin/imu-detect" --preset foot > "$csv"
 fi
+have=$(($(wc -l < "$csv") - 1))
+[ "$have" -eq "$rows" ] || echo "note: $csv has $have rows, not $rows" >&2
 # peak CMD... : peak resident memory (MB) of one run.
 peak() {
   /usr/bin/time -o "$dir/mem.out" -f '%M' "$@" > /dev/null 2>&1
