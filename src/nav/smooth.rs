@@ -242,10 +242,9 @@ struct Block {
 /// One sample of a block as pushed (t, f, w and still as 1 or 0: 64 bytes of its 80,
 /// without the 56 of room for an attitude that few records have), and once the
 /// block is re-run, its smoothed state (q, v, p) instead. The output takes the
-/// samples' memory, not its own beside them: an hour at 200 Hz peaks 40 MB lower and
-/// asks the system for that many fewer fresh pages (in the lane threads' own
-/// allocator arenas, the samples' freed blocks were not reused). Both are stored
-/// and read back to the bit.
+/// samples' memory, not its own beside them (the lane threads' allocator arenas took
+/// little of the samples' freed blocks): an hour at 200 Hz peaks at 94 MB, not 110.
+/// Both are stored and read back to the bit.
 #[derive(Debug, Clone, Copy)]
 struct Slot([f64; 10]);
 
