@@ -62,8 +62,6 @@ if [ -x "$peer_py" ] && [ -f "$peers" ] && "$peer_py" -c 'import pandas' 2>/dev/
   cmds[pandas_read_sim]="$peer_py $peers read $sim"
   cmds[pandas_roundtrip]="$peer_py $peers roundtrip $csv"
 fi
-# less A B : whether A < B, either possibly empty (an empty B is beaten).
-less() { [ -n "$1" ] && { [ -z "$2" ] || awk -v a="$1" -v b="$2" 'BEGIN{exit !(a<b)}'; }; }
 for _ in 1 2 3; do
   for name in "${order[@]}"; do
     t0=$EPOCHREALTIME
